@@ -1,0 +1,75 @@
+cmake_minimum_required(VERSION 3.22)
+project(landsite VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(LANDSITE_BUILD_TESTS "Build the GoogleTest tests" ON)
+option(LANDSITE_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+option(LANDSITE_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
+option(LANDSITE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(LANDSITE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(FastFloat QUIET)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
+
+# Where the renderer finds its GLSL files at run time: next to the source tree for a build, with an
+# environment override (LANDSITE_SHADER_DIR) for an installed copy.
+set(LANDSITE_SHADER_DIR "${CMAKE_CURRENT_SOURCE_DIR}/shaders")
+set(LANDSITE_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+
+# One static library per layer of docs/architecture.md; each layer's folder says what it links.
+set(LANDSITE_LAYERS core io analysis synth report stereo capture render headless app)
+foreach(layer IN LISTS LANDSITE_LAYERS)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/${layer}/CMakeLists.txt")
+    add_subdirectory(src/${layer})
+  endif()
+endforeach()
+add_subdirectory(src/cli)
+
+if(LANDSITE_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  # landsite_add_test(NAME SOURCES ... LIBS ...): a GoogleTest executable whose tests ctest lists
+  # one by one. Tests find shared data through LANDSITE_SHARED_DATA (../shared/data by default).
+  function(landsite_add_test name)
+    cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+    add_executable(${name} ${T_SOURCES})
+    target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+    target_compile_definitions(${name} PRIVATE
+      LANDSITE_SOURCE_DIR="${LANDSITE_SOURCE_DIR}"
+      LANDSITE_BINARY_DIR="${CMAKE_BINARY_DIR}")
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+      PROPERTIES ENVIRONMENT "LANDSITE_SHADER_DIR=${LANDSITE_SHADER_DIR}")
+  endfunction()
+  foreach(layer IN ITEMS core io analysis synth report stereo capture render headless app cli)
+    if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/tests/${layer}/CMakeLists.txt")
+      add_subdirectory(tests/${layer})
+    endif()
+  endforeach()
+endif()
+
+if(LANDSITE_BUILD_BENCHMARKS AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/tests/bench/CMakeLists.txt")
+  find_package(benchmark REQUIRED)
+  add_subdirectory(tests/bench)
+endif()
+
+if(LANDSITE_BUILD_FUZZERS AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz/CMakeLists.txt")
+  add_subdirectory(tests/fuzz)
+endif()

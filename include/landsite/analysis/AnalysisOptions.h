@@ -1,0 +1,38 @@
+#pragma once
+#include <string>
+
+#include <Eigen/Core>
+
+namespace landsite {
+
+// How a cell's plane is fitted to its points.
+enum class FitMethod {
+    Tls,        // total least squares: smallest eigenvector of the centred covariance
+    Ols,        // the thesis's eq. 16, z = Ax + By + C along the vertical, normal (-A, -B, 1)
+    Disparity,  // 1/z = a x/z + b y/z + c: least squares in the coordinate that carries the noise
+};
+
+const char* toString(FitMethod method);
+FitMethod parseFitMethod(const std::string& text);  // "tls" | "ols" | "disparity"; throws OptionsError
+
+// Every limit of the analysis, with the defaults documented in docs/analysis.md.
+struct AnalysisOptions {
+    int rows = 30;  // the thesis divided every image into 30 x 30 cells
+    int cols = 30;
+    FitMethod fit = FitMethod::Disparity;
+    double max_slope_deg = 25.0;     // eq. 18
+    double max_neighbor_deg = 25.0;  // the thesis's "average adjacent"
+    double max_residual_m = 0.05;    // largest point-to-plane distance in a cell
+    int min_points = 20;             // fewer points: the cell is unknown, never safe
+    // A safe cell needs slope + slope_confidence * slope_sigma <= max_slope: thin data must show
+    // that the cell is flat, not merely fail to show that it is steep. 0 gives the thesis's test.
+    double slope_confidence = 2.0;
+    Eigen::Vector3d up{0.0, 0.0, 1.0};  // the vertical in the camera frame (normalised by check())
+    int max_sites = 10;                 // how many ranked landing sites the report keeps
+    int threads = 0;                    // 0: all cores
+
+    // Throws OptionsError naming the first value out of range; normalises `up`.
+    void check();
+};
+
+}  // namespace landsite

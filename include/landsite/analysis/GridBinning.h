@@ -1,0 +1,39 @@
+#pragma once
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "landsite/core/Scene.h"
+
+namespace landsite {
+
+// The points of a scene sorted by grid cell in one counting-sort pass. Cell (r, c) holds the points
+// whose column j is in [c*W/C, (c+1)*W/C) and row i in [r*H/R, (r+1)*H/R), i.e. c = j*C/W and
+// r = i*R/H in integer arithmetic. The thesis scanned every point for every cell.
+class GridBinning {
+public:
+    GridBinning() = default;
+    GridBinning(const Scene& scene, int rows, int cols);
+
+    int rows() const { return rows_; }
+    int cols() const { return cols_; }
+    // Indices into scene.points of the points in cell (r, c), in their original order.
+    std::span<const std::uint32_t> cell(int r, int c) const {
+        const std::size_t k = static_cast<std::size_t>(r) * cols_ + c;
+        return {order_.data() + offsets_[k], order_.data() + offsets_[k + 1]};
+    }
+    std::size_t cellSize(int r, int c) const { return cell(r, c).size(); }
+
+    // Pixel bounds of cell (r, c): columns [x0, x1), rows [y0, y1).
+    struct PixelBounds {
+        int x0, x1, y0, y1;
+    };
+    PixelBounds pixelBounds(int r, int c) const;
+
+private:
+    int rows_ = 0, cols_ = 0, width_ = 0, height_ = 0;
+    std::vector<std::uint32_t> offsets_;  // rows*cols + 1
+    std::vector<std::uint32_t> order_;    // point indices grouped by cell
+};
+
+}  // namespace landsite

@@ -1,0 +1,27 @@
+#pragma once
+// What `landsite view` asks of the window.
+#include <filesystem>
+
+#include "landsite/analysis/AnalysisOptions.h"
+
+namespace landsite::app {
+
+struct ViewerOptions {
+    std::filesystem::path scene;       // opened at start; empty: an empty window
+    AnalysisOptions analysis;          // the limits to start with
+    int width = 1400, height = 860;    // the window, screen coordinates
+    std::filesystem::path output_dir = ".";  // screenshots (F12 / K) and saved data sets (O)
+    std::filesystem::path shader_dir;  // where the renderer's GLSL files are
+    bool vsync = true;
+
+    // For tests and scripts: close after this many frames (0: when the user closes the window),
+    // and write the view state and selection as JSON to `report_state` on the way out.
+    int exit_after_frames = 0;
+    std::filesystem::path report_state;
+
+    // Throws OptionsError naming what is wrong: a size below 320x240 or above 16384, a scene or
+    // output folder that does not exist, a report file that exists already.
+    void check() const;
+};
+
+}  // namespace landsite::app

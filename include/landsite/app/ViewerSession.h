@@ -1,0 +1,129 @@
+#pragma once
+// Everything the viewer knows apart from its window: the scene on show and its analysis, the view
+// state, the limits being edited, and the background work that loads scenes and re-runs the
+// analysis. No OpenGL here, so tests drive it headless. The window calls poll() once a frame and
+// never waits on a load or an analysis: both run on worker threads and the newest request wins.
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "landsite/analysis/GridAnalysis.h"
+#include "landsite/app/LatestJobRunner.h"
+#include "landsite/core/Scene.h"
+#include "landsite/render/ViewState.h"
+
+namespace landsite::app {
+
+struct StatusMessage {
+    std::string text;
+    bool error = false;
+    std::chrono::steady_clock::time_point when;
+};
+
+class ViewerSession {
+public:
+    // `options` are the analysis limits to start with (checked: OptionsError); saved data sets go
+    // to `output_dir`.
+    ViewerSession(AnalysisOptions options, std::filesystem::path output_dir);
+
+    // Starts reading `path` and analysing it on a worker. The scene on show stays until the new
+    // one is ready; if the file fails to load it stays for good and a message says why.
+    void open(const std::filesystem::path& path);
+
+    // New limits: checked (an error message and no change if they are out of range), then the
+    // current scene is re-analysed on a worker. Changing them while a load runs re-analyses the
+    // loaded scene with them when it arrives.
+    void setOptions(const AnalysisOptions& options);
+    const AnalysisOptions& options() const { return options_; }
+
+    // The aspect ratio (width / height) of the 3D view, for fitting the home pose to a new scene.
+    void setAspect(float aspect) { aspect_ = aspect; }
+
+    struct Changes {
+        bool scene = false;     // a new scene (and its analysis) is on show
+        bool analysis = false;  // a new analysis of the scene on show (also true with `scene`)
+    };
+    // Takes whatever the workers have finished. A new scene fits the home pose to it, moves the
+    // camera there and clears the selection; a new analysis with another grid drops selected
+    // cells outside it.
+    Changes poll();
+
+    // Key O: writes the scene as "<timestamp>.ppm" in the output folder, never overwriting.
+    // Returns the path written, or nothing (with an error message) when there is no scene or the
+    // write failed.
+    std::optional<std::filesystem::path> save();
+    // Key C: there is no capture source in the viewer yet; says so.
+    void capture();
+
+    // Adds a line to the message log (shown in the panel, the newest also over the view).
+    void say(std::string text, bool error = false);
+    const std::vector<StatusMessage>& messages() const { return messages_; }
+
+    ViewState& view() { return view_; }
+    const ViewState& view() const { return view_; }
+    const Scene* scene() const { return scene_.get(); }
+    const GridAnalysis* analysis() const { return analysis_.get(); }
+    const std::filesystem::path& scenePath() const { return scene_path_; }
+    std::string sceneName() const { return scene_path_.filename().string(); }
+
+    bool loading() const { return loads_.busy(); }
+    bool analysing() const { return analyses_.busy(); }
+    // What is being loaded, and for how long (for the progress line).
+    struct LoadProgress {
+        std::filesystem::path path;
+        std::uintmax_t bytes = 0;
+        bool analysing = false;  // reading is done, the analysis of it runs
+        double seconds = 0;
+    };
+    std::optional<LoadProgress> loadProgress() const;
+
+    double loadMs() const { return load_ms_; }        // reading the last scene
+    double analysisMs() const { return analysis_ms_; }  // the last analysis
+
+    // Blocks until the workers are idle (tests only; the window never calls it).
+    void waitIdle();
+
+private:
+    struct Loaded {
+        std::shared_ptr<const Scene> scene;
+        std::shared_ptr<const GridAnalysis> analysis;
+        std::filesystem::path path;
+        double read_ms = 0, analyze_ms = 0;
+        std::uint64_t options_version = 0;
+    };
+    struct Analysed {
+        std::shared_ptr<const Scene> scene;  // what it was run on
+        std::shared_ptr<const GridAnalysis> analysis;
+    };
+    void submitAnalysis();
+    void acceptAnalysis(std::shared_ptr<const GridAnalysis> analysis);
+
+    AnalysisOptions options_;
+    std::uint64_t options_version_ = 0;
+    std::filesystem::path output_dir_;
+    float aspect_ = 4.0f / 3.0f;
+
+    ViewState view_;
+    std::shared_ptr<const Scene> scene_;
+    std::shared_ptr<const GridAnalysis> analysis_;
+    std::filesystem::path scene_path_;
+    double load_ms_ = 0, analysis_ms_ = 0;
+    std::vector<StatusMessage> messages_;
+
+    // The file being loaded, for loadProgress(); the stage flag is written by the worker.
+    std::filesystem::path loading_path_;
+    std::uintmax_t loading_bytes_ = 0;
+    std::chrono::steady_clock::time_point loading_since_;
+    std::shared_ptr<std::atomic<bool>> loading_analysing_ = std::make_shared<std::atomic<bool>>(false);
+
+    // Last: their threads stop (joined) before the members above go.
+    LatestJobRunner<Loaded> loads_;
+    LatestJobRunner<Analysed> analyses_;
+};
+
+}  // namespace landsite::app

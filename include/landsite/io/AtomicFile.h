@@ -1,0 +1,12 @@
+#pragma once
+#include <filesystem>
+#include <string_view>
+
+namespace landsite {
+
+// Writes `bytes` to `path` through "<path>.tmp-<pid>" and a rename, so that the file is either the
+// old one or the whole new one. Throws InputError if the path exists and `overwrite` is false, or
+// if the folder cannot be written.
+void writeFileAtomically(const std::filesystem::path& path, std::string_view bytes, bool overwrite);
+
+}  // namespace landsite

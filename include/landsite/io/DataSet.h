@@ -1,0 +1,44 @@
+#pragma once
+// The thesis's data set: a binary PPM (P6) whose comment lines carry the point cloud.
+//
+//   P6
+//   #time=<seconds since the epoch>
+//   #pointcount=<N>
+//   #<x> <y> <z> <r> <g> <b> <i> <j> <d>        (N lines)
+//   <width> <height>
+//   <maxval>
+//   <width * height * 3 samples, 1 byte each, or 2 bytes big-endian when maxval > 255>
+//
+// The reader also takes the spelling of Cloud::Open's comment ("# time = ", "# point count = ",
+// "# x y z ..."), CRLF line ends and maxval up to 65535. docs/dataset-format.md has the details.
+#include <filesystem>
+#include <string>
+
+#include "landsite/core/Scene.h"
+
+namespace landsite {
+
+// Reads a data set. Throws InputError naming the file, and the line where it helps, for anything
+// that is not a well-formed data set (see docs/dataset-format.md for the list).
+Scene readDataSet(const std::filesystem::path& path);
+
+// Parses a data set held in memory; `name` is used in error messages.
+Scene parseDataSet(const char* data, std::size_t size, const std::string& name);
+
+// The bytes Cloud::Save writes for a scene.
+std::string formatDataSet(const Scene& scene);
+
+struct WriteOptions {
+    bool overwrite = false;  // replace an existing file instead of failing
+};
+
+// Writes the data set through a temporary file in the same folder and a rename, so that a reader
+// never sees half a file. Fails (InputError) if `path` exists and overwrite is off.
+void writeDataSet(const Scene& scene, const std::filesystem::path& path,
+                  const WriteOptions& options = {});
+
+// The thesis's name for a saved scene: "<timestamp>.ppm" in `folder`. When that exists already,
+// "<timestamp>-2.ppm", "-3", ... so that nothing is overwritten.
+std::filesystem::path timestampedPath(const Scene& scene, const std::filesystem::path& folder);
+
+}  // namespace landsite

@@ -1,0 +1,30 @@
+#pragma once
+// The colours of the view: viridis for the continuous figures (perceptually uniform, readable with
+// the common colour-vision deficiencies and in grey), fixed colours for verdicts and selection.
+#include <cstdint>
+
+namespace landsite {
+
+struct Rgba {
+    float r = 0, g = 0, b = 0, a = 1;  // 0..1, sRGB-encoded as displayed
+    friend bool operator==(const Rgba&, const Rgba&) = default;
+};
+
+// Matplotlib's viridis, its 256 entries, t clamped to [0, 1] and interpolated between entries.
+Rgba viridis(double t);
+// Entry k (0..255) exactly as the table holds it, 8 bits per channel.
+void viridisEntry(int k, std::uint8_t rgb[3]);
+
+// Threshold mode (F3), as the thesis's green and red, with grey for cells it could not judge.
+inline constexpr Rgba kSafeColor{0.16f, 0.74f, 0.30f, 1.0f};
+inline constexpr Rgba kUnsafeColor{0.88f, 0.17f, 0.13f, 1.0f};
+inline constexpr Rgba kUnknownColor{0.55f, 0.55f, 0.55f, 1.0f};
+// A selected cell, in every mode (the thesis's glColor3f(0, 0, 1), a little lighter to read).
+inline constexpr Rgba kSelectedColor{0.10f, 0.30f, 1.0f, 1.0f};
+// Top-picks mode: gold, silver and bronze for the best three sites; the rest dimmed.
+inline constexpr Rgba kPickColors[3] = {
+    {1.00f, 0.80f, 0.10f, 1.0f}, {0.86f, 0.88f, 0.92f, 1.0f}, {0.80f, 0.50f, 0.20f, 1.0f}};
+inline constexpr Rgba kDimmedColor{0.0f, 0.0f, 0.0f, 1.0f};
+inline constexpr int kTopPickCount = 3;  // the thesis's TopPickCount
+
+}  // namespace landsite

@@ -1,0 +1,50 @@
+#pragma once
+// What the operator has chosen to see. A plain struct: the input handlers (app/InputMap) change it,
+// the renderer only reads it, and tests drive it without a window.
+#include <set>
+#include <utility>
+
+namespace landsite {
+
+enum class ViewMode { View2D, View3D };
+// F1..F4 as the thesis, plus the top-picks mode it left unwritten.
+enum class ColorMode { Slope, Neighbor, Threshold, Kurtosis, TopPicks };
+
+const char* toString(ViewMode mode);
+const char* toString(ColorMode mode);
+
+// The thesis's Cam: translation and Euler angles of the scene in front of the eye, plus the
+// projection. Angles in degrees. The view is the thesis's
+//   eye = diag(1, -1, -1) * (T + Rx(pitch) Ry(yaw) Rz(roll) (p - pivot))
+// for a point p in the camera frame (x right, y down, z forward), T = (x, y, z). With the pivot at
+// the origin this is exactly DrawScene's matrix stack; fitCameraToScene puts the pivot at the
+// cloud's centre so that the rotation keys turn the cloud about itself, not about the lens.
+struct CameraPose {
+    float x = 0, y = 0, z = 0;
+    float roll = 0, pitch = 0, yaw = 0;
+    bool perspective = true;
+    float fov_deg = 45.0f;  // vertical; the orthographic view shows as much at the pivot's depth
+    float pivot_x = 0, pivot_y = 0, pivot_z = 0;  // metres, camera frame
+};
+
+using CellId = std::pair<int, int>;  // (row, col)
+
+struct ViewState {
+    ViewMode mode = ViewMode::View2D;  // 2D at start, as the thesis
+    ColorMode color = ColorMode::Threshold;
+    bool overlay3d = true;       // key 5: selected cells' points and planes over the 2D view
+    bool show_planes = true;     // key B (3D)
+    bool sticky_selection = true;  // key T
+    bool show_help = false;      // key H
+    float point_size = 2.0f;     // +/- keys
+    CameraPose camera;           // the current pose
+    CameraPose home;             // what key 0 returns to (fitted to the cloud on load)
+    std::set<CellId> selection;  // drawn blue
+    bool has_last_selected = false;
+    CellId last_selected{0, 0};  // its figures go in the title bar
+    // How strongly the colour mode tints the image in the 2D view (0: the bare image, no grid).
+    float tint_opacity = 0.45f;
+    bool show_color_bar = true;  // the legend in the top-right corner
+};
+
+}  // namespace landsite

@@ -1,0 +1,28 @@
+#pragma once
+// From a disparity map to the thesis's cloud: every point keeps the reference-view pixel it came
+// from, its disparity and that pixel's colour.
+#include <cstdint>
+
+#include <opencv2/core.hpp>
+
+#include "landsite/core/Scene.h"
+#include "landsite/stereo/DisparityMatcher.h"
+#include "landsite/stereo/StereoCalibration.h"
+
+namespace landsite {
+
+// Point.d holds the disparity in the Bumblebee's 16-bit units, 1/256 pixel (the high byte whole
+// pixels, the low byte the fraction): the convention of synth's kDisparityUnitsPerPixel too.
+inline constexpr double kPointDisparityUnits = 256.0;
+
+// The reference view's image as a Scene image: 8-bit RGB (grey is repeated in the three channels,
+// 16-bit input keeps its depth).
+Image toSceneImage(const cv::Mat& bgr_or_grey);
+
+// Points of every valid disparity (CV_32F, NaN invalid) of the `reference` view whose depth is
+// positive and at most `max_depth` metres. Coordinates are metres in that view's rectified camera
+// frame (x right, y down, z forward): X = (j - cx) Z / f, Y = (i - cy) Z / f, Z = f B / (d + doffs).
+Scene reprojectDisparity(const cv::Mat& disparity, const cv::Mat& reference_image, const RectifiedGeometry& geometry,
+                         ReferenceView reference, double max_depth, std::int64_t timestamp);
+
+}  // namespace landsite

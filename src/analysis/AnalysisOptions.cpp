@@ -1,0 +1,63 @@
+#include "landsite/analysis/AnalysisOptions.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "landsite/core/Error.h"
+
+namespace landsite {
+namespace {
+
+// The largest grid side: beyond it a 640 x 480 image has cells of less than a pixel.
+constexpr int kMaxGridSide = 1000;
+
+[[noreturn]] void fail(const std::string& flag, const std::string& rule, double got) {
+    std::ostringstream message;
+    message << flag << " must be " << rule << ", got " << got;
+    throw OptionsError(message.str());
+}
+
+}  // namespace
+
+const char* toString(FitMethod method) {
+    switch (method) {
+        case FitMethod::Tls: return "tls";
+        case FitMethod::Ols: return "ols";
+        case FitMethod::Disparity: return "disparity";
+    }
+    return "unknown";
+}
+
+FitMethod parseFitMethod(const std::string& text) {
+    if (text == "tls") return FitMethod::Tls;
+    if (text == "ols") return FitMethod::Ols;
+    if (text == "disparity") return FitMethod::Disparity;
+    throw OptionsError("--fit must be tls, ols or disparity, got '" + text + "'");
+}
+
+void AnalysisOptions::check() {
+    if (rows < 1 || rows > kMaxGridSide || cols < 1 || cols > kMaxGridSide) {
+        throw OptionsError("--grid must have rows and columns in 1..1000, got " + std::to_string(rows) +
+                           "x" + std::to_string(cols));
+    }
+    // Written as !(x > 0) so that NaN fails too.
+    if (!(max_slope_deg > 0 && max_slope_deg <= 90)) fail("--max-slope", "in (0, 90] degrees", max_slope_deg);
+    if (!(max_neighbor_deg > 0 && max_neighbor_deg <= 180))
+        fail("--max-neighbor", "in (0, 180] degrees", max_neighbor_deg);
+    if (!(max_residual_m > 0 && std::isfinite(max_residual_m)))
+        fail("--max-residual", "a positive distance in metres", max_residual_m);
+    if (min_points < 4) fail("--min-points", "at least 4 (a plane and its scatter need 4 points)", min_points);
+    if (!(slope_confidence >= 0 && std::isfinite(slope_confidence)))
+        fail("--slope-confidence", "a finite number >= 0", slope_confidence);
+    if (threads < 0) fail("--threads", ">= 0 (0: all cores)", threads);
+    if (max_sites < 0) fail("--max-sites", ">= 0", max_sites);
+    const double length = up.norm();
+    if (!(length > 0 && std::isfinite(length))) {
+        std::ostringstream message;
+        message << "--up must be a non-zero finite vector, got " << up.x() << "," << up.y() << "," << up.z();
+        throw OptionsError(message.str());
+    }
+    up /= length;
+}
+
+}  // namespace landsite

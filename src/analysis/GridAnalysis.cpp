@@ -1,0 +1,195 @@
+#include "landsite/analysis/GridAnalysis.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <thread>
+
+#include "landsite/analysis/CellMetrics.h"
+#include "landsite/analysis/LandingSites.h"
+#include "landsite/analysis/PlaneFit.h"
+
+namespace landsite {
+namespace {
+
+using Eigen::Vector3d;
+
+// Below this many points per thread, starting a thread costs more than it saves.
+constexpr std::size_t kPointsPerThread = 20000;
+
+constexpr std::uint32_t kUnknownReasons = kTooFewPoints | kNoPlane | kNoNeighbors;
+
+// The figures of one cell that depend only on its own points. `scratch` holds the gathered points
+// and is kept by the worker from cell to cell, so no cell allocates.
+void measureOwnCell(const Scene& scene, const GridBinning& binning, int r, int c, const AnalysisOptions& options,
+                    std::vector<Vector3d>& scratch, CellResult& out) {
+    const std::span<const std::uint32_t> members = binning.cell(r, c);
+    out.row = r;
+    out.col = c;
+    out.points = static_cast<int>(members.size());
+    out.pixels = binning.pixelBounds(r, c);
+    if (members.empty()) return;
+
+    scratch.resize(members.size());
+    const Point* points = scene.points.data();
+    for (std::size_t k = 0; k < members.size(); ++k) {
+        const Point& p = points[members[k]];
+        scratch[k] = Vector3d(p.x, p.y, p.z);
+    }
+    const std::span<const Vector3d> cell_points(scratch);
+    const std::optional<PlaneFit> fit = fitPlane(cell_points, options.fit, options.up);
+    if (!fit) {
+        Vector3d sum = Vector3d::Zero();
+        for (const Vector3d& p : cell_points) sum += p;
+        out.centroid = sum / static_cast<double>(members.size());
+        return;
+    }
+    out.has_plane = true;
+    out.normal = fit->normal;
+    out.centroid = fit->centroid;
+    out.slope_deg = slopeDegrees(fit->normal, options.up);
+    out.slope_sigma_deg = slopeSigmaDegrees(*fit, options.up);
+    const CellMetrics metrics = measureCell(cell_points, *fit);
+    out.kurtosis = metrics.kurtosis;
+    out.rms_m = metrics.rms_m;
+    out.max_residual_m = metrics.max_residual_m;
+    out.size_m = metrics.size_m;
+    out.corners = metrics.corners;
+}
+
+int threadsFor(const AnalysisOptions& options, std::size_t points) {
+    int wanted = options.threads;
+    if (wanted == 0) wanted = std::max(1u, std::thread::hardware_concurrency());
+    const std::size_t worth = std::max<std::size_t>(1, points / kPointsPerThread);
+    return static_cast<int>(std::min<std::size_t>({static_cast<std::size_t>(wanted),
+                                                   static_cast<std::size_t>(options.rows), worth}));
+}
+
+}  // namespace
+
+const char* toString(Verdict verdict) {
+    switch (verdict) {
+        case Verdict::Safe: return "safe";
+        case Verdict::Unsafe: return "unsafe";
+        case Verdict::Unknown: return "unknown";
+    }
+    return "unknown";
+}
+
+std::vector<std::string> reasonNames(std::uint32_t reasons) {
+    static constexpr const char* kNames[] = {"too_few_points", "no_plane",  "too_steep",   "slope_uncertain",
+                                             "neighbors_differ", "too_rough", "no_neighbors"};
+    std::vector<std::string> names;
+    for (std::uint32_t bit = 0; bit < std::size(kNames); ++bit)
+        if (reasons & (1u << bit)) names.emplace_back(kNames[bit]);
+    return names;
+}
+
+int GridAnalysis::count(Verdict v) const {
+    return static_cast<int>(std::count_if(cells.begin(), cells.end(), [v](const CellResult& c) { return c.verdict == v; }));
+}
+
+void judgeCells(std::vector<CellResult>& cells, const AnalysisOptions& options) {
+    const int rows = options.rows, cols = options.cols;
+    auto at = [&](int r, int c) -> CellResult& { return cells[static_cast<std::size_t>(r) * cols + c]; };
+    // The thesis's ProximityEvaluation: the mean angle to the (up to 8) neighbours with planes.
+    // Each angle is computed once, for the four neighbours ahead in row-major order, and read
+    // back for the four behind; NaN marks a pair without two planes.
+    constexpr int kAhead[4][2] = {{0, 1}, {1, -1}, {1, 0}, {1, 1}};
+    const std::size_t n = cells.size();
+    std::vector<double> ahead(4 * n, std::numeric_limits<double>::quiet_NaN());
+    for (int r = 0; r < rows; ++r)
+        for (int c = 0; c < cols; ++c) {
+            const CellResult& cell = at(r, c);
+            if (!cell.has_plane) continue;
+            for (int k = 0; k < 4; ++k) {
+                const int nr = r + kAhead[k][0], nc = c + kAhead[k][1];
+                if (nr >= rows || nc < 0 || nc >= cols || !at(nr, nc).has_plane) continue;
+                ahead[4 * (static_cast<std::size_t>(r) * cols + c) + k] =
+                    angleBetweenDegrees(cell.normal, at(nr, nc).normal);
+            }
+        }
+    auto angleTo = [&](int r, int c, int dr, int dc) {
+        if (r + dr < 0 || c + dc < 0 || r + dr >= rows || c + dc >= cols) return std::numeric_limits<double>::quiet_NaN();
+        for (int k = 0; k < 4; ++k) {
+            if (kAhead[k][0] == dr && kAhead[k][1] == dc)
+                return ahead[4 * (static_cast<std::size_t>(r) * cols + c) + k];
+            if (kAhead[k][0] == -dr && kAhead[k][1] == -dc)
+                return ahead[4 * (static_cast<std::size_t>(r + dr) * cols + (c + dc)) + k];
+        }
+        return std::numeric_limits<double>::quiet_NaN();
+    };
+    for (int r = 0; r < rows; ++r)
+        for (int c = 0; c < cols; ++c) {
+            CellResult& cell = at(r, c);
+            cell.neighbor_deg.reset();
+            if (!cell.has_plane) continue;
+            double sum = 0;
+            int count = 0;
+            for (int dr = -1; dr <= 1; ++dr)
+                for (int dc = -1; dc <= 1; ++dc) {
+                    if (dr == 0 && dc == 0) continue;
+                    const double angle = angleTo(r, c, dr, dc);
+                    if (std::isnan(angle)) continue;
+                    sum += angle;
+                    ++count;
+                }
+            if (count > 0) cell.neighbor_deg = sum / count;
+        }
+
+    for (CellResult& cell : cells) {
+        std::uint32_t reasons = 0;
+        // min_points >= 4, so a cell too small to fit is always "too few points", never "no plane".
+        if (cell.points < options.min_points) reasons |= kTooFewPoints;
+        if (!cell.has_plane && cell.points >= 4) reasons |= kNoPlane;
+        if (cell.has_plane && !cell.neighbor_deg) reasons |= kNoNeighbors;
+        if (reasons & kUnknownReasons) {
+            cell.verdict = Verdict::Unknown;
+            cell.reasons = reasons;
+            continue;
+        }
+        if (cell.slope_deg > options.max_slope_deg)
+            reasons |= kTooSteep;
+        else if (cell.slope_deg + options.slope_confidence * cell.slope_sigma_deg > options.max_slope_deg)
+            reasons |= kSlopeUncertain;
+        if (*cell.neighbor_deg > options.max_neighbor_deg) reasons |= kNeighborsDiffer;
+        if (cell.max_residual_m > options.max_residual_m) reasons |= kTooRough;
+        cell.reasons = reasons;
+        cell.verdict = reasons ? Verdict::Unsafe : Verdict::Safe;
+    }
+}
+
+GridAnalysis analyzeScene(const Scene& scene, AnalysisOptions options) {
+    options.check();
+    GridAnalysis analysis;
+    analysis.options = options;
+    analysis.binning = GridBinning(scene, options.rows, options.cols);
+    const GridBinning& binning = analysis.binning;
+    analysis.cells.resize(static_cast<std::size_t>(options.rows) * options.cols);
+
+    std::size_t largest = 0;
+    for (int r = 0; r < options.rows; ++r)
+        for (int c = 0; c < options.cols; ++c) largest = std::max(largest, binning.cellSize(r, c));
+
+    std::atomic<int> next_row{0};
+    auto work = [&]() {
+        std::vector<Vector3d> scratch;
+        scratch.reserve(largest);
+        for (int r = next_row++; r < options.rows; r = next_row++)
+            for (int c = 0; c < options.cols; ++c)
+                measureOwnCell(scene, binning, r, c, options, scratch,
+                               analysis.cells[static_cast<std::size_t>(r) * options.cols + c]);
+    };
+    const int threads = threadsFor(options, scene.points.size());
+    std::vector<std::jthread> helpers;
+    for (int t = 1; t < threads; ++t) helpers.emplace_back(work);
+    work();
+    helpers.clear();  // joins
+
+    judgeCells(analysis.cells, options);
+    analysis.sites = findLandingSites(analysis.cells, options);
+    return analysis;
+}
+
+}  // namespace landsite

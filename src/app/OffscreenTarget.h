@@ -1,0 +1,31 @@
+#pragma once
+// The framebuffer the 3D/2D view is drawn into before it is copied beside the panel: the renderer
+// draws at (0, 0, width, height) of whatever is bound, so the view gets a framebuffer of its own,
+// multisampled (4x where the driver allows) so that plane edges and points are smooth.
+#include <epoxy/gl.h>
+
+namespace landsite::app {
+
+class OffscreenTarget {
+public:
+    OffscreenTarget() = default;
+    ~OffscreenTarget();
+    OffscreenTarget(const OffscreenTarget&) = delete;
+    OffscreenTarget& operator=(const OffscreenTarget&) = delete;
+
+    // Makes it width x height (re-allocating only when the size changes) and binds it.
+    void bind(int width, int height);
+    // Copies (resolving the samples) into the default framebuffer with its lower-left corner at
+    // (x, y) of that framebuffer, and leaves the default framebuffer bound.
+    void blitToWindow(int x, int y) const;
+    int samples() const { return samples_; }
+
+private:
+    void release();
+    bool allocate(int samples);
+
+    GLuint framebuffer_ = 0, color_ = 0, depth_ = 0;
+    int width_ = 0, height_ = 0, samples_ = -1;  // -1: not decided yet
+};
+
+}  // namespace landsite::app

@@ -1,0 +1,52 @@
+#include "landsite/app/Screenshot.h"
+
+#include <algorithm>
+#include <ctime>
+#include <string>
+#include <string_view>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "landsite/core/Error.h"
+#include "landsite/io/AtomicFile.h"
+
+namespace landsite::app {
+
+std::filesystem::path screenshotPath(const std::filesystem::path& folder,
+                                     std::chrono::system_clock::time_point when) {
+    const std::time_t t = std::chrono::system_clock::to_time_t(when);
+    std::tm local{};
+    localtime_r(&t, &local);
+    char stamp[32];
+    std::strftime(stamp, sizeof stamp, "landsite-%Y%m%d-%H%M%S", &local);
+    std::filesystem::path path = folder / (std::string(stamp) + ".png");
+    for (int k = 2; std::filesystem::exists(path); ++k)
+        path = folder / (std::string(stamp) + "-" + std::to_string(k) + ".png");
+    return path;
+}
+
+void writeScreenshot(const std::vector<std::uint8_t>& rgb, int width, int height,
+                     const std::filesystem::path& path) {
+    if (width <= 0 || height <= 0 || rgb.size() != static_cast<std::size_t>(width) * height * 3)
+        throw InputError("screenshot: " + std::to_string(width) + "x" + std::to_string(height) +
+                         " does not match " + std::to_string(rgb.size()) + " bytes");
+    const cv::Mat view(height, width, CV_8UC3, const_cast<std::uint8_t*>(rgb.data()));
+    cv::Mat bgr;
+    cv::cvtColor(view, bgr, cv::COLOR_RGB2BGR);
+    std::vector<std::uint8_t> png;
+    if (!cv::imencode(".png", bgr, png))
+        throw InputError("screenshot: OpenCV could not encode " + path.string());
+    writeFileAtomically(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()),
+                        false);
+}
+
+void flipRows(std::vector<std::uint8_t>& pixels, int width, int height, int channels) {
+    const std::size_t stride = static_cast<std::size_t>(width) * channels;
+    for (int top = 0, bottom = height - 1; top < bottom; ++top, --bottom)
+        std::swap_ranges(pixels.begin() + top * stride, pixels.begin() + (top + 1) * stride,
+                         pixels.begin() + bottom * stride);
+}
+
+}  // namespace landsite::app

@@ -1,0 +1,518 @@
+#include "landsite/app/Viewer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <epoxy/gl.h>
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <nlohmann/json.hpp>
+
+#include "OffscreenTarget.h"
+#include "ViewerPanel.h"
+#include "landsite/app/CellSummary.h"
+#include "landsite/app/InputMap.h"
+#include "landsite/app/Screenshot.h"
+#include "landsite/app/Selection.h"
+#include "landsite/app/ViewStateJson.h"
+#include "landsite/app/ViewerSession.h"
+#include "landsite/core/Error.h"
+#include "landsite/io/AtomicFile.h"
+#include "landsite/render/Renderer.h"
+
+namespace landsite::app {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+constexpr const char* kNoWindowHint = "`landsite render` draws the same view to a PNG without one";
+// A held navigation key starts repeating after this long (shorter presses move one step).
+constexpr double kHeldDelaySeconds = 0.3;
+// Pixels the mouse must travel with a button down before it is a drag, not a click.
+constexpr double kDragThresholdPx = 4.0;
+// Frames drawn after the last event, so that ImGui's hover and release states settle.
+constexpr int kSettleFrames = 3;
+constexpr double kFrameCapSeconds = 1.0 / 60.0;
+
+std::string glfwErrorText() {
+    const char* description = nullptr;
+    glfwGetError(&description);
+    return description ? description : "no reason given";
+}
+
+// glfwInit and glfwTerminate as a scope, so that every exit path terminates GLFW.
+struct GlfwLibrary {
+    GlfwLibrary() {
+        if (!glfwInit())
+            throw Error("no window: GLFW could not start (" + glfwErrorText() + "); " + kNoWindowHint);
+    }
+    ~GlfwLibrary() { glfwTerminate(); }
+    GlfwLibrary(const GlfwLibrary&) = delete;
+    GlfwLibrary& operator=(const GlfwLibrary&) = delete;
+};
+
+struct WindowDeleter {
+    void operator()(GLFWwindow* window) const { glfwDestroyWindow(window); }
+};
+
+// ImGui's context and its two back ends, torn down in reverse with the context still current.
+struct ImGuiScope {
+    explicit ImGuiScope(GLFWwindow* window, float content_scale) {
+        IMGUI_CHECKVERSION();
+        ImGui::CreateContext();
+        styleImGui(content_scale);
+        // true: ImGui installs its callbacks and chains to the viewer's, which are set first.
+        ImGui_ImplGlfw_InitForOpenGL(window, true);
+        ImGui_ImplOpenGL3_Init("#version 330 core");
+    }
+    ~ImGuiScope() {
+        ImGui_ImplOpenGL3_Shutdown();
+        ImGui_ImplGlfw_Shutdown();
+        ImGui::DestroyContext();
+    }
+    ImGuiScope(const ImGuiScope&) = delete;
+    ImGuiScope& operator=(const ImGuiScope&) = delete;
+};
+
+class ViewerWindow {
+public:
+    explicit ViewerWindow(const ViewerOptions& options);
+    ~ViewerWindow();
+    void run();
+
+private:
+    // Where the view is: right of the panel, in window coordinates (cursor units) and in
+    // framebuffer pixels (which differ on a HiDPI screen).
+    struct Layout {
+        int window_w = 1, window_h = 1, fb_w = 1, fb_h = 1;
+        float scale_x = 1, scale_y = 1;  // framebuffer pixels per window unit
+        float view_x = 0, view_w = 1;    // window units
+        int view_px_x = 0, view_px_w = 1, view_px_h = 1;
+    };
+    Layout layout() const;
+    bool insideView(double x, double y) const;
+    NavigationSteps steps() const;
+
+    static ViewerWindow& self(GLFWwindow* window) {
+        return *static_cast<ViewerWindow*>(glfwGetWindowUserPointer(window));
+    }
+    void onKey(int key, int action, int mods);
+    void onMouseButton(int button, int action, int mods);
+    void onCursor(double x, double y);
+    void onScroll(double dy);
+    void onDrop(int count, const char** paths);
+    void onFocus(bool focused);
+
+    void runCommand(AppCommand command);
+    void click(double x, double y);
+    void applyHeldKeys(double seconds);
+    void drawFrame();
+    void saveScreenshot(const Layout& l);
+    void updateTitle();
+    void writeReport() const;
+    bool busy() const;
+
+    ViewerOptions options_;
+    GlfwLibrary glfw_;
+    std::unique_ptr<GLFWwindow, WindowDeleter> window_;
+    std::unique_ptr<ImGuiScope> imgui_;
+    std::unique_ptr<Renderer> renderer_;
+    OffscreenTarget target_;
+    ViewerSession session_;
+    PanelState panel_;
+
+    struct HeldKey {
+        ViewAction action;
+        Clock::time_point since;
+    };
+    std::map<int, HeldKey> held_;  // GLFW key -> the navigation it does
+    struct Drag {
+        bool active = false;
+        bool dragging = false;  // past the threshold: moving the camera, not a click
+        MouseButton button = MouseButton::Left;
+        double start_x = 0, start_y = 0, last_x = 0, last_y = 0;
+    } drag_;
+
+    bool screenshot_requested_ = false;
+    bool swallow_chars_ = false;
+    std::vector<std::string> screenshots_;
+    std::vector<std::string> saved_;
+    std::string title_;
+    int settle_frames_ = kSettleFrames;
+    long frames_ = 0;           // drawn since the window opened
+    long counted_frames_ = 0;   // drawn since the first load finished (for exit_after_frames)
+    double frame_ms_ = 0;       // smoothed CPU time per frame
+    double fps_ = 0;
+    Clock::time_point last_frame_ = Clock::now();
+};
+
+ViewerWindow::ViewerWindow(const ViewerOptions& options)
+    : options_(options), session_(options.analysis, options.output_dir) {
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
+    glfwWindowHint(GLFW_SAMPLES, 0);  // the view is multisampled offscreen; ImGui needs none
+    glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
+    window_.reset(glfwCreateWindow(options.width, options.height, "landsite", nullptr, nullptr));
+    if (!window_)
+        throw Error("no window: could not open an OpenGL 3.3 core window (" + glfwErrorText() + "); " +
+                    kNoWindowHint);
+    GLFWwindow* w = window_.get();
+    glfwMakeContextCurrent(w);
+    glfwSwapInterval(options.vsync ? 1 : 0);
+    glfwSetWindowSizeLimits(w, 480, 320, GLFW_DONT_CARE, GLFW_DONT_CARE);
+
+    glfwSetWindowUserPointer(w, this);
+    glfwSetKeyCallback(w, [](GLFWwindow* w, int key, int, int action, int mods) {
+        self(w).onKey(key, action, mods);
+    });
+    glfwSetMouseButtonCallback(w, [](GLFWwindow* w, int button, int action, int mods) {
+        self(w).onMouseButton(button, action, mods);
+    });
+    glfwSetCursorPosCallback(w, [](GLFWwindow* w, double x, double y) { self(w).onCursor(x, y); });
+    glfwSetScrollCallback(w, [](GLFWwindow* w, double, double dy) { self(w).onScroll(dy); });
+    glfwSetDropCallback(w, [](GLFWwindow* w, int count, const char** paths) { self(w).onDrop(count, paths); });
+    glfwSetWindowFocusCallback(w, [](GLFWwindow* w, int focused) { self(w).onFocus(focused != 0); });
+    glfwSetWindowRefreshCallback(w, [](GLFWwindow* w) { self(w).settle_frames_ = kSettleFrames; });
+
+    float scale_x = 1, scale_y = 1;
+    glfwGetWindowContentScale(w, &scale_x, &scale_y);
+    imgui_ = std::make_unique<ImGuiScope>(w, scale_x);
+    panel_.width *= std::max(1.0f, scale_x);
+    panel_.editing = session_.options();
+
+    renderer_ = std::make_unique<Renderer>(options.shader_dir);
+
+    if (!options.scene.empty()) {
+        panel_.path = options.scene.string();
+        panel_.folder = std::filesystem::absolute(options.scene).parent_path();
+        session_.open(options.scene);
+    }
+    updateTitle();
+}
+
+ViewerWindow::~ViewerWindow() {
+    // GL objects go while the context is current, before the window does.
+    glfwMakeContextCurrent(window_.get());
+    renderer_.reset();
+    imgui_.reset();
+}
+
+ViewerWindow::Layout ViewerWindow::layout() const {
+    Layout l;
+    glfwGetWindowSize(window_.get(), &l.window_w, &l.window_h);
+    glfwGetFramebufferSize(window_.get(), &l.fb_w, &l.fb_h);
+    l.window_w = std::max(l.window_w, 1);
+    l.window_h = std::max(l.window_h, 1);
+    l.fb_w = std::max(l.fb_w, 1);
+    l.fb_h = std::max(l.fb_h, 1);
+    l.scale_x = static_cast<float>(l.fb_w) / l.window_w;
+    l.scale_y = static_cast<float>(l.fb_h) / l.window_h;
+    l.view_x = panel_.visible ? std::min(panel_.width, l.window_w - 1.0f) : 0.0f;
+    l.view_w = l.window_w - l.view_x;
+    l.view_px_x = static_cast<int>(std::lround(l.view_x * l.scale_x));
+    l.view_px_w = std::max(1, l.fb_w - l.view_px_x);
+    l.view_px_h = l.fb_h;
+    return l;
+}
+
+bool ViewerWindow::insideView(double x, double y) const {
+    const Layout l = layout();
+    return x >= l.view_x && x < l.window_w && y >= 0 && y < l.window_h;
+}
+
+NavigationSteps ViewerWindow::steps() const {
+    const ViewState& view = session_.view();
+    // The pivot is camera.z in front of the eye; never let the steps shrink to nothing near it.
+    const float distance = std::max(view.camera.z, 0.02f * std::max(view.home.z, 0.1f));
+    return NavigationSteps::forView(distance, view.camera.fov_deg, layout().window_h);
+}
+
+void ViewerWindow::onKey(int key, int action, int mods) {
+    settle_frames_ = kSettleFrames;
+    if (action == GLFW_RELEASE) {
+        held_.erase(key);
+        return;
+    }
+    if (action != GLFW_PRESS) return;  // a key acts once per press; the OS's repeats are ignored
+    if (ImGui::GetIO().WantCaptureKeyboard) return;  // typing in the panel
+    const ViewAction a = actionForKey(key, mods);
+    if (a == ViewAction::None) return;
+    if (isNavigation(a)) held_[key] = {a, Clock::now()};
+    runCommand(applyAction(session_.view(), a, steps(), session_.analysis()));
+}
+
+void ViewerWindow::runCommand(AppCommand command) {
+    switch (command) {
+        case AppCommand::None: break;
+        case AppCommand::Open:
+            panel_.visible = true;
+            panel_.focus_file = true;
+            swallow_chars_ = true;  // the 'i' itself must not land in the field it focuses
+            break;
+        case AppCommand::Save:
+            if (auto path = session_.save()) saved_.push_back(path->string());
+            break;
+        case AppCommand::Capture: session_.capture(); break;
+        case AppCommand::Screenshot: screenshot_requested_ = true; break;
+        case AppCommand::TogglePanel: panel_.visible = !panel_.visible; break;
+        case AppCommand::Quit: glfwSetWindowShouldClose(window_.get(), GLFW_TRUE); break;
+    }
+}
+
+void ViewerWindow::onMouseButton(int button, int action, int mods) {
+    settle_frames_ = kSettleFrames;
+    double x = 0, y = 0;
+    glfwGetCursorPos(window_.get(), &x, &y);
+    const MouseButton which = button == GLFW_MOUSE_BUTTON_LEFT    ? MouseButton::Left
+                              : button == GLFW_MOUSE_BUTTON_RIGHT ? MouseButton::Right
+                                                                  : MouseButton::Middle;
+    if (action == GLFW_PRESS) {
+        if (drag_.active || which == MouseButton::Middle) return;  // one button at a time
+        if (ImGui::GetIO().WantCaptureMouse || !insideView(x, y)) return;
+        drag_ = Drag{true, false, which, x, y, x, y};
+    } else if (action == GLFW_RELEASE && drag_.active && drag_.button == which) {
+        if (!drag_.dragging && which == MouseButton::Left) click(x, y);
+        drag_.active = false;
+    }
+}
+
+void ViewerWindow::onCursor(double x, double y) {
+    if (!drag_.active) return;
+    settle_frames_ = kSettleFrames;
+    if (!drag_.dragging) {
+        if (std::hypot(x - drag_.start_x, y - drag_.start_y) < kDragThresholdPx) return;
+        drag_.dragging = true;
+    }
+    GLFWwindow* w = window_.get();
+    const bool shift = glfwGetKey(w, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ||
+                       glfwGetKey(w, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
+    applyDrag(session_.view(), drag_.button, shift, x - drag_.last_x, y - drag_.last_y, steps());
+    drag_.last_x = x;
+    drag_.last_y = y;
+}
+
+void ViewerWindow::onScroll(double dy) {
+    settle_frames_ = kSettleFrames;
+    double x = 0, y = 0;
+    glfwGetCursorPos(window_.get(), &x, &y);
+    if (ImGui::GetIO().WantCaptureMouse || !insideView(x, y)) return;
+    applyWheel(session_.view(), dy, steps());
+}
+
+void ViewerWindow::onDrop(int count, const char** paths) {
+    settle_frames_ = kSettleFrames;
+    if (count < 1) return;
+    panel_.path = paths[0];
+    session_.open(paths[0]);
+    if (count > 1)
+        session_.say("opening the first of the " + std::to_string(count) + " files dropped");
+}
+
+void ViewerWindow::onFocus(bool focused) {
+    settle_frames_ = kSettleFrames;
+    if (!focused) {
+        // The releases go to another window: forget what was held, or it would keep moving.
+        held_.clear();
+        drag_.active = false;
+    }
+}
+
+void ViewerWindow::click(double x, double y) {
+    if (!session_.analysis() || !renderer_->hasScene()) return;
+    const Layout l = layout();
+    const int px = static_cast<int>((x - l.view_x) * l.scale_x);
+    const int py = static_cast<int>(y * l.scale_y);
+    clickCell(session_.view(), renderer_->pick(session_.view(), l.view_px_w, l.view_px_h, px, py));
+}
+
+void ViewerWindow::applyHeldKeys(double seconds) {
+    const auto now = Clock::now();
+    const NavigationSteps s = steps();
+    for (const auto& [key, held] : held_)
+        if (std::chrono::duration<double>(now - held.since).count() > kHeldDelaySeconds)
+            applyHeld(session_.view(), held.action, s, seconds);
+}
+
+void ViewerWindow::updateTitle() {
+    std::string title;
+    if (!session_.scene() && session_.loadProgress())
+        title = "landsite \xE2\x80\x94 loading " + session_.loadProgress()->path.filename().string() + "\xE2\x80\xA6";
+    else
+        title = windowTitle(session_.sceneName(), session_.view(), session_.analysis());
+    if (title != title_) {
+        title_ = title;
+        glfwSetWindowTitle(window_.get(), title_.c_str());
+    }
+}
+
+bool ViewerWindow::busy() const {
+    return session_.loading() || session_.analysing() || !held_.empty() || drag_.active ||
+           settle_frames_ > 0 || screenshot_requested_ || options_.exit_after_frames > 0;
+}
+
+void ViewerWindow::saveScreenshot(const Layout& l) {
+    screenshot_requested_ = false;
+    // The view as the renderer drew it (with its colour bar), without the panel: what a
+    // supervisor passes on. The rows come bottom first from GL.
+    std::vector<std::uint8_t> rgb(static_cast<std::size_t>(l.view_px_w) * l.view_px_h * 3);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    glReadBuffer(GL_BACK);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(l.view_px_x, 0, l.view_px_w, l.view_px_h, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
+    flipRows(rgb, l.view_px_w, l.view_px_h, 3);
+    try {
+        const auto path = screenshotPath(options_.output_dir, std::chrono::system_clock::now());
+        writeScreenshot(rgb, l.view_px_w, l.view_px_h, path);
+        screenshots_.push_back(path.string());
+        session_.say("screenshot " + path.string());
+    } catch (const std::exception& e) {
+        session_.say(std::string("could not write the screenshot: ") + e.what(), true);
+    }
+}
+
+void ViewerWindow::drawFrame() {
+    const auto start = Clock::now();
+    const double since_last = std::chrono::duration<double>(start - last_frame_).count();
+    last_frame_ = start;
+
+    Layout l = layout();
+    session_.setAspect(static_cast<float>(l.view_px_w) / l.view_px_h);
+    const ViewerSession::Changes changes = session_.poll();
+    if (changes.analysis && session_.scene() && session_.analysis())
+        renderer_->setScene(*session_.scene(), *session_.analysis());
+    if (changes.scene) panel_.editing = session_.options();
+    applyHeldKeys(std::min(since_last, 0.1));
+
+    if (swallow_chars_) {
+        ImGui::GetIO().InputQueueCharacters.resize(0);
+        swallow_chars_ = false;
+    }
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    const PanelRequests requests =
+        drawPanel(session_, panel_, FrameStats{frame_ms_, fps_}, static_cast<float>(l.window_h));
+    if (requests.reset_view) session_.view().camera = session_.view().home;
+    if (requests.capture) session_.capture();
+    if (requests.screenshot) screenshot_requested_ = true;
+    l = layout();  // the panel may have been resized or hidden
+    drawHelpOverlay(session_.view(), l.view_x, l.view_w, static_cast<float>(l.window_h));
+    drawStatusOverlay(session_, l.view_x, l.view_w, static_cast<float>(l.window_h));
+    ImGui::Render();
+
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, l.fb_w, l.fb_h);
+    glClearColor(kBackground[0], kBackground[1], kBackground[2], 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    target_.bind(l.view_px_w, l.view_px_h);
+    glViewport(0, 0, l.view_px_w, l.view_px_h);
+    renderer_->draw(session_.view(), l.view_px_w, l.view_px_h);
+    target_.blitToWindow(l.view_px_x, 0);
+    glViewport(0, 0, l.fb_w, l.fb_h);
+    if (screenshot_requested_) saveScreenshot(l);
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+
+    updateTitle();
+    const double work_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    frame_ms_ = frames_ == 0 ? work_ms : 0.9 * frame_ms_ + 0.1 * work_ms;
+    if (since_last > 0) fps_ = frames_ == 0 ? 1.0 / since_last : 0.9 * fps_ + 0.1 / since_last;
+    glfwSwapBuffers(window_.get());
+    ++frames_;
+    if (settle_frames_ > 0) --settle_frames_;
+}
+
+void ViewerWindow::run() {
+    GLFWwindow* w = window_.get();
+    while (!glfwWindowShouldClose(w)) {
+        // Idle: sleep until an event (at most half a second). Busy: cap at 60 frames a second,
+        // which also keeps a context without vsync from spinning a core.
+        double timeout = 0.5;
+        if (busy()) {
+            const double since = std::chrono::duration<double>(Clock::now() - last_frame_).count();
+            timeout = std::max(0.0, kFrameCapSeconds - since);
+        }
+        if (timeout > 0)
+            glfwWaitEventsTimeout(timeout);
+        else
+            glfwPollEvents();
+        drawFrame();
+        // Scripts count frames from when the scene they named is on show (or failed to load).
+        if (!session_.loading()) ++counted_frames_;
+        if (options_.exit_after_frames > 0 && counted_frames_ >= options_.exit_after_frames)
+            glfwSetWindowShouldClose(w, GLFW_TRUE);
+    }
+    writeReport();
+}
+
+void ViewerWindow::writeReport() const {
+    if (options_.report_state.empty()) return;
+    const Layout l = layout();
+    nlohmann::json report;
+    report["format"] = "landsite.viewer-state/1";
+    report["view"] = viewStateToJson(session_.view());
+    report["title"] = title_;
+    if (const Scene* scene = session_.scene())
+        report["scene"] = {{"path", session_.scenePath().string()},
+                           {"points", scene->points.size()},
+                           {"width", scene->width()},
+                           {"height", scene->height()}};
+    else
+        report["scene"] = nullptr;
+    if (const GridAnalysis* a = session_.analysis()) {
+        report["analysis"] = {{"rows", a->rows()},
+                              {"cols", a->cols()},
+                              {"safe", a->count(Verdict::Safe)},
+                              {"unsafe", a->count(Verdict::Unsafe)},
+                              {"unknown", a->count(Verdict::Unknown)},
+                              {"sites", a->sites.size()},
+                              {"max_slope_deg", a->options.max_slope_deg}};
+        const ViewState& v = session_.view();
+        if (v.has_last_selected && v.last_selected.first < a->rows() && v.last_selected.second < a->cols())
+            report["last_selected_summary"] = describeCell(a->cell(v.last_selected.first, v.last_selected.second));
+    } else {
+        report["analysis"] = nullptr;
+    }
+    report["window"] = {{"width", l.window_w}, {"height", l.window_h}};
+    report["view_rect"] = {{"x", l.view_x}, {"y", 0}, {"width", l.view_w}, {"height", l.window_h}};
+    report["panel_visible"] = panel_.visible;
+    report["frames"] = frames_;
+    report["screenshots"] = screenshots_;
+    report["saved"] = saved_;
+    nlohmann::json messages = nlohmann::json::array();
+    for (const StatusMessage& m : session_.messages()) messages.push_back({{"text", m.text}, {"error", m.error}});
+    report["messages"] = messages;
+    writeFileAtomically(options_.report_state, report.dump(2) + "\n", false);
+}
+
+}  // namespace
+
+std::string missingDisplayReason() {
+    const char* x11 = std::getenv("DISPLAY");
+    const char* wayland = std::getenv("WAYLAND_DISPLAY");
+    if ((x11 && *x11) || (wayland && *wayland)) return {};
+    return "no display: DISPLAY and WAYLAND_DISPLAY are not set";
+}
+
+void runViewer(const ViewerOptions& options) {
+    options.check();
+    if (const std::string why = missingDisplayReason(); !why.empty())
+        throw Error(why + "; " + kNoWindowHint);
+    ViewerWindow window(options);
+    window.run();
+}
+
+}  // namespace landsite::app

@@ -1,0 +1,55 @@
+#pragma once
+// The Dear ImGui side of the viewer: the side panel (file, analysis limits, view, selection,
+// timings, keys), the help overlay (H), the progress and message lines over the view. Drawn
+// between ImGui::NewFrame and ImGui::Render; it changes the session directly and hands back what
+// only the window can do.
+#include <chrono>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "landsite/app/FolderListing.h"
+#include "landsite/app/InputMap.h"
+#include "landsite/app/ViewerSession.h"
+
+namespace landsite::app {
+
+struct PanelState {
+    std::string path;                   // the file field
+    std::filesystem::path folder;       // what the browser lists
+    std::vector<FolderEntry> entries;   // its listing, refreshed when `folder` changes
+    std::filesystem::path listed;       // the folder `entries` belong to
+    std::chrono::steady_clock::time_point listed_at;  // listed again every few seconds
+    std::string folder_error;
+    bool focus_file = false;            // key I: open the File section and focus the field
+    AnalysisOptions editing;            // the sliders; pushed to the session when one moves
+    float width = 360.0f;               // screen coordinates; the view takes the rest
+    bool visible = true;                // Tab
+};
+
+struct FrameStats {
+    double frame_ms = 0;  // CPU time of the last frames' work, averaged
+    double fps = 0;
+};
+
+// The window's part of what the panel asked for this frame.
+struct PanelRequests {
+    bool screenshot = false;
+    bool capture = false;
+    bool reset_view = false;
+};
+
+// Sets fonts, colours and rounding once after ImGui::CreateContext.
+void styleImGui(float content_scale);
+
+PanelRequests drawPanel(ViewerSession& session, PanelState& panel, const FrameStats& stats,
+                        float window_height);
+
+// The key reference over the view, while view.show_help is on (closing it turns it off).
+void drawHelpOverlay(ViewState& view, float view_x, float view_width, float window_height);
+
+// Over the view: the load progress while one runs, and the newest message for a few seconds.
+void drawStatusOverlay(const ViewerSession& session, float view_x, float view_width,
+                       float window_height);
+
+}  // namespace landsite::app

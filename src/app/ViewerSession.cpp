@@ -1,0 +1,169 @@
+#include "landsite/app/ViewerSession.h"
+
+#include <cstdio>
+#include <system_error>
+#include <utility>
+
+#include "landsite/app/Selection.h"
+#include "landsite/core/Error.h"
+#include "landsite/io/DataSet.h"
+#include "landsite/render/Camera.h"
+
+namespace landsite::app {
+
+namespace {
+
+double millisecondsSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Keeps the log from growing without end over a long session.
+constexpr std::size_t kMaxMessages = 200;
+
+}  // namespace
+
+ViewerSession::ViewerSession(AnalysisOptions options, std::filesystem::path output_dir)
+    : options_(std::move(options)), output_dir_(std::move(output_dir)) {
+    options_.check();
+}
+
+void ViewerSession::say(std::string text, bool error) {
+    messages_.push_back({std::move(text), error, std::chrono::steady_clock::now()});
+    if (messages_.size() > kMaxMessages) messages_.erase(messages_.begin());
+}
+
+void ViewerSession::open(const std::filesystem::path& path) {
+    std::error_code ec;
+    loading_path_ = path;
+    loading_bytes_ = std::filesystem::file_size(path, ec);
+    if (ec) loading_bytes_ = 0;
+    loading_since_ = std::chrono::steady_clock::now();
+    // A fresh flag per load: an older load still running must not flip the new one's stage.
+    loading_analysing_ = std::make_shared<std::atomic<bool>>(false);
+
+    const AnalysisOptions options = options_;
+    const std::uint64_t version = options_version_;
+    auto analysing = loading_analysing_;
+    loads_.submit([path, options, version, analysing] {
+        Loaded loaded;
+        loaded.path = path;
+        loaded.options_version = version;
+        auto start = std::chrono::steady_clock::now();
+        auto scene = std::make_shared<Scene>(readDataSet(path));
+        loaded.read_ms = millisecondsSince(start);
+        analysing->store(true);
+        start = std::chrono::steady_clock::now();
+        loaded.analysis = std::make_shared<const GridAnalysis>(analyzeScene(*scene, options));
+        loaded.analyze_ms = millisecondsSince(start);
+        loaded.scene = std::move(scene);
+        return loaded;
+    });
+}
+
+void ViewerSession::setOptions(const AnalysisOptions& options) {
+    AnalysisOptions checked = options;
+    try {
+        checked.check();
+    } catch (const Error& e) {
+        say(e.what(), true);
+        return;
+    }
+    options_ = checked;
+    ++options_version_;
+    if (scene_) submitAnalysis();
+}
+
+void ViewerSession::submitAnalysis() {
+    auto scene = scene_;
+    const AnalysisOptions options = options_;
+    analyses_.submit([scene, options] {
+        Analysed done;
+        done.scene = scene;
+        done.analysis = std::make_shared<const GridAnalysis>(analyzeScene(*scene, options));
+        return done;
+    });
+}
+
+void ViewerSession::acceptAnalysis(std::shared_ptr<const GridAnalysis> analysis) {
+    analysis_ = std::move(analysis);
+    clipSelection(view_, analysis_->rows(), analysis_->cols());
+}
+
+ViewerSession::Changes ViewerSession::poll() {
+    Changes changes;
+    if (auto loaded = loads_.take()) {
+        if (!loaded->value) {
+            say("could not open " + loading_path_.string() + ": " + loaded->error, true);
+        } else {
+            Loaded& l = *loaded->value;
+            scene_ = std::move(l.scene);
+            scene_path_ = l.path;
+            load_ms_ = l.read_ms;
+            analysis_ms_ = l.analyze_ms;
+            view_.selection.clear();
+            view_.has_last_selected = false;
+            acceptAnalysis(std::move(l.analysis));
+            const CameraPose fitted = fitCameraToScene(*scene_, aspect_, view_.home.fov_deg);
+            view_.home = fitted;
+            view_.home.perspective = view_.camera.perspective;
+            view_.camera = view_.home;
+            changes.scene = changes.analysis = true;
+            char line[160];
+            std::snprintf(line, sizeof line, "opened %s: %zu points, %dx%d image (read %.0f ms, analysis %.0f ms)",
+                          sceneName().c_str(), scene_->points.size(), scene_->width(), scene_->height(),
+                          load_ms_, analysis_ms_);
+            say(line);
+            // The limits moved while it loaded: analyse it again with the new ones.
+            if (l.options_version != options_version_) submitAnalysis();
+        }
+    }
+    if (auto analysed = analyses_.take()) {
+        if (!analysed->value) {
+            say("analysis failed: " + analysed->error, true);
+        } else if (analysed->value->scene == scene_) {
+            // Any analysis of the scene on show is newer than the one shown (take() hands out only
+            // newer results), so it is shown even while the slider keeps moving; one of a scene
+            // since replaced is dropped.
+            acceptAnalysis(std::move(analysed->value->analysis));
+            analysis_ms_ = analysed->seconds * 1000.0;
+            changes.analysis = true;
+        }
+    }
+    return changes;
+}
+
+std::optional<ViewerSession::LoadProgress> ViewerSession::loadProgress() const {
+    if (!loads_.busy()) return std::nullopt;
+    LoadProgress progress;
+    progress.path = loading_path_;
+    progress.bytes = loading_bytes_;
+    progress.analysing = loading_analysing_->load();
+    progress.seconds = millisecondsSince(loading_since_) / 1000.0;
+    return progress;
+}
+
+std::optional<std::filesystem::path> ViewerSession::save() {
+    if (!scene_) {
+        say("nothing to save: open a scene first (I, or drop a file on the window)", true);
+        return std::nullopt;
+    }
+    try {
+        const std::filesystem::path path = timestampedPath(*scene_, output_dir_);
+        writeDataSet(*scene_, path);
+        say("saved " + path.string());
+        return path;
+    } catch (const std::exception& e) {
+        say(std::string("could not save: ") + e.what(), true);
+        return std::nullopt;
+    }
+}
+
+void ViewerSession::capture() { say("no capture source configured (use --source)", true); }
+
+void ViewerSession::waitIdle() {
+    // A load may queue an analysis when it is taken; poll() is the caller's to do.
+    loads_.waitIdle();
+    analyses_.waitIdle();
+}
+
+}  // namespace landsite::app

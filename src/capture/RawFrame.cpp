@@ -1,0 +1,94 @@
+#include "landsite/capture/RawFrame.h"
+
+#include <cstring>
+#include <vector>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "landsite/core/Error.h"
+
+namespace landsite {
+
+const char* toString(PixelCoding coding) {
+    switch (coding) {
+        case PixelCoding::Yuyv: return "YUYV";
+        case PixelCoding::Uyvy: return "UYVY";
+        case PixelCoding::Mjpeg: return "MJPEG";
+        case PixelCoding::Grey8: return "GREY";
+        case PixelCoding::Grey16: return "Y16";
+        case PixelCoding::Bayer8: return "BY8";
+        case PixelCoding::Rgb24: return "RGB3";
+        case PixelCoding::Bgr24: return "BGR3";
+    }
+    return "?";
+}
+
+int bytesPerPixel(PixelCoding coding) {
+    switch (coding) {
+        case PixelCoding::Yuyv:
+        case PixelCoding::Uyvy:
+        case PixelCoding::Grey16: return 2;
+        case PixelCoding::Grey8:
+        case PixelCoding::Bayer8: return 1;
+        case PixelCoding::Rgb24:
+        case PixelCoding::Bgr24: return 3;
+        case PixelCoding::Mjpeg: return 0;
+    }
+    return 0;
+}
+
+cv::Mat decodeRawFrame(const std::uint8_t* data, std::size_t bytes, int width, int height, PixelCoding coding,
+                       FrameLayout layout) {
+    if (width <= 0 || height <= 0) throw InputError("camera frame has no size");
+    if (data == nullptr || bytes == 0) throw InputError("camera frame is empty");
+    const std::string what = std::string(toString(coding)) + " frame " + std::to_string(width) + "x" + std::to_string(height);
+    if (coding == PixelCoding::Mjpeg) {
+        if (layout == FrameLayout::Interleaved16)
+            throw InputError("an interleaved 16-bit stereo frame cannot come as MJPEG (lossy): choose an uncompressed format");
+        const cv::Mat encoded(1, static_cast<int>(bytes), CV_8U, const_cast<std::uint8_t*>(data));
+        cv::Mat image;
+        try {
+            image = cv::imdecode(encoded, cv::IMREAD_COLOR);
+        } catch (const cv::Exception&) {
+            image.release();
+        }
+        if (image.empty()) throw InputError(what + ": the JPEG does not decode (a torn frame?)");
+        if (image.cols != width || image.rows != height)
+            throw InputError(what + ": the JPEG is " + std::to_string(image.cols) + "x" + std::to_string(image.rows));
+        return image;
+    }
+    const std::size_t needed = static_cast<std::size_t>(width) * height * bytesPerPixel(coding);
+    if (bytes < needed)
+        throw InputError(what + " is short: " + std::to_string(bytes) + " of " + std::to_string(needed) + " bytes");
+
+    // Copies, because the driver reuses its buffer for the next frame.
+    auto view = [&](int type) { return cv::Mat(height, width, type, const_cast<std::uint8_t*>(data)).clone(); };
+    if (layout == FrameLayout::Interleaved16) {
+        if (bytesPerPixel(coding) != 2)
+            throw InputError(what + ": an interleaved 16-bit stereo frame needs a 2-byte coding (YUYV, UYVY or Y16)");
+        return view(CV_8UC2);
+    }
+    cv::Mat out;
+    switch (coding) {
+        case PixelCoding::Yuyv: cv::cvtColor(view(CV_8UC2), out, cv::COLOR_YUV2BGR_YUYV); return out;
+        case PixelCoding::Uyvy: cv::cvtColor(view(CV_8UC2), out, cv::COLOR_YUV2BGR_UYVY); return out;
+        case PixelCoding::Grey8:
+        case PixelCoding::Bayer8: return view(CV_8UC1);
+        case PixelCoding::Grey16: {
+            cv::Mat wide(height, width, CV_16UC1);
+            for (int r = 0; r < height; ++r) {
+                const std::uint8_t* in = data + static_cast<std::size_t>(r) * width * 2;
+                auto* o = wide.ptr<std::uint16_t>(r);
+                for (int c = 0; c < width; ++c) o[c] = static_cast<std::uint16_t>(in[2 * c] | (in[2 * c + 1] << 8));
+            }
+            return wide;
+        }
+        case PixelCoding::Rgb24: cv::cvtColor(view(CV_8UC3), out, cv::COLOR_RGB2BGR); return out;
+        case PixelCoding::Bgr24: return view(CV_8UC3);
+        case PixelCoding::Mjpeg: break;
+    }
+    throw InputError(what + ": unsupported coding");
+}
+
+}  // namespace landsite

@@ -1,0 +1,71 @@
+#include "AnalysisFlags.h"
+
+#include <charconv>
+#include <cstdio>
+#include <vector>
+
+#include "landsite/core/Error.h"
+
+namespace landsite::cli {
+namespace {
+
+std::vector<double> parseNumbers(const std::string& text, const std::string& flag, std::size_t count) {
+    std::vector<double> values;
+    const char* p = text.data();
+    const char* end = text.data() + text.size();
+    while (p < end) {
+        while (p < end && (*p == ',' || *p == ' ')) ++p;
+        if (p == end) break;
+        double v = 0;
+        const auto [next, ec] = std::from_chars(p, end, v);
+        if (ec != std::errc()) throw OptionsError(flag + ": '" + text + "' is not a list of numbers");
+        values.push_back(v);
+        p = next;
+    }
+    if (values.size() != count)
+        throw OptionsError(flag + ": expected " + std::to_string(count) + " numbers, got '" + text + "'");
+    return values;
+}
+
+}  // namespace
+
+std::pair<int, int> parseGrid(const std::string& text, const std::string& flag) {
+    int rows = 0, cols = 0;
+    char sep = 0;
+    char rest = 0;
+    if (std::sscanf(text.c_str(), "%d%c%d%c", &rows, &sep, &cols, &rest) != 3 ||
+        (sep != 'x' && sep != 'X' && sep != ',' && sep != ' '))
+        throw OptionsError(flag + ": expected ROWSxCOLS such as 30x30, got '" + text + "'");
+    return {rows, cols};
+}
+
+AnalysisOptions AnalysisFlags::resolve() const {
+    AnalysisOptions o = options;
+    std::tie(o.rows, o.cols) = parseGrid(grid);
+    if (!fit.empty()) o.fit = parseFitMethod(fit);
+    const auto u = parseNumbers(up, "--up", 3);
+    o.up = Eigen::Vector3d(u[0], u[1], u[2]);
+    o.check();
+    return o;
+}
+
+void addAnalysisFlags(CLI::App* command, AnalysisFlags& f) {
+    AnalysisOptions& o = f.options;
+    command->add_option("--grid", f.grid, "cells as ROWSxCOLS")->capture_default_str();
+    command->add_option("--fit", f.fit, "plane fit: disparity, tls or ols (the thesis's eq. 16)")
+        ->default_str(toString(o.fit));
+    command->add_option("--max-slope", o.max_slope_deg, "largest safe slope, degrees")->capture_default_str();
+    command->add_option("--max-neighbor", o.max_neighbor_deg, "largest mean angle to neighbouring planes, degrees")
+        ->capture_default_str();
+    command->add_option("--max-residual", o.max_residual_m, "largest point-to-plane distance in a safe cell, m")
+        ->capture_default_str();
+    command->add_option("--min-points", o.min_points, "fewer points make a cell unknown")->capture_default_str();
+    command->add_option("--slope-confidence", o.slope_confidence,
+                        "a safe cell needs slope + k * slope_sigma <= max-slope; 0 is the thesis's test")
+        ->capture_default_str();
+    command->add_option("--up", f.up, "the vertical in the camera frame, x,y,z")->capture_default_str();
+    command->add_option("--max-sites", o.max_sites, "ranked landing sites to report")->capture_default_str();
+    command->add_option("--threads", o.threads, "worker threads, 0 for all cores")->capture_default_str();
+}
+
+}  // namespace landsite::cli

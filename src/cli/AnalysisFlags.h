@@ -1,0 +1,26 @@
+#pragma once
+// The analysis flags that analyze, render, view and capture share, so that each spells them alike.
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "landsite/analysis/AnalysisOptions.h"
+
+namespace landsite::cli {
+
+struct AnalysisFlags {
+    std::string grid = "30x30";
+    std::string fit;  // empty: the library's default
+    std::string up = "0,0,1";
+    AnalysisOptions options;
+
+    // Turns the text flags into options and checks them (OptionsError names the flag).
+    AnalysisOptions resolve() const;
+};
+
+void addAnalysisFlags(CLI::App* command, AnalysisFlags& flags);
+
+// "RxC" (also "R,C" or "R C") -> rows, cols; throws OptionsError naming `flag`.
+std::pair<int, int> parseGrid(const std::string& text, const std::string& flag = "--grid");
+
+}  // namespace landsite::cli

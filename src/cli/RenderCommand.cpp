@@ -1,0 +1,207 @@
+// landsite render SCENE -o OUT.png: the viewer's picture without a display (EGL offscreen), for
+// reports, scripts and tests; --bench times the frames.
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <epoxy/gl.h>
+
+#include "AnalysisFlags.h"
+#include "Commands.h"
+#include "landsite/analysis/GridAnalysis.h"
+#include "landsite/core/Error.h"
+#include "landsite/headless/OffscreenContext.h"
+#include "landsite/io/DataSet.h"
+#include "landsite/render/Camera.h"
+#include "landsite/render/Renderer.h"
+#include "landsite/report/Overlay.h"
+
+namespace landsite::cli {
+namespace {
+
+struct RenderArgs {
+    std::string scene;
+    std::string output;
+    AnalysisFlags flags;
+    std::string view = "2d";
+    std::string color = "threshold";
+    std::string size;  // empty: the image's size
+    std::string camera;
+    bool ortho = false;
+    std::vector<std::string> select;
+    float point_size = 2.0f;
+    float tint = ViewState{}.tint_opacity;
+    bool no_overlay = false, no_planes = false, no_legend = false;
+    int samples = 4;
+    int bench = 0;
+    bool force = false;
+};
+
+std::vector<double> parseNumbers(const std::string& text, const std::string& flag, std::size_t count,
+                                 const std::string& example) {
+    std::vector<double> values;
+    const char* p = text.data();
+    const char* end = p + text.size();
+    while (p < end) {
+        while (p < end && (*p == ',' || *p == ' ')) ++p;
+        if (p == end) break;
+        double v = 0;
+        const auto [next, ec] = std::from_chars(p, end, v);
+        if (ec != std::errc() || !std::isfinite(v))
+            throw OptionsError(flag + ": '" + text + "' is not a list of numbers such as " + example);
+        values.push_back(v);
+        p = next;
+    }
+    if (values.size() != count)
+        throw OptionsError(flag + ": expected " + std::to_string(count) + " numbers such as " + example +
+                           ", got '" + text + "'");
+    return values;
+}
+
+ColorMode parseColor(const std::string& text) {
+    for (ColorMode m : {ColorMode::Slope, ColorMode::Neighbor, ColorMode::Threshold, ColorMode::Kurtosis,
+                        ColorMode::TopPicks})
+        if (text == toString(m)) return m;
+    throw OptionsError("--color: expected slope, neighbor, threshold, kurtosis or picks, got '" + text + "'");
+}
+
+ViewMode parseView(const std::string& text) {
+    if (text == "2d" || text == "2D") return ViewMode::View2D;
+    if (text == "3d" || text == "3D") return ViewMode::View3D;
+    throw OptionsError("--view: expected 2d or 3d, got '" + text + "'");
+}
+
+std::pair<int, int> parseSize(const std::string& text) {
+    int w = 0, h = 0;
+    char sep = 0, rest = 0;
+    if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &sep, &h, &rest) != 3 || (sep != 'x' && sep != 'X') ||
+        w < 1 || h < 1 || w > 16384 || h > 16384)
+        throw OptionsError("--size: expected WIDTHxHEIGHT from 1x1 to 16384x16384 such as 1024x768, got '" +
+                           text + "'");
+    return {w, h};
+}
+
+std::string formatPose(const CameraPose& p) {
+    char text[160];
+    std::snprintf(text, sizeof text, "%.3f,%.3f,%.3f,%.1f,%.1f,%.1f", p.x, p.y, p.z, p.roll, p.pitch, p.yaw);
+    return text;
+}
+
+double millisecondsSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+void runRender(const RenderArgs& a) {
+    // Everything the user typed is checked before the scene is read or a context is made.
+    const AnalysisOptions options = a.flags.resolve();
+    if (a.output.empty() && a.bench <= 0) throw OptionsError("-o/--output: where should the PNG go?");
+    if (!a.output.empty() && !a.force && std::filesystem::exists(a.output))
+        throw InputError(a.output + " exists; pass --force to replace it");
+    if (a.bench < 0) throw OptionsError("--bench: expected a number of frames, got " + std::to_string(a.bench));
+    if (!(a.point_size >= 1.0f && a.point_size <= 64.0f))
+        throw OptionsError("--point-size: expected 1 to 64 pixels");
+    if (!(a.tint >= 0.0f && a.tint <= 1.0f)) throw OptionsError("--tint: expected 0 to 1");
+    ViewState view;
+    view.mode = parseView(a.view);
+    view.color = parseColor(a.color);
+    view.point_size = a.point_size;
+    view.tint_opacity = a.tint;
+    view.overlay3d = !a.no_overlay;
+    view.show_planes = !a.no_planes;
+    view.show_color_bar = !a.no_legend;
+    for (const std::string& cell : a.select) {
+        const std::vector<double> rc = parseNumbers(cell, "--select", 2, "3,4");
+        const int r = static_cast<int>(rc[0]), c = static_cast<int>(rc[1]);
+        if (r != rc[0] || c != rc[1] || r < 0 || c < 0 || r >= options.rows || c >= options.cols)
+            throw OptionsError("--select: cell '" + cell + "' is not in the " + std::to_string(options.rows) +
+                               "x" + std::to_string(options.cols) + " grid (rows and columns count from 0)");
+        view.selection.insert({r, c});
+    }
+
+    const Scene scene = readDataSet(a.scene);
+    const GridAnalysis analysis = analyzeScene(scene, options);
+
+    int width = scene.width() > 0 ? scene.width() : 1024, height = scene.height() > 0 ? scene.height() : 768;
+    if (!a.size.empty()) std::tie(width, height) = parseSize(a.size);
+    view.home = fitCameraToScene(scene, static_cast<float>(width) / height);
+    view.camera = view.home;
+    if (!a.camera.empty()) {
+        // The pivot stays at the cloud's centre, so angles turn the cloud about itself.
+        const std::vector<double> c = parseNumbers(a.camera, "--camera", 6, "0,0,4,0,30,0");
+        view.camera.x = static_cast<float>(c[0]);
+        view.camera.y = static_cast<float>(c[1]);
+        view.camera.z = static_cast<float>(c[2]);
+        view.camera.roll = static_cast<float>(c[3]);
+        view.camera.pitch = static_cast<float>(c[4]);
+        view.camera.yaw = static_cast<float>(c[5]);
+    }
+    view.camera.perspective = !a.ortho;
+
+    OffscreenContext context(OffscreenOptions{width, height, a.samples});
+    Renderer renderer(findShaderDir(LANDSITE_SHADER_DIR));
+    renderer.setScene(scene, analysis);
+    renderer.draw(view, width, height);
+    glFinish();
+    if (a.bench > 0) {
+        double total = 0, worst = 0;
+        for (int k = 0; k < a.bench; ++k) {
+            const auto start = std::chrono::steady_clock::now();
+            renderer.draw(view, width, height);
+            glFinish();  // the frame is done when the GL is, not when the calls return
+            const double ms = millisecondsSince(start);
+            total += ms;
+            worst = std::max(worst, ms);
+        }
+        std::printf("%d frames of %dx%d, %s view, %zu points, on %s: mean %.2f ms, max %.2f ms\n", a.bench,
+                    width, height, toString(view.mode), scene.points.size(), context.glRenderer().c_str(),
+                    total / a.bench, worst);
+    }
+    if (a.output.empty()) return;
+    const std::vector<std::uint8_t> rgb = context.readRgb();
+    Image picture(width, height);
+    std::copy(rgb.begin(), rgb.end(), picture.rgb.begin());
+    writePng(picture, a.output, a.force);
+    if (a.bench <= 0)
+        std::printf("wrote %s (%dx%d, %s view, %s colours, camera %s%s)\n", a.output.c_str(), width, height,
+                    toString(view.mode), toString(view.color), formatPose(view.camera).c_str(),
+                    a.ortho ? ", orthographic" : "");
+}
+
+}  // namespace
+
+void addRenderCommand(CLI::App& app) {
+    auto args = std::make_shared<RenderArgs>();
+    CLI::App* cmd = app.add_subcommand(
+        "render", "draw the viewer's 2D or 3D picture of a data set into a PNG, with no display (EGL)");
+    cmd->add_option("scene", args->scene, "data set (.ppm with embedded points)")->required();
+    cmd->add_option("-o,--output", args->output, "PNG to write (a new file unless --force)");
+    addAnalysisFlags(cmd, args->flags);
+    cmd->add_option("--view", args->view, "2d: the image with the grid tinted; 3d: the cloud and planes")
+        ->capture_default_str();
+    cmd->add_option("--color", args->color, "slope, neighbor, threshold, kurtosis or picks (F1..F4, top picks)")
+        ->capture_default_str();
+    cmd->add_option("--size", args->size, "picture size as WIDTHxHEIGHT (default: the image's)");
+    cmd->add_option("--camera", args->camera,
+                    "3D camera as x,y,z,roll,pitch,yaw (metres, degrees) about the cloud's centre; "
+                    "default: the fitted home pose, printed after rendering");
+    cmd->add_flag("--ortho", args->ortho, "orthographic instead of perspective projection");
+    cmd->add_option("--select", args->select, "select cell ROW,COL (blue; repeat for more)");
+    cmd->add_option("--point-size", args->point_size, "point size in pixels")->capture_default_str();
+    cmd->add_option("--tint", args->tint, "2D: how strongly the colour mode tints the image, 0..1")
+        ->capture_default_str();
+    cmd->add_flag("--no-overlay", args->no_overlay, "2D: no 3D points and planes over selected cells (key 5)");
+    cmd->add_flag("--no-planes", args->no_planes, "3D: hide the planes (key B)");
+    cmd->add_flag("--no-legend", args->no_legend, "no colour bar");
+    cmd->add_option("--samples", args->samples, "multisampling, 0 for none")->capture_default_str();
+    cmd->add_option("--bench", args->bench, "draw this many frames and print their mean and max time (ms)");
+    cmd->add_flag("--force", args->force, "replace the output file if it exists");
+    cmd->callback([args] { runRender(*args); });
+}
+
+}  // namespace landsite::cli

@@ -1,0 +1,66 @@
+// landsite view [SCENE]: the point cloud viewer of the thesis's chapter V, in a window.
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "AnalysisFlags.h"
+#include "Commands.h"
+#include "landsite/app/Viewer.h"
+#include "landsite/core/Error.h"
+#include "landsite/render/Renderer.h"
+
+namespace landsite::cli {
+namespace {
+
+struct ViewArgs {
+    std::string scene;
+    AnalysisFlags flags;
+    std::string size = "1400x860";
+    std::string output_dir = ".";
+    std::string report_state;
+    int exit_after_frames = 0;
+    bool no_vsync = false;
+};
+
+// "1400x860" -> (1400, 860); the range is ViewerOptions::check's.
+std::pair<int, int> parseSize(const std::string& text) {
+    int width = 0, height = 0;
+    char sep = 0, rest = 0;
+    if (std::sscanf(text.c_str(), "%d%c%d%c", &width, &sep, &height, &rest) != 3 || (sep != 'x' && sep != 'X'))
+        throw OptionsError("--size: expected WIDTHxHEIGHT such as 1400x860, got '" + text + "'");
+    return {width, height};
+}
+
+void runView(const ViewArgs& a) {
+    app::ViewerOptions options;
+    options.scene = a.scene;
+    options.analysis = a.flags.resolve();
+    std::tie(options.width, options.height) = parseSize(a.size);
+    options.output_dir = a.output_dir;
+    options.report_state = a.report_state;
+    options.exit_after_frames = a.exit_after_frames;
+    options.vsync = !a.no_vsync;
+    options.shader_dir = findShaderDir(LANDSITE_SHADER_DIR);
+    app::runViewer(options);
+}
+
+}  // namespace
+
+void addViewCommand(CLI::App& app) {
+    auto args = std::make_shared<ViewArgs>();
+    CLI::App* cmd = app.add_subcommand(
+        "view", "open the viewer window: the image and cloud coloured by the analysis (needs a display)");
+    cmd->add_option("scene", args->scene, "data set to open (.ppm with embedded points); more can be opened in the window");
+    addAnalysisFlags(cmd, args->flags);
+    cmd->add_option("--size", args->size, "window size as WIDTHxHEIGHT")->capture_default_str();
+    cmd->add_option("--output-dir", args->output_dir, "where screenshots (F12) and saved data sets (O) go")
+        ->capture_default_str();
+    cmd->add_option("--report-state", args->report_state,
+                    "on exit, write the view state and selection as JSON here (a new file)");
+    cmd->add_option("--exit-after-frames", args->exit_after_frames,
+                    "close after this many frames once the scene has loaded (for scripts and tests)");
+    cmd->add_flag("--no-vsync", args->no_vsync, "draw without waiting for the display's refresh");
+    cmd->callback([args] { runView(*args); });
+}
+
+}  // namespace landsite::cli

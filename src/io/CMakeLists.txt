@@ -1,0 +1,10 @@
+add_library(landsite_io STATIC
+  AtomicFile.cpp
+  DataSetReader.cpp
+  DataSetWriter.cpp)
+target_link_libraries(landsite_io PUBLIC landsite_core)
+# fast_float is header-only and the quickest float parser we have; std::from_chars is the fallback.
+if(TARGET FastFloat::fast_float)
+  target_link_libraries(landsite_io PRIVATE FastFloat::fast_float)
+  target_compile_definitions(landsite_io PRIVATE LANDSITE_HAVE_FAST_FLOAT=1)
+endif()

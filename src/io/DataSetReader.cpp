@@ -1,0 +1,448 @@
+// Reads the thesis's data set (Cloud::Open) from a memory buffer. The whole file is read at once
+// and parsed in place with fast_float / std::from_chars, not iostreams (the thesis's ifstream
+// reader took 3.2 s for its 214,971-point file, Table 2). Every check that bounds an allocation
+// runs before the allocation, so a hostile file cannot make us allocate more than a small multiple
+// of its length.
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <initializer_list>
+#include <limits>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <system_error>
+#include <vector>
+
+#if LANDSITE_HAVE_FAST_FLOAT
+#include <fast_float/fast_float.h>
+#endif
+
+#include "landsite/core/Error.h"
+#include "landsite/io/DataSet.h"
+
+namespace landsite {
+namespace {
+
+constexpr int kMaxImageSide = 1 << 15;
+constexpr long long kMaxMaxval = 65535;
+// The shortest point line there can be: "#0 0 0 0 0 0 0 0 0\n". A point count that needs more bytes
+// than the file has left is rejected before anything is allocated for it.
+constexpr std::size_t kMinPointLineBytes = 19;
+constexpr int kFieldsPerPoint = 9;
+constexpr std::array<const char*, kFieldsPerPoint> kFieldNames = {
+    "x", "y", "z", "r", "g", "b", "i (pixel row)", "j (pixel column)", "d (disparity)"};
+
+bool isBlank(char c) { return c == ' ' || c == '\t'; }
+// Netpbm's whitespace between header fields.
+bool isPpmSpace(char c) {
+    return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f';
+}
+bool isDigit(char c) { return c >= '0' && c <= '9'; }
+
+// A piece of the input for an error message: one line, printable, not too long.
+std::string quoted(std::string_view text) {
+    constexpr std::size_t kMaxShown = 40;
+    std::string out = "'";
+    for (std::size_t k = 0; k < text.size() && k < kMaxShown; ++k) {
+        const auto c = static_cast<unsigned char>(text[k]);
+        if (c >= 0x20 && c < 0x7f) {
+            out += static_cast<char>(c);
+        } else {
+            static constexpr char kHex[] = "0123456789abcdef";
+            out += "\\x";
+            out += kHex[c >> 4];
+            out += kHex[c & 15];
+        }
+    }
+    if (text.size() > kMaxShown) out += "...";
+    out += "'";
+    return out;
+}
+
+std::string_view trimBlanks(std::string_view s) {
+    while (!s.empty() && isBlank(s.front())) s.remove_prefix(1);
+    while (!s.empty() && isBlank(s.back())) s.remove_suffix(1);
+    return s;
+}
+
+bool parseFloat(const char* first, const char* last, float& value, const char*& end) {
+#if LANDSITE_HAVE_FAST_FLOAT
+    const auto result = fast_float::from_chars(first, last, value);
+#else
+    auto result = std::from_chars(first, last, value);
+    // fast_float gives inf (or 0) beyond float's range where from_chars reports an error; either
+    // way the reader then rejects the value as out of range.
+    if (result.ec == std::errc::result_out_of_range) {
+        value = std::numeric_limits<float>::quiet_NaN();
+        result.ec = std::errc{};
+    }
+#endif
+    end = result.ptr;
+    return result.ec == std::errc{};
+}
+
+template <typename Int>
+bool parseInt(const char* first, const char* last, Int& value, const char*& end) {
+    const auto result = std::from_chars(first, last, value);
+    end = result.ptr;
+    return result.ec == std::errc{};
+}
+
+// One token that must be an integer of type Int, all of it.
+template <typename Int>
+bool parseWholeInt(std::string_view token, Int& value) {
+    const char* end = nullptr;
+    return !token.empty() && parseInt(token.data(), token.data() + token.size(), value, end) &&
+           end == token.data() + token.size();
+}
+
+class DataSetParser {
+public:
+    DataSetParser(const char* data, std::size_t size, const std::string& name)
+        : begin_(data), pos_(data), end_(data + size), name_(name) {}
+
+    Scene parse() {
+        if (begin_ == end_) failFile("empty file, expected a P6 data set");
+        Scene scene;
+        readMagic();
+        scene.timestamp = readKeyLine({"time"}, "'#time=<seconds>'");
+        const long long count = readKeyLine({"point", "count"}, "'#pointcount=<number of points>'");
+        if (count < 0) fail(line_, "point count " + std::to_string(count) + " is negative");
+        const auto left = static_cast<std::size_t>(end_ - pos_);
+        if (static_cast<unsigned long long>(count) > left / kMinPointLineBytes) {
+            fail(line_, "point count " + std::to_string(count) + " cannot be right: the " +
+                            std::to_string(left) + " bytes left in the file hold at most " +
+                            std::to_string(left / kMinPointLineBytes) + " point lines");
+        }
+        firstPointLine_ = line_ + 1;
+        readPoints(static_cast<std::size_t>(count), scene.points);
+        readImage(scene.image);
+        checkPixelIndices(scene);
+        return scene;
+    }
+
+private:
+    [[noreturn]] void failFile(const std::string& what) const {
+        throw InputError(name_ + ": " + what);
+    }
+    [[noreturn]] void fail(long long line, const std::string& what) const {
+        failFile("line " + std::to_string(line) + ": " + what);
+    }
+
+    // The next header line without its LF or CRLF. `expected` says what should be there, for the
+    // message when the file stops short.
+    std::string_view nextLine(const std::string& expected) {
+        if (pos_ == end_) {
+            failFile("truncated header: the file ends after line " + std::to_string(line_) +
+                     ", expected " + expected);
+        }
+        ++line_;
+        const auto* newline = static_cast<const char*>(std::memchr(pos_, '\n', end_ - pos_));
+        if (newline == nullptr) {
+            fail(line_, "truncated header: the file ends inside this line, expected " + expected +
+                            " ending in a newline");
+        }
+        std::string_view line(pos_, newline - pos_);
+        pos_ = newline + 1;
+        if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+        return line;
+    }
+
+    void readMagic() {
+        if (end_ - begin_ >= 2 && begin_[0] == 'P' && begin_[1] == '3') {
+            failFile("a plain (ASCII) PPM, P3; a data set is a binary PPM, P6");
+        }
+        if (end_ - begin_ < 2 || begin_[0] != 'P' || begin_[1] != '6') {
+            failFile("not a P6 data set: it starts with " +
+                     quoted(std::string_view(begin_, std::min<std::ptrdiff_t>(end_ - begin_, 8))) +
+                     ", not 'P6'");
+        }
+        const std::string_view line = nextLine("'P6'");
+        if (trimBlanks(line) != "P6") {
+            fail(line_, "expected 'P6' alone on the first line, got " + quoted(line));
+        }
+    }
+
+    // "#time=123", "# time = 123", "#pointcount=5", "# point count = 5": a '#', the key's words
+    // with optional blanks before, between and after them, '=', and an integer.
+    long long readKeyLine(std::initializer_list<std::string_view> words,
+                          const std::string& expected) {
+        const std::string_view line = nextLine(expected);
+        std::string_view rest = line;
+        bool matches = !rest.empty() && rest.front() == '#';
+        if (matches) rest.remove_prefix(1);
+        for (const std::string_view word : words) {
+            rest = trimBlanks(rest);
+            if (!matches || rest.substr(0, word.size()) != word) {
+                matches = false;
+                break;
+            }
+            rest.remove_prefix(word.size());
+        }
+        rest = trimBlanks(rest);
+        if (!matches || rest.empty() || rest.front() != '=') {
+            fail(line_, "expected " + expected + ", got " + quoted(line));
+        }
+        const std::string_view value = trimBlanks(rest.substr(1));
+        long long number = 0;
+        if (!parseWholeInt(value, number)) {
+            fail(line_, "expected an integer after '=', got " + quoted(value));
+        }
+        return number;
+    }
+
+    void readPoints(std::size_t count, std::vector<Point>& points) {
+        points.resize(count);
+        for (std::size_t k = 0; k < count; ++k) {
+            if (pos_ == end_ || *pos_ != '#') {
+                const std::string what = "point count is " + std::to_string(count) + " but only " +
+                                         std::to_string(k) + " point lines follow";
+                if (pos_ == end_) failFile(what + " before the file ends");
+                // Show what is there instead, without reading past it.
+                const auto* newline =
+                    static_cast<const char*>(std::memchr(pos_, '\n', end_ - pos_));
+                const std::string_view there(pos_, (newline ? newline : end_) - pos_);
+                fail(line_ + 1, what + "; this line is " + quoted(there));
+            }
+            const std::string_view line = nextLine("a point line");
+            if (!parsePointQuickly(line.data() + 1, line.data() + line.size(), points[k])) {
+                explainBadPointLine(line.substr(1));
+            }
+        }
+        if (pos_ != end_ && *pos_ == '#') {
+            fail(line_ + 1, "point count is " + std::to_string(count) +
+                                " but more point lines follow (a comment here is taken as one)");
+        }
+    }
+
+    // The common case, with no allocation: nine numbers separated by blanks. Anything unusual
+    // returns false and explainBadPointLine says what.
+    static bool parsePointQuickly(const char* p, const char* end, Point& point) {
+        float* const floats[] = {&point.x, &point.y, &point.z, &point.r, &point.g, &point.b};
+        std::int32_t* const ints[] = {&point.i, &point.j, &point.d};
+        const char* next = nullptr;
+        for (float* value : floats) {
+            while (p != end && isBlank(*p)) ++p;
+            if (!parseFloat(p, end, *value, next) || !std::isfinite(*value)) return false;
+            if (next != end && !isBlank(*next)) return false;
+            p = next;
+        }
+        for (std::int32_t* value : ints) {
+            while (p != end && isBlank(*p)) ++p;
+            if (!parseInt(p, end, *value, next)) return false;
+            if (next != end && !isBlank(*next)) return false;
+            p = next;
+        }
+        while (p != end && isBlank(*p)) ++p;
+        return p == end;
+    }
+
+    [[noreturn]] void explainBadPointLine(std::string_view text) const {
+        std::vector<std::string_view> tokens;
+        std::size_t k = 0;
+        while (k < text.size()) {
+            while (k < text.size() && isBlank(text[k])) ++k;
+            const std::size_t start = k;
+            while (k < text.size() && !isBlank(text[k])) ++k;
+            if (k > start) tokens.push_back(text.substr(start, k - start));
+        }
+        if (tokens.size() != kFieldsPerPoint) {
+            fail(line_, "expected 9 numbers in a point line, got " + std::to_string(tokens.size()));
+        }
+        for (std::size_t field = 0; field < 6; ++field) {
+            const std::string_view token = tokens[field];
+            float value = 0;
+            const char* end = nullptr;
+            if (!parseFloat(token.data(), token.data() + token.size(), value, end) ||
+                end != token.data() + token.size()) {
+                fail(line_, std::string(kFieldNames[field]) + " is not a number: " + quoted(token));
+            }
+            if (!std::isfinite(value)) {
+                fail(line_, std::string(kFieldNames[field]) +
+                                " is not a finite float (NaN, infinite or out of range): " +
+                                quoted(token));
+            }
+        }
+        for (std::size_t field = 6; field < kFieldsPerPoint; ++field) {
+            const std::string_view token = tokens[field];
+            std::int32_t value = 0;
+            const char* end = nullptr;
+            const auto result = std::from_chars(token.data(), token.data() + token.size(), value);
+            end = result.ptr;
+            if (result.ec == std::errc::result_out_of_range) {
+                fail(line_, std::string(kFieldNames[field]) +
+                                " is out of the 32-bit range: " + quoted(token));
+            }
+            if (result.ec != std::errc{} || end != token.data() + token.size()) {
+                fail(line_,
+                     std::string(kFieldNames[field]) + " is not an integer: " + quoted(token));
+            }
+        }
+        fail(line_, "unreadable point line");  // not reached: one of the fields above failed
+    }
+
+    // A positive decimal header number (width, height, maxval) after any whitespace.
+    long long readHeaderNumber(const char* what) {
+        while (pos_ != end_ && isPpmSpace(*pos_)) {
+            if (*pos_ == '\n') ++line_;
+            ++pos_;
+        }
+        if (pos_ == end_) {
+            failFile("truncated header: the file ends after line " + std::to_string(line_) +
+                     ", expected the image " + what);
+        }
+        const char* start = pos_;
+        while (pos_ != end_ && isDigit(*pos_)) ++pos_;
+        const auto digits = static_cast<std::size_t>(pos_ - start);
+        if (digits > 9) {  // more than any limit below, and more than a long long could hold
+            fail(line_ + 1, std::string("the image ") + what + " " +
+                                quoted(std::string_view(start, digits)) + " is far too large");
+        }
+        long long value = 0;
+        for (const char* p = start; p != pos_; ++p) value = value * 10 + (*p - '0');
+        if (pos_ == start || (pos_ != end_ && !isPpmSpace(*pos_))) {
+            const char* stop = pos_;
+            while (stop != end_ && !isPpmSpace(*stop)) ++stop;
+            fail(line_ + 1, std::string("expected the image ") + what +
+                                " (a positive integer), got " +
+                                quoted(std::string_view(start, stop - start)));
+        }
+        return value;
+    }
+
+    void readImage(Image& image) {
+        const long long width = readHeaderNumber("width");
+        const long long height = readHeaderNumber("height");
+        const long long sizeLine = line_ + 1;
+        const long long maxval = readHeaderNumber("maxval");
+        const long long maxvalLine = line_ + 1;
+        const std::string size = std::to_string(width) + " x " + std::to_string(height);
+        if (width == 0 || height == 0) fail(sizeLine, "image size " + size + " is empty");
+        if (width > kMaxImageSide || height > kMaxImageSide) {
+            fail(sizeLine, "image size " + size + " is larger than the limit of " +
+                               std::to_string(kMaxImageSide) + " pixels per side");
+        }
+        if (maxval == 0 || maxval > kMaxMaxval) {
+            fail(maxvalLine, "maxval " + std::to_string(maxval) + " is outside 1..65535");
+        }
+        const std::size_t bytesPerSample = maxval > 255 ? 2 : 1;
+        const auto samples = static_cast<std::size_t>(width * height * 3);
+        const std::size_t expected = samples * bytesPerSample;
+        const std::string layout = size + " x 3 samples of " + std::to_string(bytesPerSample) +
+                                   (bytesPerSample == 1 ? " byte" : " bytes");
+        // Netpbm puts exactly one whitespace byte after maxval. A CRLF file has two there; which
+        // one it is follows from the size, as the pixel data must end the file.
+        if (pos_ == end_)
+            failFile("pixel data missing: expected " + std::to_string(expected) + " bytes (" +
+                     layout + ")");
+        const std::size_t afterOne = static_cast<std::size_t>(end_ - pos_) - 1;
+        const char* pixels = pos_ + 1;
+        if (*pos_ == '\r' && afterOne >= 1 && pos_[1] == '\n' && afterOne - 1 == expected) ++pixels;
+        const auto present = static_cast<std::size_t>(end_ - pixels);
+        if (present < expected) {
+            failFile("pixel data is short: expected " + std::to_string(expected) + " bytes (" +
+                     layout + "), found " + std::to_string(present));
+        }
+        if (present > expected) {
+            failFile(std::to_string(present - expected) +
+                     " bytes of trailing data after the pixel data (" + layout + ")");
+        }
+
+        image = Image(static_cast<int>(width), static_cast<int>(height), static_cast<int>(maxval));
+        const auto* bytes = reinterpret_cast<const unsigned char*>(pixels);
+        std::uint16_t largest = 0;
+        if (bytesPerSample == 1) {
+            for (std::size_t k = 0; k < samples; ++k) {
+                image.rgb[k] = bytes[k];
+                largest = std::max<std::uint16_t>(largest, bytes[k]);
+            }
+        } else {
+            for (std::size_t k = 0; k < samples; ++k) {
+                const auto sample =
+                    static_cast<std::uint16_t>((bytes[2 * k] << 8) | bytes[2 * k + 1]);
+                image.rgb[k] = sample;
+                largest = std::max(largest, sample);
+            }
+        }
+        if (largest > maxval) {
+            std::size_t k = 0;
+            while (image.rgb[k] <= maxval) ++k;
+            const std::size_t pixel = k / 3;
+            failFile("pixel sample " + std::to_string(image.rgb[k]) + " at row " +
+                     std::to_string(pixel / width) + ", column " + std::to_string(pixel % width) +
+                     " is larger than maxval " + std::to_string(maxval));
+        }
+    }
+
+    void checkPixelIndices(const Scene& scene) const {
+        const int width = scene.image.width;
+        const int height = scene.image.height;
+        for (std::size_t k = 0; k < scene.points.size(); ++k) {
+            const Point& p = scene.points[k];
+            if (p.i < 0 || p.i >= height || p.j < 0 || p.j >= width) {
+                fail(firstPointLine_ + static_cast<long long>(k),
+                     "pixel (row i=" + std::to_string(p.i) + ", column j=" + std::to_string(p.j) +
+                         ") is outside the " + std::to_string(width) + " x " +
+                         std::to_string(height) + " image");
+            }
+        }
+    }
+
+    const char* begin_;
+    const char* pos_;
+    const char* end_;
+    const std::string& name_;
+    long long line_ = 0;  // lines read so far
+    long long firstPointLine_ = 0;
+};
+
+// Closes the descriptor on every way out of readDataSet.
+struct FileDescriptor {
+    int fd = -1;
+    ~FileDescriptor() {
+        if (fd >= 0) ::close(fd);
+    }
+};
+
+}  // namespace
+
+Scene parseDataSet(const char* data, std::size_t size, const std::string& name) {
+    return DataSetParser(data, size, name).parse();
+}
+
+Scene readDataSet(const std::filesystem::path& path) {
+    const std::string name = path.string();
+    FileDescriptor file{::open(path.c_str(), O_RDONLY | O_CLOEXEC)};
+    if (file.fd < 0) {
+        if (errno == ENOENT) throw InputError(name + ": no such file");
+        throw InputError(name + ": cannot open: " + std::strerror(errno));
+    }
+    struct stat info {};
+    if (::fstat(file.fd, &info) != 0)
+        throw InputError(name + ": cannot read: " + std::strerror(errno));
+    if (S_ISDIR(info.st_mode)) throw InputError(name + ": is a directory, not a data set file");
+    if (!S_ISREG(info.st_mode)) throw InputError(name + ": is not a regular file");
+
+    const auto size = static_cast<std::size_t>(info.st_size);
+    auto buffer = std::make_unique_for_overwrite<char[]>(size > 0 ? size : 1);
+    std::size_t done = 0;
+    while (done < size) {
+        const ssize_t got = ::read(file.fd, buffer.get() + done, size - done);
+        if (got < 0 && errno == EINTR) continue;
+        if (got < 0) throw InputError(name + ": cannot read: " + std::strerror(errno));
+        if (got == 0) break;  // the file shrank while we read it: parse what is there
+        done += static_cast<std::size_t>(got);
+    }
+    return parseDataSet(buffer.get(), done, name);
+}
+
+}  // namespace landsite

@@ -1,0 +1,24 @@
+#include "landsite/render/ViewState.h"
+
+namespace landsite {
+
+const char* toString(ViewMode mode) {
+    switch (mode) {
+        case ViewMode::View2D: return "2d";
+        case ViewMode::View3D: return "3d";
+    }
+    return "?";
+}
+
+const char* toString(ColorMode mode) {
+    switch (mode) {
+        case ColorMode::Slope: return "slope";
+        case ColorMode::Neighbor: return "neighbor";
+        case ColorMode::Threshold: return "threshold";
+        case ColorMode::Kurtosis: return "kurtosis";
+        case ColorMode::TopPicks: return "picks";
+    }
+    return "?";
+}
+
+}  // namespace landsite

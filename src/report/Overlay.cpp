@@ -1,0 +1,89 @@
+#include "landsite/report/Overlay.h"
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "landsite/core/Error.h"
+#include "landsite/io/AtomicFile.h"
+
+namespace landsite {
+namespace {
+
+cv::Mat toMat(const Image& image) {
+    const std::vector<std::uint8_t> rgb8 = image.toRgb8();
+    cv::Mat rgb(image.height, image.width, CV_8UC3, const_cast<std::uint8_t*>(rgb8.data()));
+    cv::Mat bgr;
+    cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);  // copies, so rgb8 may go
+    return bgr;
+}
+
+Image fromMat(const cv::Mat& bgr) {
+    cv::Mat rgb;
+    cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+    Image out(rgb.cols, rgb.rows, 255);
+    for (int r = 0; r < rgb.rows; ++r) {
+        const std::uint8_t* row = rgb.ptr<std::uint8_t>(r);
+        for (int k = 0; k < rgb.cols * 3; ++k) out.rgb[static_cast<std::size_t>(r) * rgb.cols * 3 + k] = row[k];
+    }
+    return out;
+}
+
+}  // namespace
+
+Image makeOverlay(const Scene& scene, const GridAnalysis& analysis, const OverlayStyle& style) {
+    if (scene.image.empty()) throw InputError("the scene has no image to draw the overlay on");
+    cv::Mat canvas = toMat(scene.image);
+    const cv::Scalar blue(255, 0, 0);  // BGR
+    if (style.box_safe) {
+        for (const CellResult& cell : analysis.cells) {
+            if (cell.verdict != Verdict::Safe) continue;
+            const auto& p = cell.pixels;
+            // Inset by one pixel so that neighbouring safe cells show as separate boxes, as in
+            // the thesis's Figure 25.
+            cv::rectangle(canvas, cv::Point(p.x0 + 1, p.y0 + 1), cv::Point(p.x1 - 2, p.y1 - 2), blue, 1);
+        }
+    }
+    const int marked = std::min<int>(style.top_sites, static_cast<int>(analysis.sites.size()));
+    const cv::Scalar marker(0, 215, 255);  // amber: visible on grass, wood and on the blue boxes
+    const double font_scale = std::max(0.4, canvas.cols / 1600.0);
+    for (int k = 0; k < marked; ++k) {
+        const LandingSite& site = analysis.sites[k];
+        const auto& p = analysis.cell(site.row, site.col).pixels;
+        // A site is a safe cell with safe neighbours, so the marker spans the 3x3 block.
+        const int w = p.x1 - p.x0, h = p.y1 - p.y0;
+        const cv::Point a(std::max(0, p.x0 - w), std::max(0, p.y0 - h));
+        const cv::Point b(std::min(canvas.cols - 1, p.x1 + w - 1), std::min(canvas.rows - 1, p.y1 + h - 1));
+        cv::rectangle(canvas, a, b, marker, 2);
+        const cv::Point centre((p.x0 + p.x1) / 2, (p.y0 + p.y1) / 2);
+        cv::drawMarker(canvas, centre, marker, cv::MARKER_CROSS, std::max(6, w / 2), 2);
+        const std::string label = std::to_string(site.rank);
+        cv::putText(canvas, label, cv::Point(a.x + 3, a.y + static_cast<int>(16 * font_scale / 0.4)),
+                    cv::FONT_HERSHEY_SIMPLEX, font_scale, cv::Scalar(0, 0, 0), 3, cv::LINE_AA);
+        cv::putText(canvas, label, cv::Point(a.x + 3, a.y + static_cast<int>(16 * font_scale / 0.4)),
+                    cv::FONT_HERSHEY_SIMPLEX, font_scale, marker, 1, cv::LINE_AA);
+    }
+    return fromMat(canvas);
+}
+
+void writePng(const Image& image, const std::filesystem::path& path, bool overwrite) {
+    if (image.empty()) throw InputError(path.string() + ": nothing to write (empty image)");
+    std::vector<uchar> bytes;
+    if (!cv::imencode(".png", toMat(image), bytes))
+        throw InputError(path.string() + ": could not encode the image as PNG");
+    writeFileAtomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()),
+                        overwrite);
+}
+
+void writePpm(const Image& image, const std::filesystem::path& path, bool overwrite) {
+    if (image.empty()) throw InputError(path.string() + ": nothing to write (empty image)");
+    const std::vector<std::uint8_t> rgb8 = image.toRgb8();
+    std::string bytes = "P6\n" + std::to_string(image.width) + " " + std::to_string(image.height) + "\n255\n";
+    bytes.append(reinterpret_cast<const char*>(rgb8.data()), rgb8.size());
+    writeFileAtomically(path, bytes, overwrite);
+}
+
+}  // namespace landsite

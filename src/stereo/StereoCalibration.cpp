@@ -1,0 +1,350 @@
+#include "landsite/stereo/StereoCalibration.h"
+
+#include <cctype>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <vector>
+
+#include <opencv2/calib3d.hpp>
+
+#include "landsite/core/Error.h"
+#include "landsite/io/AtomicFile.h"
+
+namespace landsite {
+namespace {
+
+std::string trim(const std::string& s) {
+    std::size_t a = 0, b = s.size();
+    while (a < b && std::isspace(static_cast<unsigned char>(s[a]))) ++a;
+    while (b > a && std::isspace(static_cast<unsigned char>(s[b - 1]))) --b;
+    return s.substr(a, b - a);
+}
+
+[[noreturn]] void fail(const std::string& name, const std::string& what) {
+    throw InputError(name + ": " + what);
+}
+
+double parseNumber(const std::string& token, const std::string& name, const std::string& key) {
+    const std::string t = trim(token);
+    try {
+        std::size_t used = 0;
+        const double v = std::stod(t, &used);
+        if (used != t.size() || !std::isfinite(v)) throw std::invalid_argument(t);
+        return v;
+    } catch (const std::exception&) {
+        fail(name, "'" + key + "' is not a number: '" + t + "'");
+    }
+}
+
+// "[ f 0 cx ; 0 f cy ; 0 0 1 ]" -> 3x3 CV_64F.
+cv::Mat parseBracketMatrix(const std::string& value, const std::string& name, const std::string& key) {
+    std::string v = trim(value);
+    if (v.size() < 2 || v.front() != '[' || v.back() != ']')
+        fail(name, "'" + key + "' should be a matrix in brackets, like [f 0 cx; 0 f cy; 0 0 1]");
+    v = v.substr(1, v.size() - 2);
+    std::vector<std::vector<double>> rows(1);
+    std::string token;
+    auto flush = [&] {
+        if (!trim(token).empty()) rows.back().push_back(parseNumber(token, name, key));
+        token.clear();
+    };
+    for (char c : v) {
+        if (c == ';') {
+            flush();
+            rows.emplace_back();
+        } else if (std::isspace(static_cast<unsigned char>(c)) || c == ',') {
+            flush();
+        } else {
+            token += c;
+        }
+    }
+    flush();
+    if (rows.size() != 3) fail(name, "'" + key + "' should have 3 rows, has " + std::to_string(rows.size()));
+    cv::Mat m(3, 3, CV_64F);
+    for (int r = 0; r < 3; ++r) {
+        if (rows[r].size() != 3)
+            fail(name, "'" + key + "' row " + std::to_string(r + 1) + " should have 3 numbers");
+        for (int c = 0; c < 3; ++c) m.at<double>(r, c) = rows[r][c];
+    }
+    return m;
+}
+
+cv::Mat projection(double f, double cx, double cy, double tx) {
+    cv::Mat p = (cv::Mat_<double>(3, 4) << f, 0, cx, tx, 0, f, cy, 0, 0, 0, 1, 0);
+    return p;
+}
+
+// The Q of cv::stereoRectify for a horizontal rig: X = (x - cx1) / W, Z = f / W,
+// W = (d + cx2 - cx1) / baseline.
+cv::Mat disparityToDepth(const RectifiedGeometry& g) {
+    cv::Mat q = cv::Mat::zeros(4, 4, CV_64F);
+    q.at<double>(0, 0) = 1;
+    q.at<double>(0, 3) = -g.cx_left;
+    q.at<double>(1, 1) = 1;
+    q.at<double>(1, 3) = -g.cy;
+    q.at<double>(2, 3) = g.f;
+    q.at<double>(3, 2) = 1.0 / g.baseline;
+    q.at<double>(3, 3) = (g.cx_right - g.cx_left) / g.baseline;
+    return q;
+}
+
+bool looksLikeMiddlebury(const std::string& text) {
+    std::istringstream in(text);
+    std::string line;
+    while (std::getline(in, line)) {
+        const auto eq = line.find('=');
+        if (eq != std::string::npos && trim(line.substr(0, eq)) == "cam0") return true;
+    }
+    return false;
+}
+
+// An !!opencv-matrix, or a plain list of numbers (shaped with `rows` rows when it divides).
+cv::Mat readMatrix(const cv::FileStorage& fs, const char* key, const std::string& name, int rows) {
+    cv::Mat m;
+    const cv::FileNode node = fs[key];
+    if (node.empty()) return m;
+    try {
+        if (node.isSeq()) {
+            std::vector<double> values;
+            for (const cv::FileNode& v : node) {
+                if (!v.isReal() && !v.isInt()) fail(name, std::string("'") + key + "' should hold numbers only");
+                values.push_back(static_cast<double>(v));
+            }
+            m = cv::Mat(values, true).reshape(1, 1);
+            if (rows > 1 && !values.empty() && values.size() % rows == 0) m = m.reshape(1, rows);
+        } else {
+            node >> m;
+        }
+    } catch (const cv::Exception&) {
+        m.release();
+    }
+    if (m.empty()) fail(name, std::string("'") + key + "' is not a matrix");
+    m.convertTo(m, CV_64F);
+    return m;
+}
+
+void expectSize(const cv::Mat& m, int rows, int cols, const char* key, const std::string& name) {
+    if (m.rows != rows || m.cols != cols)
+        fail(name, std::string("'") + key + "' should be " + std::to_string(rows) + "x" +
+                       std::to_string(cols) + ", is " + std::to_string(m.rows) + "x" + std::to_string(m.cols));
+}
+
+void expectDistortion(cv::Mat& d, const char* key, const std::string& name) {
+    const int n = static_cast<int>(d.total());
+    if ((d.rows != 1 && d.cols != 1) || (n != 4 && n != 5 && n != 8 && n != 12 && n != 14))
+        fail(name, std::string("'") + key + "' should hold 4, 5, 8, 12 or 14 distortion coefficients");
+    d = d.reshape(1, 1);
+}
+
+StereoCalibration parseFileStorage(const std::string& text, const std::string& name) {
+    cv::FileStorage fs;
+    try {
+        fs.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
+    } catch (const cv::Exception& e) {
+        fail(name, "not an OpenCV calibration file (YAML/XML) nor a Middlebury calib.txt");
+    }
+    if (!fs.isOpened()) fail(name, "not an OpenCV calibration file (YAML/XML) nor a Middlebury calib.txt");
+
+    StereoCalibration c;
+    c.source = name;
+    c.M1 = readMatrix(fs, "M1", name, 3);
+    c.D1 = readMatrix(fs, "D1", name, 1);
+    c.M2 = readMatrix(fs, "M2", name, 3);
+    c.D2 = readMatrix(fs, "D2", name, 1);
+    c.R = readMatrix(fs, "R", name, 3);
+    c.T = readMatrix(fs, "T", name, 3);
+    c.R1 = readMatrix(fs, "R1", name, 3);
+    c.R2 = readMatrix(fs, "R2", name, 3);
+    c.P1 = readMatrix(fs, "P1", name, 3);
+    c.P2 = readMatrix(fs, "P2", name, 3);
+    c.Q = readMatrix(fs, "Q", name, 4);
+
+    int width = 0, height = 0, ndisp = 0;
+    if (!fs["image_width"].empty()) fs["image_width"] >> width;
+    if (!fs["image_height"].empty()) fs["image_height"] >> height;
+    if (!fs["num_disparities"].empty()) fs["num_disparities"] >> ndisp;
+    if ((width > 0) != (height > 0) || width < 0 || height < 0)
+        fail(name, "image_width and image_height must both be positive");
+    c.image_size = cv::Size(width, height);
+    c.num_disparities = std::max(0, ndisp);
+
+    const bool any_raw = !c.M1.empty() || !c.D1.empty() || !c.M2.empty() || !c.D2.empty();
+    const bool all_raw = !c.M1.empty() && !c.D1.empty() && !c.M2.empty() && !c.D2.empty();
+    if (any_raw && !all_raw) fail(name, "has some of M1 D1 M2 D2 but not all four");
+    if (all_raw) {
+        expectSize(c.M1, 3, 3, "M1", name);
+        expectSize(c.M2, 3, 3, "M2", name);
+        expectDistortion(c.D1, "D1", name);
+        expectDistortion(c.D2, "D2", name);
+        if (c.R1.empty() || c.R2.empty() || c.P1.empty() || c.P2.empty()) {
+            if (c.R.empty() || c.T.empty())
+                fail(name, "has the cameras M1 D1 M2 D2 but not their pose R T nor R1 R2 P1 P2 "
+                           "(run `landsite calibrate` on chessboard pairs to get them)");
+        }
+    }
+    if (!c.R.empty()) expectSize(c.R, 3, 3, "R", name);
+    if (!c.T.empty()) {
+        if (c.T.total() != 3) fail(name, "'T' should hold 3 numbers");
+        c.T = c.T.reshape(1, 3);
+    }
+    if (!c.R1.empty()) expectSize(c.R1, 3, 3, "R1", name);
+    if (!c.R2.empty()) expectSize(c.R2, 3, 3, "R2", name);
+    if (!c.P1.empty()) expectSize(c.P1, 3, 4, "P1", name);
+    if (!c.P2.empty()) expectSize(c.P2, 3, 4, "P2", name);
+    if (!c.Q.empty()) expectSize(c.Q, 4, 4, "Q", name);
+    if (!all_raw) {
+        if (c.P1.empty() || c.P2.empty())
+            fail(name, "has neither the cameras (M1 D1 M2 D2 R T) nor the rectified projections (P1 P2)");
+        if (!c.R1.empty() || !c.R2.empty()) {
+            // R1 R2 without the cameras cannot be applied; the images must be rectified already.
+            c.R1.release();
+            c.R2.release();
+        }
+    }
+    if (c.hasRectification()) {
+        const RectifiedGeometry g = c.geometry();  // validates P1 P2
+        if (c.Q.empty()) c.Q = disparityToDepth(g);
+    }
+    return c;
+}
+
+std::string readText(const std::filesystem::path& path) {
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) throw InputError(path.string() + ": no such file");
+    if (std::filesystem::is_directory(path, ec)) throw InputError(path.string() + ": is a folder, not a calibration file");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(path.string() + ": cannot be read");
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+}  // namespace
+
+RectifiedGeometry StereoCalibration::geometry() const {
+    const std::string name = source.empty() ? std::string("calibration") : source;
+    if (!hasRectification()) fail(name, "has no rectified projections P1 P2 yet");
+    RectifiedGeometry g;
+    g.f = P1.at<double>(0, 0);
+    g.cx_left = P1.at<double>(0, 2);
+    g.cx_right = P2.at<double>(0, 2);
+    g.cy = P1.at<double>(1, 2);
+    if (!(g.f > 0) || std::abs(P2.at<double>(0, 0) - g.f) > 1e-6 * g.f)
+        fail(name, "P1 and P2 should share one positive focal length");
+    if (std::abs(P2.at<double>(1, 3)) > std::abs(P2.at<double>(0, 3)))
+        fail(name, "describes a vertical stereo rig; only side-by-side rigs are supported");
+    g.baseline = -P2.at<double>(0, 3) / g.f;
+    if (!(g.baseline > 0))
+        fail(name, "P2 puts the second camera to the left of the first (P2[0][3] must be negative: "
+                   "is the pair swapped?)");
+    return g;
+}
+
+StereoCalibration parseMiddleburyCalibration(const std::string& text, const std::string& name) {
+    std::map<std::string, std::string> values;
+    std::istringstream in(text);
+    std::string line;
+    while (std::getline(in, line)) {
+        line = trim(line);
+        if (line.empty() || line[0] == '#') continue;
+        const auto eq = line.find('=');
+        if (eq == std::string::npos) fail(name, "line '" + line + "' is not key=value");
+        values[trim(line.substr(0, eq))] = trim(line.substr(eq + 1));
+    }
+    auto get = [&](const char* key) -> const std::string& {
+        auto it = values.find(key);
+        if (it == values.end() || it->second.empty()) fail(name, std::string("has no '") + key + "'");
+        return it->second;
+    };
+    const cv::Mat cam0 = parseBracketMatrix(get("cam0"), name, "cam0");
+    const cv::Mat cam1 = parseBracketMatrix(get("cam1"), name, "cam1");
+    const double baseline_mm = parseNumber(get("baseline"), name, "baseline");
+    if (!(baseline_mm > 0)) fail(name, "'baseline' must be positive (millimetres)");
+
+    RectifiedGeometry g;
+    g.f = cam0.at<double>(0, 0);
+    g.cx_left = cam0.at<double>(0, 2);
+    g.cx_right = cam1.at<double>(0, 2);
+    g.cy = cam0.at<double>(1, 2);
+    g.baseline = baseline_mm / 1000.0;
+    if (!(g.f > 0)) fail(name, "cam0's focal length must be positive");
+    if (std::abs(cam1.at<double>(0, 0) - g.f) > 1e-6 * g.f || std::abs(cam1.at<double>(1, 2) - g.cy) > 1e-6)
+        fail(name, "cam0 and cam1 should share f and cy (a rectified pair)");
+    if (values.count("doffs")) {
+        const double doffs = parseNumber(values["doffs"], name, "doffs");
+        if (std::abs(doffs - (g.cx_right - g.cx_left)) > 0.01)
+            fail(name, "'doffs' should equal cam1's cx minus cam0's cx");
+    }
+
+    StereoCalibration c;
+    c.source = name;
+    c.P1 = projection(g.f, g.cx_left, g.cy, 0);
+    c.P2 = projection(g.f, g.cx_right, g.cy, -g.f * g.baseline);
+    c.Q = disparityToDepth(g);
+    if (values.count("width") || values.count("height")) {
+        const double w = parseNumber(get("width"), name, "width");
+        const double h = parseNumber(get("height"), name, "height");
+        if (!(w >= 1 && h >= 1)) fail(name, "'width' and 'height' must be positive");
+        c.image_size = cv::Size(static_cast<int>(w), static_cast<int>(h));
+    }
+    if (values.count("ndisp")) {
+        const double n = parseNumber(values["ndisp"], name, "ndisp");
+        if (n < 1 || n > 4096) fail(name, "'ndisp' must be between 1 and 4096");
+        c.num_disparities = static_cast<int>(n);
+    }
+    return c;
+}
+
+StereoCalibration readStereoCalibration(const std::filesystem::path& path) {
+    const std::string text = readText(path);
+    const std::string name = path.string();
+    if (trim(text).empty()) fail(name, "is empty");
+    if (looksLikeMiddlebury(text)) return parseMiddleburyCalibration(text, name);
+    try {
+        return parseFileStorage(text, name);
+    } catch (const cv::Exception& e) {
+        fail(name, "not a readable OpenCV calibration file: " + e.err);
+    }
+}
+
+void completeRectification(StereoCalibration& c, cv::Size size) {
+    if (!c.needsRectification() || (!c.R1.empty() && !c.R2.empty() && c.hasRectification())) return;
+    if (!c.image_size.empty()) size = c.image_size;
+    if (size.empty()) fail(c.source, "has no image size and none was given");
+    try {
+        cv::stereoRectify(c.M1, c.D1, c.M2, c.D2, size, c.R, c.T, c.R1, c.R2, c.P1, c.P2, c.Q,
+                          cv::CALIB_ZERO_DISPARITY, 0, size);
+    } catch (const cv::Exception& e) {
+        fail(c.source, std::string("cannot be rectified: ") + e.err);
+    }
+    c.image_size = size;
+    (void)c.geometry();  // a vertical or swapped rig fails here, with its reason
+}
+
+void writeStereoCalibration(const StereoCalibration& c, const std::filesystem::path& path, bool overwrite) {
+    cv::FileStorage fs(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
+    if (!c.image_size.empty()) {
+        fs << "image_width" << c.image_size.width;
+        fs << "image_height" << c.image_size.height;
+    }
+    if (c.num_disparities > 0) fs << "num_disparities" << c.num_disparities;
+    auto put = [&](const char* key, const cv::Mat& m) {
+        if (!m.empty()) fs << key << m;
+    };
+    put("M1", c.M1);
+    put("D1", c.D1);
+    put("M2", c.M2);
+    put("D2", c.D2);
+    put("R", c.R);
+    put("T", c.T);
+    put("R1", c.R1);
+    put("R2", c.R2);
+    put("P1", c.P1);
+    put("P2", c.P2);
+    put("Q", c.Q);
+    writeFileAtomically(path, fs.releaseAndGetString(), overwrite);
+}
+
+}  // namespace landsite

@@ -1,0 +1,83 @@
+#include "ConvexSolid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace landsite::synth {
+
+ConvexSolid::ConvexSolid(int object_id, std::vector<HalfSpace> planes,
+                         std::optional<InfiniteCylinder> cylinder, std::vector<Eigen::Vector3d> hull)
+    : object_id_(object_id), planes_(std::move(planes)), cylinder_(cylinder), hull_(std::move(hull)) {}
+
+std::optional<RayHit> ConvexSolid::intersect(const Eigen::Vector3d& direction) const {
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    double t_in = -kInf, t_out = kInf;
+    Eigen::Vector3d n_in = Eigen::Vector3d::Zero();
+
+    for (const HalfSpace& h : planes_) {
+        const double along = h.normal.dot(direction);
+        if (std::abs(along) < 1e-15) {
+            if (h.offset < 0.0) return std::nullopt;  // parallel and the camera outside it
+            continue;
+        }
+        const double t = h.offset / along;
+        if (along < 0.0) {
+            if (t > t_in) {
+                t_in = t;
+                n_in = h.normal;
+            }
+        } else {
+            t_out = std::min(t_out, t);
+        }
+        if (t_in > t_out) return std::nullopt;
+    }
+
+    if (cylinder_) {
+        const InfiniteCylinder& c = *cylinder_;
+        const Eigen::Vector3d w = -c.origin;  // camera centre relative to the axis origin
+        const Eigen::Vector3d d_across = direction - direction.dot(c.axis) * c.axis;
+        const Eigen::Vector3d w_across = w - w.dot(c.axis) * c.axis;
+        const double a = d_across.squaredNorm();
+        const double b = d_across.dot(w_across);
+        const double cc = w_across.squaredNorm() - c.radius * c.radius;
+        if (a < 1e-18) {
+            if (cc > 0.0) return std::nullopt;
+        } else {
+            const double disc = b * b - a * cc;
+            if (disc < 0.0) return std::nullopt;
+            const double root = std::sqrt(disc);
+            const double t1 = (-b - root) / a, t2 = (-b + root) / a;
+            if (t1 > t_in) {
+                t_in = t1;
+                n_in = (w_across + t1 * d_across).normalized();
+            }
+            t_out = std::min(t_out, t2);
+        }
+    }
+
+    if (!(t_in > 1e-9) || t_in > t_out) return std::nullopt;
+    return RayHit{t_in, n_in};
+}
+
+PixelRect ConvexSolid::pixelRect(const StereoCamera& camera) const {
+    const PixelRect whole{0, camera.height - 1, 0, camera.width - 1};
+    if (hull_.empty()) return whole;
+    double i_min = std::numeric_limits<double>::infinity(), i_max = -i_min;
+    double j_min = i_min, j_max = -i_min;
+    for (const Eigen::Vector3d& p : hull_) {
+        if (p.z() <= 1e-3) return whole;
+        const double j = camera.cx + camera.focal_px * p.x() / p.z();
+        const double i = camera.cy + camera.focal_px * p.y() / p.z();
+        i_min = std::min(i_min, i);
+        i_max = std::max(i_max, i);
+        j_min = std::min(j_min, j);
+        j_max = std::max(j_max, j);
+    }
+    auto clampRow = [&](double v) { return static_cast<int>(std::clamp(v, -1.0, double(camera.height))); };
+    auto clampCol = [&](double v) { return static_cast<int>(std::clamp(v, -1.0, double(camera.width))); };
+    return {clampRow(std::floor(i_min) - 1), clampRow(std::ceil(i_max) + 1),
+            clampCol(std::floor(j_min) - 1), clampCol(std::ceil(j_max) + 1)};
+}
+
+}  // namespace landsite::synth

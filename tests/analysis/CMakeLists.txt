@@ -1,0 +1,10 @@
+landsite_add_test(landsite_analysis_tests
+  SOURCES
+    AnalysisOptions_test.cpp
+    GridBinning_test.cpp
+    PlaneFit_test.cpp
+    CellMetrics_test.cpp
+    LandingSites_test.cpp
+    GridAnalysis_test.cpp
+  LIBS landsite_analysis)
+include(${CMAKE_CURRENT_SOURCE_DIR}/acceptance.cmake)

@@ -1,0 +1,337 @@
+#include "landsite/analysis/GridAnalysis.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "TestClouds.h"
+#include "landsite/analysis/PlaneFit.h"
+#include "landsite/core/Error.h"
+
+namespace landsite {
+namespace {
+
+using Eigen::Vector3d;
+using test::PixelRect;
+
+const test::Pinhole kCam;
+const PixelRect kWholeImage{0, 640, 0, 480};
+
+// Level ground 3 m below a camera looking straight down (the thesis's set-up).
+Scene groundScene(double sigma_w, unsigned seed = 1) {
+    std::mt19937 rng(seed);
+    Scene scene = test::emptyScene(kCam);
+    test::addPlane(scene, kCam, Vector3d(0, 0, 1), 3.0, kWholeImage, sigma_w, rng);
+    return scene;
+}
+
+// 12 x 16 cells of 40 x 40 pixels, 1600 points each.
+AnalysisOptions coarse() {
+    AnalysisOptions o;
+    o.rows = 12;
+    o.cols = 16;
+    o.threads = 1;
+    return o;
+}
+
+// Removes the points of pixel rectangle `rect` except those `keep` accepts.
+template <class Keep>
+void thin(Scene& scene, PixelRect rect, Keep keep) {
+    std::erase_if(scene.points, [&](const Point& p) {
+        const bool inside = p.j >= rect.x0 && p.j < rect.x1 && p.i >= rect.y0 && p.i < rect.y1;
+        return inside && !keep(p);
+    });
+}
+
+TEST(GridAnalysis, LevelGroundIsSafeEverywhere) {
+    const Scene scene = groundScene(1e-4);  // 0.9 mm of depth noise
+    const GridAnalysis a = analyzeScene(scene, coarse());
+    ASSERT_EQ(a.cells.size(), 12u * 16u);
+    EXPECT_EQ(a.count(Verdict::Safe), 12 * 16);
+    EXPECT_EQ(a.count(Verdict::Unsafe) + a.count(Verdict::Unknown), 0);
+    double kurtosis_sum = 0;
+    for (const CellResult& c : a.cells) {
+        EXPECT_EQ(c.reasons, 0u);
+        EXPECT_EQ(c.points, 1600);
+        EXPECT_EQ(c.pixels.x1 - c.pixels.x0, 40);
+        EXPECT_EQ(c.pixels.x0, 40 * c.col);
+        EXPECT_LT(c.slope_deg, 0.5);
+        EXPECT_GT(c.slope_sigma_deg, 0.0);
+        EXPECT_LT(c.slope_sigma_deg, 0.5);
+        ASSERT_TRUE(c.neighbor_deg);
+        EXPECT_LT(*c.neighbor_deg, 0.5);
+        EXPECT_NEAR(c.rms_m, 9e-4, 2e-4);
+        ASSERT_TRUE(c.kurtosis);
+        EXPECT_NEAR(*c.kurtosis, 0.0, 1.0);
+        kurtosis_sum += *c.kurtosis;
+        // 40 pixels at 3 m and f = 500 are 0.24 m; the points span 39 of them.
+        EXPECT_NEAR(c.size_m.x(), 0.234, 0.005);
+        EXPECT_NEAR(c.size_m.y(), 0.234, 0.005);
+        EXPECT_NEAR(c.centroid.z(), 3.0, 0.01);
+        for (const Vector3d& corner : c.corners) EXPECT_NEAR(corner.z(), 3.0, 0.01);
+    }
+    // Gaussian noise: each cell's kurtosis scatters by sqrt(24 / 1600) = 0.12, their mean by 0.01.
+    EXPECT_NEAR(kurtosis_sum / a.cells.size(), 0.0, 0.05);
+    ASSERT_FALSE(a.sites.empty());
+    // The middle of 12 x 16 cells: rows 5-6, columns 7-8, 5.5 cells from the top and bottom edges.
+    const LandingSite& best = a.sites.front();
+    EXPECT_TRUE(best.row == 5 || best.row == 6);
+    EXPECT_TRUE(best.col >= 5 && best.col <= 10);
+    EXPECT_DOUBLE_EQ(best.clearance_cells, 5.5);
+    EXPECT_NEAR(best.clearance_m, 5.5 * 0.234, 0.03);
+    EXPECT_LE(a.sites.size(), static_cast<std::size_t>(a.options.max_sites));
+}
+
+TEST(GridAnalysis, ABoxEdgeIsTooRough) {
+    Scene scene = test::emptyScene(kCam);
+    std::mt19937 rng(2);
+    const PixelRect box{250, 390, 190, 290};  // straddles columns 6 and 9, rows 4 and 7
+    for (int i = 0; i < 480; ++i)
+        for (int j = 0; j < 640; ++j) {
+            const bool on_box = j >= box.x0 && j < box.x1 && i >= box.y0 && i < box.y1;
+            test::addPlane(scene, kCam, Vector3d(0, 0, 1), on_box ? 2.6 : 3.0, {j, j + 1, i, i + 1}, 1e-4, rng);
+        }
+    const GridAnalysis a = analyzeScene(scene, coarse());
+    for (const CellResult& c : a.cells) {
+        const bool rim_row = (c.row == 4 || c.row == 7) && c.col >= 6 && c.col <= 9;
+        const bool rim_col = (c.col == 6 || c.col == 9) && c.row >= 4 && c.row <= 7;
+        const bool far = c.row < 3 || c.row > 8 || c.col < 5 || c.col > 10;
+        if (rim_row || rim_col) {
+            EXPECT_EQ(c.verdict, Verdict::Unsafe) << c.row << "," << c.col;
+            EXPECT_TRUE(c.reasons & kTooRough) << c.row << "," << c.col;
+            EXPECT_GT(c.max_residual_m, a.options.max_residual_m);
+        }
+        if (far) {
+            EXPECT_EQ(c.verdict, Verdict::Safe) << c.row << "," << c.col;
+        }
+    }
+    for (const LandingSite& s : a.sites)
+        EXPECT_TRUE(s.row < 3 || s.row > 8 || s.col < 5 || s.col > 10) << "site " << s.row << "," << s.col;
+}
+
+TEST(GridAnalysis, SteepGroundIsTooSteep) {
+    std::mt19937 rng(3);
+    Scene scene = test::emptyScene(kCam);
+    const Vector3d n = test::tiltedNormal(Vector3d(0, 0, 1), 40.0, 90.0);
+    test::addPlane(scene, kCam, n, 3.0 * n.z(), kWholeImage, 1e-4, rng);
+    for (FitMethod method : {FitMethod::Tls, FitMethod::Ols, FitMethod::Disparity}) {
+        AnalysisOptions o = coarse();
+        o.fit = method;
+        const GridAnalysis a = analyzeScene(scene, o);
+        EXPECT_EQ(a.count(Verdict::Unsafe), 12 * 16) << toString(method);
+        for (const CellResult& c : a.cells) {
+            EXPECT_NEAR(c.slope_deg, 40.0, 0.3) << toString(method);
+            EXPECT_EQ(c.reasons, static_cast<std::uint32_t>(kTooSteep));
+        }
+        EXPECT_TRUE(a.sites.empty());
+    }
+}
+
+TEST(GridAnalysis, FewPointsAreNeverSafe) {
+    Scene scene = groundScene(0.0);  // exact: nothing but the count can fail these cells
+    AnalysisOptions o = coarse();
+    int kept = 0;
+    // Cell (3, 4) keeps min_points - 1 points spread over it.
+    thin(scene, {160, 200, 120, 160},
+         [&](const Point& p) { return (p.i - 120) % 8 == 0 && (p.j - 160) % 8 == 0 && kept++ < o.min_points - 1; });
+    thin(scene, {400, 440, 320, 360}, [](const Point&) { return false; });                      // cell (8, 10)
+    thin(scene, {0, 40, 0, 40}, [](const Point& p) { return p.i == 0 && p.j < 4; });             // cell (0, 0)
+    const GridAnalysis a = analyzeScene(scene, o);
+    const CellResult& sparse = a.cell(3, 4);
+    EXPECT_EQ(sparse.points, o.min_points - 1);
+    EXPECT_TRUE(sparse.has_plane);
+    EXPECT_LT(sparse.slope_deg, 0.01);
+    EXPECT_EQ(sparse.verdict, Verdict::Unknown);
+    EXPECT_EQ(sparse.reasons, static_cast<std::uint32_t>(kTooFewPoints));
+    const CellResult& empty = a.cell(8, 10);
+    EXPECT_EQ(empty.points, 0);
+    EXPECT_FALSE(empty.has_plane);
+    EXPECT_EQ(empty.verdict, Verdict::Unknown);
+    EXPECT_EQ(empty.reasons, static_cast<std::uint32_t>(kTooFewPoints));
+    EXPECT_FALSE(empty.neighbor_deg);
+    const CellResult& four = a.cell(0, 0);  // 4 points in a line: too few, and no plane
+    EXPECT_EQ(four.points, 4);
+    EXPECT_EQ(four.reasons, static_cast<std::uint32_t>(kTooFewPoints | kNoPlane));
+    EXPECT_EQ(a.count(Verdict::Unknown), 3);
+    EXPECT_EQ(a.count(Verdict::Safe), 12 * 16 - 3);
+    for (const LandingSite& s : a.sites) {
+        EXPECT_GT(std::max(std::abs(s.row - 3), std::abs(s.col - 4)), 1);
+        EXPECT_GT(std::max(std::abs(s.row - 8), std::abs(s.col - 10)), 1);
+    }
+}
+
+TEST(GridAnalysis, ALineOfPointsHasNoPlane) {
+    Scene scene = groundScene(1e-4);
+    thin(scene, {200, 240, 200, 240}, [](const Point& p) { return p.i == 210; });  // cell (5, 5)
+    const GridAnalysis a = analyzeScene(scene, coarse());
+    const CellResult& line = a.cell(5, 5);
+    EXPECT_EQ(line.points, 40);
+    EXPECT_FALSE(line.has_plane);
+    EXPECT_EQ(line.verdict, Verdict::Unknown);
+    EXPECT_EQ(line.reasons, static_cast<std::uint32_t>(kNoPlane));
+    // Its neighbours lose one comparison but keep the others.
+    ASSERT_TRUE(a.cell(5, 6).neighbor_deg);
+    EXPECT_EQ(a.cell(5, 6).verdict, Verdict::Safe);
+}
+
+TEST(GridAnalysis, AnIsolatedPlaneHasNoNeighbours) {
+    std::mt19937 rng(4);
+    Scene scene = test::emptyScene(kCam);
+    test::addPlane(scene, kCam, Vector3d(0, 0, 1), 3.0, {200, 240, 200, 240}, 1e-4, rng);
+    const GridAnalysis a = analyzeScene(scene, coarse());
+    const CellResult& lone = a.cell(5, 5);
+    EXPECT_TRUE(lone.has_plane);
+    EXPECT_FALSE(lone.neighbor_deg);
+    EXPECT_EQ(lone.verdict, Verdict::Unknown);
+    EXPECT_EQ(lone.reasons, static_cast<std::uint32_t>(kNoNeighbors));
+    EXPECT_EQ(a.count(Verdict::Unknown), 12 * 16);
+    EXPECT_TRUE(a.sites.empty());
+}
+
+TEST(GridAnalysis, ThinDataMustShowThatACellIsFlat) {
+    // 20 degrees of slope, 160 points a cell with 3.6 cm of depth noise: slope sigma near 2.4 deg.
+    std::mt19937 rng(5);
+    Scene scene = test::emptyScene(kCam);
+    const Vector3d n = test::tiltedNormal(Vector3d(0, 0, 1), 20.0, 0.0);
+    test::addPlane(scene, kCam, n, 3.0 * n.z(), kWholeImage, 4e-3, rng, 0.1);
+    AnalysisOptions o = coarse();
+    o.max_residual_m = 1.0;
+    o.slope_confidence = 3.0;
+    const GridAnalysis strict = analyzeScene(scene, o);
+    o.slope_confidence = 0.0;
+    const GridAnalysis thesis = analyzeScene(scene, o);
+    int uncertain = 0;
+    for (std::size_t k = 0; k < strict.cells.size(); ++k) {
+        const CellResult& c = strict.cells[k];
+        ASSERT_TRUE(c.has_plane);
+        const bool steep = c.slope_deg > 25.0;
+        const bool unsure = !steep && c.slope_deg + 3.0 * c.slope_sigma_deg > 25.0;
+        EXPECT_EQ(bool(c.reasons & kTooSteep), steep);
+        EXPECT_EQ(bool(c.reasons & kSlopeUncertain), unsure);
+        uncertain += unsure;
+        if (unsure) {
+            EXPECT_EQ(thesis.cells[k].verdict, Verdict::Safe) << "only the confidence test failed it";
+        }
+        if (!steep) {
+            EXPECT_FALSE(thesis.cells[k].reasons & (kTooSteep | kSlopeUncertain));
+        }
+    }
+    EXPECT_GT(uncertain, 20);
+}
+
+TEST(GridAnalysis, NeighbourAngleAtAFold) {
+    // Two planes tilted +-10 degrees about the image's vertical meet along the column x = 0 (pixel
+    // 320, the edge between columns 7 and 8): 20 degrees between them.
+    Scene scene = test::emptyScene(kCam);
+    std::mt19937 rng(6);
+    const Vector3d left(std::sin(test::radians(10)), 0, std::cos(test::radians(10)));
+    const Vector3d right(-left.x(), left.y(), left.z());
+    ASSERT_NEAR(angleBetweenDegrees(left, right), 20.0, 1e-9);
+    test::addPlane(scene, kCam, left, 3.0 * left.z(), {0, 320, 0, 480}, 0.0, rng);
+    test::addPlane(scene, kCam, right, 3.0 * right.z(), {320, 640, 0, 480}, 0.0, rng);
+    AnalysisOptions o = coarse();
+    o.max_neighbor_deg = 7.0;
+    const GridAnalysis a = analyzeScene(scene, o);
+    // Away from the top and bottom rows a cell next to the fold has 3 of 8 neighbours across it.
+    EXPECT_NEAR(*a.cell(5, 7).neighbor_deg, 3.0 * 20.0 / 8.0, 0.01);
+    EXPECT_NEAR(*a.cell(5, 8).neighbor_deg, 3.0 * 20.0 / 8.0, 0.01);
+    EXPECT_NEAR(*a.cell(0, 7).neighbor_deg, 2.0 * 20.0 / 5.0, 0.01);  // 5 neighbours on the top row
+    EXPECT_NEAR(*a.cell(5, 3).neighbor_deg, 0.0, 0.01);
+    EXPECT_EQ(a.cell(5, 7).reasons, static_cast<std::uint32_t>(kNeighborsDiffer));
+    EXPECT_EQ(a.cell(5, 6).verdict, Verdict::Safe);
+    EXPECT_NEAR(a.cell(5, 6).slope_deg, 10.0, 0.01);
+}
+
+TEST(GridAnalysis, OneAndTwoThreadsGiveTheSameResult) {
+    Scene scene = test::emptyScene(kCam);
+    std::mt19937 rng(7);
+    for (int i = 0; i < 480; ++i)
+        for (int j = 0; j < 640; ++j) {
+            const bool on_box = j >= 100 && j < 230 && i >= 300 && i < 420;
+            test::addPlane(scene, kCam, test::tiltedNormal(Vector3d(0, 0, 1), 4.0, 30.0), on_box ? 2.5 : 3.0,
+                           {j, j + 1, i, i + 1}, 3e-4, rng, 0.7);
+        }
+    AnalysisOptions o;  // 30 x 30
+    o.threads = 1;
+    const GridAnalysis one = analyzeScene(scene, o);
+    o.threads = 2;
+    const GridAnalysis two = analyzeScene(scene, o);
+    ASSERT_EQ(one.cells.size(), two.cells.size());
+    EXPECT_GT(one.count(Verdict::Safe), 0);
+    EXPECT_GT(one.count(Verdict::Unsafe), 0);
+    for (std::size_t k = 0; k < one.cells.size(); ++k) {
+        const CellResult &x = one.cells[k], &y = two.cells[k];
+        ASSERT_EQ(x.points, y.points);
+        EXPECT_EQ(x.verdict, y.verdict);
+        EXPECT_EQ(x.reasons, y.reasons);
+        EXPECT_EQ(x.normal, y.normal);
+        EXPECT_EQ(x.centroid, y.centroid);
+        EXPECT_EQ(x.slope_deg, y.slope_deg);
+        EXPECT_EQ(x.slope_sigma_deg, y.slope_sigma_deg);
+        EXPECT_EQ(x.neighbor_deg, y.neighbor_deg);
+        EXPECT_EQ(x.kurtosis, y.kurtosis);
+        EXPECT_EQ(x.rms_m, y.rms_m);
+        EXPECT_EQ(x.max_residual_m, y.max_residual_m);
+        EXPECT_EQ(x.size_m, y.size_m);
+        for (int m = 0; m < 4; ++m) EXPECT_EQ(x.corners[m], y.corners[m]);
+    }
+    ASSERT_EQ(one.sites.size(), two.sites.size());
+    for (std::size_t k = 0; k < one.sites.size(); ++k) {
+        EXPECT_EQ(one.sites[k].row, two.sites[k].row);
+        EXPECT_EQ(one.sites[k].col, two.sites[k].col);
+        EXPECT_EQ(one.sites[k].score, two.sites[k].score);
+    }
+}
+
+TEST(GridAnalysis, CellsMatchFittingTheirPointsDirectly) {
+    const Scene scene = groundScene(3e-4, 8);
+    AnalysisOptions o = coarse();
+    o.fit = FitMethod::Tls;
+    const GridAnalysis a = analyzeScene(scene, o);
+    const auto fit = fitPlane(scene.points, a.binning.cell(7, 2), FitMethod::Tls, o.up);
+    ASSERT_TRUE(fit);
+    EXPECT_LT(angleBetweenDegrees(fit->normal, a.cell(7, 2).normal), 1e-9);
+    EXPECT_NEAR(slopeSigmaDegrees(*fit, o.up), a.cell(7, 2).slope_sigma_deg, 1e-9);
+}
+
+TEST(GridAnalysis, PointsOutsideTheImageAreIgnored) {
+    Scene scene = groundScene(0.0);
+    Point stray = scene.points.front();
+    stray.j = 700;
+    scene.points.push_back(stray);
+    stray.j = 3;
+    stray.i = -1;
+    scene.points.push_back(stray);
+    const GridAnalysis a = analyzeScene(scene, coarse());
+    int total = 0;
+    for (const CellResult& c : a.cells) total += c.points;
+    EXPECT_EQ(total, 640 * 480);
+}
+
+TEST(GridAnalysis, OptionsAreChecked) {
+    const Scene scene = groundScene(0.0);
+    AnalysisOptions o;
+    o.rows = 0;
+    EXPECT_THROW(analyzeScene(scene, o), OptionsError);
+    o = AnalysisOptions{};
+    o.up = Vector3d(0, 0, 5);  // normalised, not rejected
+    const GridAnalysis a = analyzeScene(scene, o);
+    EXPECT_NEAR(a.options.up.norm(), 1.0, 1e-15);
+}
+
+TEST(GridAnalysis, NamesOfVerdictsAndReasons) {
+    EXPECT_STREQ(toString(Verdict::Safe), "safe");
+    EXPECT_STREQ(toString(Verdict::Unsafe), "unsafe");
+    EXPECT_STREQ(toString(Verdict::Unknown), "unknown");
+    EXPECT_EQ(reasonNames(kTooRough | kTooFewPoints | kNoNeighbors),
+              (std::vector<std::string>{"too_few_points", "too_rough", "no_neighbors"}));
+    EXPECT_EQ(reasonNames(kNoPlane | kTooSteep | kSlopeUncertain | kNeighborsDiffer),
+              (std::vector<std::string>{"no_plane", "too_steep", "slope_uncertain", "neighbors_differ"}));
+    EXPECT_TRUE(reasonNames(0).empty());
+}
+
+}  // namespace
+}  // namespace landsite

@@ -1,0 +1,204 @@
+// The viewer without its window: loading and re-analysis off the caller's thread, a bad file
+// leaving the scene on show, the home pose fitted on load, saving without overwriting.
+#include "landsite/app/ViewerSession.h"
+
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "TestScene.h"
+#include "landsite/core/Error.h"
+#include "landsite/io/DataSet.h"
+#include "landsite/render/Camera.h"
+
+namespace landsite::app {
+namespace {
+
+AnalysisOptions fiveByFive() {
+    AnalysisOptions o;
+    o.rows = 5;
+    o.cols = 5;
+    o.threads = 1;
+    return o;
+}
+
+// Waits for the workers and takes what they finished, as the window's next frame would.
+ViewerSession::Changes settle(ViewerSession& session) {
+    ViewerSession::Changes all;
+    for (int k = 0; k < 3; ++k) {  // a load may queue an analysis when it is taken
+        session.waitIdle();
+        const auto changes = session.poll();
+        all.scene |= changes.scene;
+        all.analysis |= changes.analysis;
+    }
+    return all;
+}
+
+class ViewerSessionTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        scene_path = folder / "ramp.ppm";
+        writeDataSet(test::makeRampScene(), scene_path);
+    }
+    test::TempFolder folder;
+    std::filesystem::path scene_path;
+};
+
+TEST_F(ViewerSessionTest, OpeningRunsInTheBackgroundAndFitsTheHomePose) {
+    ViewerSession session(fiveByFive(), folder.path());
+    session.setAspect(2.0f);
+    session.view().selection = {{0, 0}};
+    session.view().camera.yaw = 40.0f;
+    session.open(scene_path);
+    EXPECT_EQ(session.scene(), nullptr);  // nothing until poll() takes it
+    const auto changes = settle(session);
+    EXPECT_TRUE(changes.scene);
+    EXPECT_TRUE(changes.analysis);
+    ASSERT_NE(session.scene(), nullptr);
+    ASSERT_NE(session.analysis(), nullptr);
+    EXPECT_EQ(session.scene()->points.size(), test::makeRampScene().points.size());
+    EXPECT_EQ(session.analysis()->rows(), 5);
+    EXPECT_EQ(session.sceneName(), "ramp.ppm");
+    EXPECT_GT(session.loadMs(), 0.0);
+
+    const CameraPose fitted = fitCameraToScene(*session.scene(), 2.0f, 45.0f);
+    EXPECT_FLOAT_EQ(session.view().home.z, fitted.z);
+    EXPECT_FLOAT_EQ(session.view().home.pivot_x, fitted.pivot_x);
+    EXPECT_FLOAT_EQ(session.view().camera.z, fitted.z);
+    EXPECT_FLOAT_EQ(session.view().camera.yaw, 0.0f);
+    EXPECT_TRUE(session.view().selection.empty());  // a new scene starts unselected
+    EXPECT_FALSE(session.loadProgress());
+    ASSERT_FALSE(session.messages().empty());
+    EXPECT_FALSE(session.messages().back().error);
+    EXPECT_NE(session.messages().back().text.find("opened ramp.ppm"), std::string::npos);
+
+    // The test scene is flat in the middle and steep on the right.
+    EXPECT_EQ(session.analysis()->cell(2, 2).verdict, Verdict::Safe);
+    EXPECT_EQ(session.analysis()->cell(2, 4).verdict, Verdict::Unsafe);
+}
+
+TEST_F(ViewerSessionTest, AFileThatFailsToLoadLeavesTheSceneAndSaysWhy) {
+    ViewerSession session(fiveByFive(), folder.path());
+    session.open(scene_path);
+    settle(session);
+    const Scene* shown = session.scene();
+    ASSERT_NE(shown, nullptr);
+    const auto broken = folder / "broken.ppm";
+    std::ofstream(broken) << "P6\n#pointcount=3\n#1 2 3\n";
+    session.open(broken);
+    settle(session);
+    EXPECT_EQ(session.scene(), shown);
+    EXPECT_EQ(session.sceneName(), "ramp.ppm");
+    ASSERT_FALSE(session.messages().empty());
+    EXPECT_TRUE(session.messages().back().error);
+    EXPECT_NE(session.messages().back().text.find("broken.ppm"), std::string::npos);
+
+    session.open(folder / "missing.ppm");
+    settle(session);
+    EXPECT_EQ(session.scene(), shown);
+    EXPECT_NE(session.messages().back().text.find("missing.ppm"), std::string::npos);
+}
+
+TEST_F(ViewerSessionTest, NewLimitsReanalyseTheScene) {
+    ViewerSession session(fiveByFive(), folder.path());
+    session.open(scene_path);
+    settle(session);
+    ASSERT_EQ(session.analysis()->cell(2, 4).verdict, Verdict::Unsafe);
+    const GridAnalysis* before = session.analysis();
+    const Scene* scene = session.scene();
+
+    AnalysisOptions steep = session.options();
+    steep.max_slope_deg = 60;
+    steep.max_neighbor_deg = 60;
+    session.setOptions(steep);
+    const auto changes = settle(session);
+    EXPECT_TRUE(changes.analysis);
+    EXPECT_FALSE(changes.scene);
+    EXPECT_EQ(session.scene(), scene);  // the same scene, analysed again
+    EXPECT_NE(session.analysis(), before);
+    EXPECT_DOUBLE_EQ(session.analysis()->options.max_slope_deg, 60.0);
+    EXPECT_EQ(session.analysis()->cell(2, 4).verdict, Verdict::Safe);  // 40 degrees < 60
+}
+
+TEST_F(ViewerSessionTest, TheLastOfManyQuickChangesWins) {
+    ViewerSession session(fiveByFive(), folder.path());
+    session.open(scene_path);
+    settle(session);
+    AnalysisOptions o = session.options();
+    for (int rows = 2; rows <= 9; ++rows) {
+        o.rows = rows;
+        session.setOptions(o);
+    }
+    settle(session);
+    EXPECT_EQ(session.analysis()->rows(), 9);
+    EXPECT_EQ(session.analysis()->cells.size(), 9u * 5u);
+}
+
+TEST_F(ViewerSessionTest, LimitsChangedDuringALoadApplyToTheLoadedScene) {
+    ViewerSession session(fiveByFive(), folder.path());
+    session.open(scene_path);
+    AnalysisOptions o = session.options();
+    o.cols = 7;
+    session.setOptions(o);  // no scene yet: remembered, applied when the load lands
+    settle(session);
+    ASSERT_NE(session.analysis(), nullptr);
+    EXPECT_EQ(session.analysis()->cols(), 7);
+}
+
+TEST_F(ViewerSessionTest, BadLimitsAreRefusedWithAMessage) {
+    ViewerSession session(fiveByFive(), folder.path());
+    AnalysisOptions bad = session.options();
+    bad.rows = 0;
+    session.setOptions(bad);
+    EXPECT_EQ(session.options().rows, 5);
+    ASSERT_FALSE(session.messages().empty());
+    EXPECT_TRUE(session.messages().back().error);
+    EXPECT_NE(session.messages().back().text.find("--grid"), std::string::npos);
+}
+
+TEST_F(ViewerSessionTest, AGridChangeDropsSelectedCellsOutsideIt) {
+    ViewerSession session(fiveByFive(), folder.path());
+    session.open(scene_path);
+    settle(session);
+    session.view().selection = {{1, 1}, {4, 4}};
+    AnalysisOptions o = session.options();
+    o.rows = o.cols = 3;
+    session.setOptions(o);
+    settle(session);
+    EXPECT_EQ(session.view().selection, (std::set<CellId>{{1, 1}}));
+}
+
+TEST_F(ViewerSessionTest, SaveWritesATimestampedDataSetAndNeverOverwrites) {
+    ViewerSession session(fiveByFive(), folder.path());
+    EXPECT_FALSE(session.save());  // nothing open
+    EXPECT_TRUE(session.messages().back().error);
+    session.open(scene_path);
+    settle(session);
+    const auto first = session.save();
+    const auto second = session.save();
+    ASSERT_TRUE(first);
+    ASSERT_TRUE(second);
+    EXPECT_NE(*first, *second);
+    EXPECT_EQ(first->parent_path(), folder.path());
+    EXPECT_EQ(first->filename(), "1215000000.ppm");
+    const Scene again = readDataSet(*second);
+    EXPECT_EQ(again.points.size(), session.scene()->points.size());
+    EXPECT_EQ(again.timestamp, 1215000000);
+}
+
+TEST_F(ViewerSessionTest, CaptureSaysThereIsNoSource) {
+    ViewerSession session(fiveByFive(), folder.path());
+    session.capture();
+    ASSERT_FALSE(session.messages().empty());
+    EXPECT_EQ(session.messages().back().text, "no capture source configured (use --source)");
+    EXPECT_TRUE(session.messages().back().error);
+}
+
+TEST(ViewerSession, BadStartingLimitsThrow) {
+    AnalysisOptions bad;
+    bad.max_slope_deg = 0;
+    EXPECT_THROW(ViewerSession(bad, "."), OptionsError);
+}
+
+}  // namespace
+}  // namespace landsite::app

@@ -1,0 +1,160 @@
+// The viewer in a real window: `landsite view` under Xvfb, driven with xdotool (keys, a click, a
+// drag, the wheel), checked through its --report-state JSON and its own screenshots' pixels.
+// Skips only when xvfb-run or xdotool is not installed.
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "TestScene.h"
+#include "landsite/io/DataSet.h"
+
+namespace landsite {
+namespace {
+
+const std::filesystem::path kLandsite = std::filesystem::path(LANDSITE_BINARY_DIR) / "landsite";
+
+bool onPath(const std::string& program) {
+    return std::system(("command -v " + program + " > /dev/null 2>&1").c_str()) == 0;
+}
+
+std::string readText(const std::filesystem::path& path) {
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+// Runs a shell command; returns its exit status (or -1 when it did not exit normally).
+int run(const std::string& command) {
+    const int status = std::system(command.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string quoted(const std::filesystem::path& path) { return "'" + path.string() + "'"; }
+
+// The mean colour of a 9 x 9 patch at the image's centre, as (r, g, b).
+cv::Vec3d centreColour(const std::filesystem::path& png) {
+    const cv::Mat image = cv::imread(png.string(), cv::IMREAD_COLOR);
+    if (image.empty()) return {-1, -1, -1};
+    const cv::Rect patch(image.cols / 2 - 4, image.rows / 2 - 4, 9, 9);
+    const cv::Scalar bgr = cv::mean(image(patch));
+    return {bgr[2], bgr[1], bgr[0]};
+}
+
+class ViewerWindowTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        scene = folder / "ramp.ppm";
+        writeDataSet(test::makeRampScene(), scene);
+        out = folder / "out";
+        std::filesystem::create_directory(out);
+    }
+    test::TempFolder folder;
+    std::filesystem::path scene, out;
+};
+
+TEST_F(ViewerWindowTest, KeysClickDragAndWheelUnderXvfb) {
+    if (!onPath("xvfb-run") || !onPath("xdotool") || !onPath("Xvfb"))
+        GTEST_SKIP() << "xvfb-run, Xvfb or xdotool is not installed: the real-window test cannot run";
+    ASSERT_TRUE(std::filesystem::exists(kLandsite)) << kLandsite;
+
+    const auto state = folder / "state.json";
+    const auto script = folder / "drive.sh";
+    // Everything that talks to the X server runs inside the one xvfb-run. The window is
+    // 1000 x 700; once the panel is hidden (Tab) the view's centre is the window's, where the
+    // home pose puts the middle of the cloud: cell (2, 2) of the 5 x 5 grid.
+    std::ofstream(script) << R"(set -u
+shots() { ls "$OUT"/*.png 2>/dev/null | wc -l; }
+wait_shots() { for i in $(seq 100); do [ "$(shots)" -ge "$1" ] && return 0; sleep 0.1; done; echo "no screenshot $1" >&2; return 1; }
+"$LANDSITE" view "$SCENE" --grid 5x5 --size 1000x700 --output-dir "$OUT" --report-state "$STATE" &
+pid=$!
+wid=$(timeout 60 xdotool search --sync --name 'ramp\.ppm$' | head -n 1)
+[ -n "$wid" ] || { echo "the window never showed the loaded scene" >&2; kill $pid; exit 3; }
+xdotool windowfocus "$wid"; sleep 0.3
+xdotool key --delay 120 3 F1; sleep 0.3
+xdotool key F12; wait_shots 1
+xdotool key F3; sleep 0.3
+xdotool key F12; wait_shots 2
+xdotool key --delay 120 t Tab; sleep 0.3
+xdotool mousemove --window "$wid" 500 350; sleep 0.3
+xdotool click 1; sleep 0.3
+xdotool key F12; wait_shots 3
+xdotool mousedown 1; sleep 0.1
+for i in 1 2 3 4; do xdotool mousemove_relative -- 25 0; sleep 0.05; done
+sleep 0.1; xdotool mouseup 1; sleep 0.2
+xdotool click 4; sleep 0.3
+xdotool key Escape
+for i in $(seq 100); do kill -0 $pid 2>/dev/null || break; sleep 0.1; done
+wait $pid
+)";
+    const std::string command = "cd " + quoted(folder.path()) + " && LANDSITE=" + quoted(kLandsite) +
+                                " SCENE=" + quoted(scene) + " OUT=" + quoted(out) + " STATE=" + quoted(state) +
+                                " timeout 150 xvfb-run -a -s '-screen 0 1280x1024x24' sh " + quoted(script) +
+                                " > " + quoted(folder / "log.txt") + " 2>&1";
+    const int status = run(command);
+    const std::string log = readText(folder / "log.txt");
+    ASSERT_EQ(status, 0) << log;
+    ASSERT_TRUE(std::filesystem::exists(state)) << log;
+
+    const nlohmann::json report = nlohmann::json::parse(readText(state));
+    const nlohmann::json& view = report["view"];
+    EXPECT_EQ(view["mode"], "3d");                                    // key 3
+    EXPECT_EQ(view["color"], "threshold");                            // F1, then F3
+    EXPECT_EQ(view["sticky_selection"], false);                       // T
+    EXPECT_EQ(report["panel_visible"], false);                        // Tab
+    EXPECT_EQ(view["selection"], nlohmann::json::parse("[[2, 2]]"));  // the click
+    EXPECT_EQ(view["last_selected"], nlohmann::json::parse("[2, 2]"));
+    EXPECT_NE(report["title"].get<std::string>().find("cell (2, 2): slope"), std::string::npos) << report["title"];
+    EXPECT_NE(report["title"].get<std::string>().find(", safe"), std::string::npos) << report["title"];
+    EXPECT_EQ(report["analysis"]["rows"], 5);
+    // The left drag of 100 pixels to the right turned yaw by -50 degrees (half a degree a pixel)
+    // and was not taken for a click; the wheel notch brought the cloud nearer.
+    EXPECT_NEAR(view["camera"]["yaw"].get<double>(), -50.0, 1.0);
+    EXPECT_NEAR(view["camera"]["pitch"].get<double>(), 0.0, 1.0);
+    EXPECT_LT(view["camera"]["z"].get<double>(), view["home"]["z"].get<double>());
+    EXPECT_NEAR(view["camera"]["z"].get<double>(), 0.9 * view["home"]["z"].get<double>(), 0.02);
+
+    // The screenshots: F1 colours the flat middle cell by slope (viridis' dark purple end), F3
+    // by verdict (safe: green), and once clicked it is drawn blue.
+    const auto shots = report["screenshots"];
+    ASSERT_EQ(shots.size(), 3u) << log;
+    for (const auto& shot : shots) EXPECT_EQ(std::filesystem::path(shot.get<std::string>()).parent_path(), out);
+    const cv::Vec3d slope = centreColour(shots[0].get<std::string>());
+    const cv::Vec3d verdict = centreColour(shots[1].get<std::string>());
+    const cv::Vec3d selected = centreColour(shots[2].get<std::string>());
+    EXPECT_GT(slope[2], slope[1] + 20) << "slope colour " << slope;       // purple: blue over green
+    EXPECT_LT(slope[1], 90) << "slope colour " << slope;
+    EXPECT_GT(verdict[1], verdict[0] + 40) << "verdict colour " << verdict;  // green
+    EXPECT_GT(verdict[1], verdict[2] + 40) << "verdict colour " << verdict;
+    EXPECT_GT(selected[2], selected[0] + 80) << "selected colour " << selected;  // blue
+    EXPECT_GT(selected[2], selected[1] + 60) << "selected colour " << selected;
+    // The panel was hidden for the third: it is the whole window wide.
+    EXPECT_EQ(cv::imread(shots[2].get<std::string>()).cols, 1000);
+    EXPECT_LT(cv::imread(shots[0].get<std::string>()).cols, 1000);
+}
+
+TEST_F(ViewerWindowTest, WithoutADisplayItFailsWithOneLine) {
+    ASSERT_TRUE(std::filesystem::exists(kLandsite)) << kLandsite;
+    const auto err = folder / "err.txt";
+    const int status = run("env -u DISPLAY -u WAYLAND_DISPLAY " + quoted(kLandsite) + " view " + quoted(scene) +
+                           " > /dev/null 2> " + quoted(err));
+    EXPECT_EQ(status, 1);
+    const std::string message = readText(err);
+    EXPECT_EQ(message.rfind("landsite: error: no display", 0), 0u) << message;
+    EXPECT_NE(message.find("landsite render"), std::string::npos) << message;
+    EXPECT_EQ(std::count(message.begin(), message.end(), '\n'), 1) << message;
+}
+
+}  // namespace
+}  // namespace landsite

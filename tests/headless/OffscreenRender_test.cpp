@@ -1,0 +1,508 @@
+// The renderer's pictures, read back from an EGL offscreen framebuffer and checked pixel by pixel
+// against what the view model, the colour map and an independent GLM projection say.
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include <epoxy/gl.h>
+#include <glm/gtc/matrix_transform.hpp>
+#include <gtest/gtest.h>
+
+#include "landsite/analysis/GridAnalysis.h"
+#include "landsite/headless/OffscreenContext.h"
+#include "landsite/render/Camera.h"
+#include "landsite/render/ColorBarImage.h"
+#include "landsite/render/Renderer.h"
+#include "landsite/render/ViewModel.h"
+
+namespace landsite {
+namespace {
+
+struct Rgb8 {
+    int r, g, b;
+};
+
+class Picture {
+public:
+    Picture(std::vector<std::uint8_t> rgb, int width, int height)
+        : rgb_(std::move(rgb)), width_(width), height_(height) {}
+    Rgb8 at(int x, int y) const {
+        const std::size_t k = (static_cast<std::size_t>(y) * width_ + x) * 3;
+        return {rgb_[k], rgb_[k + 1], rgb_[k + 2]};
+    }
+    const std::vector<std::uint8_t>& bytes() const { return rgb_; }
+
+private:
+    std::vector<std::uint8_t> rgb_;
+    int width_, height_;
+};
+
+// What the 2D shader gives for an image colour tinted by `tint` at `strength` (8-bit).
+Rgb8 blend(Rgb8 image, const Rgba& tint, float strength) {
+    auto mix = [&](int v, float t) {
+        return static_cast<int>(std::lround((v / 255.0f * (1 - strength) + t * strength) * 255.0f));
+    };
+    return {mix(image.r, tint.r), mix(image.g, tint.g), mix(image.b, tint.b)};
+}
+
+Rgb8 toRgb8(const Rgba& c) {
+    return {static_cast<int>(std::lround(c.r * 255)), static_cast<int>(std::lround(c.g * 255)),
+            static_cast<int>(std::lround(c.b * 255))};
+}
+
+::testing::AssertionResult near(Rgb8 got, Rgb8 want, int tolerance) {
+    if (std::abs(got.r - want.r) <= tolerance && std::abs(got.g - want.g) <= tolerance &&
+        std::abs(got.b - want.b) <= tolerance)
+        return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure() << "got (" << got.r << "," << got.g << "," << got.b
+                                         << "), want (" << want.r << "," << want.g << ","
+                                         << want.b << ") within " << tolerance;
+}
+
+// The scene of the pixel tests: a 160 x 120 pinhole view (f = 160 px) of ground 3 m away, flat in
+// the left half of the image and rising at 40 degrees in the right half, one point per pixel,
+// the fold on the boundary between grid columns 3 and 4 of a 6 x 8 grid (20 x 20 px cells).
+constexpr int kW = 160, kH = 120, kRows = 6, kCols = 8;
+constexpr double kF = 160.0, kCx = 80.0, kCy = 60.0, kHeight = 3.0, kSteepDeg = 40.0;
+
+Scene foldScene(bool patterned_image) {
+    Scene scene;
+    scene.image = Image(kW, kH);
+    const double t = std::tan(kSteepDeg * M_PI / 180.0);
+    for (int i = 0; i < kH; ++i)
+        for (int j = 0; j < kW; ++j) {
+            const double u = (j + 0.5 - kCx) / kF, v = (i + 0.5 - kCy) / kF;
+            const double z = u < 0 ? kHeight : kHeight / (1.0 - t * u);  // z = h + t x beyond the fold
+            Point p;
+            p.x = static_cast<float>(u * z);
+            p.y = static_cast<float>(v * z);
+            p.z = static_cast<float>(z);
+            p.i = i;
+            p.j = j;
+            const std::size_t k = scene.image.sampleIndex(i, j);
+            if (patterned_image) {
+                // Every pixel differs from its neighbours, so a shift of one shows.
+                scene.image.rgb[k + 0] = static_cast<std::uint16_t>((j * 37 + i * 11) % 256);
+                scene.image.rgb[k + 1] = static_cast<std::uint16_t>((i * 53 + j * 5) % 256);
+                scene.image.rgb[k + 2] = static_cast<std::uint16_t>((i * j * 7 + 13) % 256);
+            } else {
+                scene.image.rgb[k + 0] = scene.image.rgb[k + 1] = scene.image.rgb[k + 2] = 128;
+            }
+            p.r = scene.image.rgb[k + 0];
+            p.g = scene.image.rgb[k + 1];
+            p.b = scene.image.rgb[k + 2];
+            scene.points.push_back(p);
+        }
+    return scene;
+}
+
+AnalysisOptions foldOptions() {
+    AnalysisOptions options;
+    options.rows = kRows;
+    options.cols = kCols;
+    options.threads = 1;
+    return options;
+}
+
+std::filesystem::path shaderDir() { return findShaderDir(LANDSITE_SOURCE_DIR "/shaders"); }
+
+// One context and renderer per test; skips when the machine has no EGL at all.
+class OffscreenRender : public ::testing::Test {
+protected:
+    void SetUp() override {
+        try {
+            context_ = std::make_unique<OffscreenContext>(OffscreenOptions{kW, kH, 0});
+        } catch (const EglUnavailable& e) {
+            GTEST_SKIP() << "no EGL on this machine: " << e.what();
+        }
+        renderer_ = std::make_unique<Renderer>(shaderDir());
+    }
+
+    Picture render(const ViewState& view, int width = kW, int height = kH) {
+        context_->resize(width, height);
+        renderer_->draw(view, width, height);
+        return Picture(context_->readRgb(), width, height);
+    }
+
+    std::unique_ptr<OffscreenContext> context_;
+    std::unique_ptr<Renderer> renderer_;
+};
+
+// Centre pixel of a grid cell of the fold scene, at image size.
+int cellCentreX(int col) { return col * (kW / kCols) + kW / kCols / 2; }
+int cellCentreY(int row) { return row * (kH / kRows) + kH / kRows / 2; }
+
+TEST_F(OffscreenRender, ThresholdModeTintsSafeCellsGreenAndUnsafeCellsRed) {
+    const Scene scene = foldScene(false);
+    const GridAnalysis analysis = analyzeScene(scene, foldOptions());
+    ASSERT_EQ(analysis.cell(2, 1).verdict, Verdict::Safe);
+    ASSERT_EQ(analysis.cell(2, 6).verdict, Verdict::Unsafe);
+    ASSERT_NEAR(analysis.cell(2, 6).slope_deg, kSteepDeg, 1.0);
+    renderer_->setScene(scene, analysis);
+    ViewState view;
+    view.color = ColorMode::Threshold;
+    view.show_color_bar = false;
+    const Picture pic = render(view);
+
+    const Rgb8 safe = pic.at(cellCentreX(1), cellCentreY(2));
+    const Rgb8 unsafe = pic.at(cellCentreX(6), cellCentreY(2));
+    EXPECT_GT(safe.g, safe.r + 30);
+    EXPECT_GT(safe.g, safe.b + 30);
+    EXPECT_GT(unsafe.r, unsafe.g + 30);
+    EXPECT_GT(unsafe.r, unsafe.b + 30);
+    EXPECT_TRUE(near(safe, blend({128, 128, 128}, kSafeColor, view.tint_opacity), 2));
+    EXPECT_TRUE(near(unsafe, blend({128, 128, 128}, kUnsafeColor, view.tint_opacity), 2));
+}
+
+TEST_F(OffscreenRender, SelectedCellIsBlueIn2D) {
+    const Scene scene = foldScene(false);
+    const GridAnalysis analysis = analyzeScene(scene, foldOptions());
+    renderer_->setScene(scene, analysis);
+    ViewState view;
+    view.show_color_bar = false;
+    view.overlay3d = false;  // the overlay's points would cover the cell
+    view.selection = {{2, 1}, {4, 6}};
+    const Picture pic = render(view);
+    for (const CellId& id : view.selection) {
+        const Rgb8 c = pic.at(cellCentreX(id.second), cellCentreY(id.first));
+        EXPECT_GT(c.b, c.r + 60) << "cell " << id.first << "," << id.second;
+        EXPECT_GT(c.b, c.g + 40) << "cell " << id.first << "," << id.second;
+        EXPECT_TRUE(near(c, blend({128, 128, 128}, kSelectedColor, 0.6f), 2));
+    }
+    // A cell not selected keeps its verdict colour.
+    const Rgb8 other = pic.at(cellCentreX(0), cellCentreY(2));
+    EXPECT_GT(other.g, other.b);
+}
+
+TEST_F(OffscreenRender, TwoDAtImageSizeIsTheImagePixelForPixel) {
+    const Scene scene = foldScene(true);
+    renderer_->setScene(scene, analyzeScene(scene, foldOptions()));
+    ViewState view;
+    view.tint_opacity = 0.0f;
+    view.show_color_bar = false;
+    const Picture pic = render(view);
+    const std::vector<std::uint8_t> want = scene.image.toRgb8();
+    int worst = 0;
+    for (std::size_t k = 0; k < want.size(); ++k)
+        worst = std::max(worst, std::abs(static_cast<int>(pic.bytes()[k]) - want[k]));
+    EXPECT_LE(worst, 1) << "the 2D view is not the image pixel for pixel";
+    EXPECT_EQ(renderer_->imageRect(kW, kH).x, 0.0f);
+    EXPECT_EQ(renderer_->imageRect(kW, kH).width, static_cast<float>(kW));
+}
+
+TEST_F(OffscreenRender, TwoDKeepsTheImageAspectInAWideViewport) {
+    const Scene scene = foldScene(true);
+    renderer_->setScene(scene, analyzeScene(scene, foldOptions()));
+    ViewState view;
+    view.tint_opacity = 0.0f;
+    view.show_color_bar = false;
+    const Picture pic = render(view, 2 * kW + 40, 2 * kH);  // scale 2, 20 px bars either side
+    const Renderer::ImageRect rect = renderer_->imageRect(2 * kW + 40, 2 * kH);
+    EXPECT_EQ(rect.x, 20.0f);
+    EXPECT_EQ(rect.width, 2.0f * kW);
+    const Rgb8 bg = {static_cast<int>(std::lround(kBackground[0] * 255)),
+                     static_cast<int>(std::lround(kBackground[1] * 255)),
+                     static_cast<int>(std::lround(kBackground[2] * 255))};
+    EXPECT_TRUE(near(pic.at(5, kH), bg, 1));
+    EXPECT_TRUE(near(pic.at(2 * kW + 35, kH), bg, 1));
+}
+
+TEST_F(OffscreenRender, ColorBarEndsHaveTheMapsEndColours) {
+    const Scene scene = foldScene(false);
+    const GridAnalysis analysis = analyzeScene(scene, foldOptions());
+    renderer_->setScene(scene, analysis);
+    ViewState view;
+    view.color = ColorMode::Slope;
+    const int w = 2 * kW, h = 2 * kH;
+    const Picture pic = render(view, w, h);
+    // Where the bar is, from the same view model the renderer used.
+    const ColorBarImage bar = drawColorBar(buildViewModel(analysis, view).bar, colorBarScale(w, h));
+    const ColorBarPlacement place = placeColorBar(bar, w, h);
+    ASSERT_TRUE(place.visible);
+    const int x = place.x + (bar.bar_x0 + bar.bar_x1) / 2;
+    std::uint8_t top[3], bottom[3];
+    viridisEntry(255, top);
+    viridisEntry(0, bottom);
+    EXPECT_TRUE(near(pic.at(x, place.y + bar.bar_y0), {top[0], top[1], top[2]}, 1));
+    EXPECT_TRUE(near(pic.at(x, place.y + bar.bar_y1 - 1), {bottom[0], bottom[1], bottom[2]}, 1));
+    // The limit's tick is white across the gradient.
+    EXPECT_TRUE(near(pic.at(x, place.y + bar.threshold_y), {255, 255, 255}, 1));
+}
+
+TEST_F(OffscreenRender, ThreeDPlanesTakeTheColourModeAndHideWithB) {
+    const Scene scene = foldScene(false);
+    const GridAnalysis analysis = analyzeScene(scene, foldOptions());
+    renderer_->setScene(scene, analysis);
+    ViewState view;
+    view.mode = ViewMode::View3D;
+    view.color = ColorMode::Threshold;
+    view.show_color_bar = false;
+    view.camera = fitCameraToScene(scene, static_cast<float>(kW) / kH);
+    // Project the centroid of a safe and of an unsafe cell with GLM.
+    const glm::mat4 m = projectionMatrix(view.camera, static_cast<float>(kW) / kH) *
+                        viewMatrix(view.camera);
+    auto pixelOf = [&](const Eigen::Vector3d& p) {
+        const glm::vec4 c = m * glm::vec4(p.x(), p.y(), p.z(), 1.0);
+        return std::pair<int, int>{static_cast<int>((c.x / c.w * 0.5 + 0.5) * kW),
+                                   static_cast<int>((0.5 - c.y / c.w * 0.5) * kH)};
+    };
+    const auto [sx, sy] = pixelOf(analysis.cell(2, 1).centroid);
+    const auto [ux, uy] = pixelOf(analysis.cell(2, 6).centroid);
+    Picture pic = render(view);
+    EXPECT_TRUE(near(pic.at(sx, sy), toRgb8(kSafeColor), 2));
+    EXPECT_TRUE(near(pic.at(ux, uy), toRgb8(kUnsafeColor), 2));
+    view.show_planes = false;
+    pic = render(view);
+    EXPECT_TRUE(near(pic.at(sx, sy), {128, 128, 128}, 2));  // the grey cloud under the plane
+}
+
+// A cloud of a few coloured points and a hand-made 2 x 2 analysis without planes.
+struct PointsFixture {
+    Scene scene;
+    GridAnalysis analysis;
+};
+
+PointsFixture fourPoints() {
+    PointsFixture f;
+    f.scene.image = Image(4, 4);
+    const float xyz[4][3] = {{-0.4f, -0.3f, 3.0f}, {0.5f, -0.2f, 3.5f}, {-0.3f, 0.4f, 2.5f},
+                             {0.35f, 0.3f, 4.0f}};
+    const int rgb[4][3] = {{255, 0, 0}, {0, 255, 0}, {0, 0, 255}, {255, 255, 0}};
+    for (int k = 0; k < 4; ++k) {
+        Point p;
+        p.x = xyz[k][0];
+        p.y = xyz[k][1];
+        p.z = xyz[k][2];
+        p.r = static_cast<float>(rgb[k][0]);
+        p.g = static_cast<float>(rgb[k][1]);
+        p.b = static_cast<float>(rgb[k][2]);
+        p.i = (k / 2) * 2;  // point k in cell (k / 2, k % 2)
+        p.j = (k % 2) * 2;
+        f.scene.points.push_back(p);
+    }
+    f.analysis.options.rows = 2;
+    f.analysis.options.cols = 2;
+    f.analysis.cells.resize(4);
+    return f;
+}
+
+CameraPose testPose() {
+    CameraPose pose;
+    pose.x = 0.1f;
+    pose.y = -0.05f;
+    pose.z = 3.2f;
+    pose.roll = 8.0f;
+    pose.pitch = -12.0f;
+    pose.yaw = 15.0f;
+    pose.pivot_x = 0.05f;
+    pose.pivot_y = 0.05f;
+    pose.pivot_z = 3.2f;
+    return pose;
+}
+
+// The thesis's projection of a point, composed here with GLM calls of its own.
+std::pair<float, float> projectIndependently(const CameraPose& pose, const Point& p, int w, int h) {
+    glm::mat4 view(1.0f);
+    view = glm::scale(view, glm::vec3(1, -1, -1));
+    view = glm::translate(view, glm::vec3(pose.x, pose.y, pose.z));
+    view = glm::rotate(view, glm::radians(pose.pitch), glm::vec3(1, 0, 0));
+    view = glm::rotate(view, glm::radians(pose.yaw), glm::vec3(0, 1, 0));
+    view = glm::rotate(view, glm::radians(pose.roll), glm::vec3(0, 0, 1));
+    view = glm::translate(view, -glm::vec3(pose.pivot_x, pose.pivot_y, pose.pivot_z));
+    const glm::mat4 proj = glm::perspective(glm::radians(pose.fov_deg), float(w) / h, 0.01f, 1000.0f);
+    const glm::vec4 c = proj * view * glm::vec4(p.x, p.y, p.z, 1.0f);
+    return {(c.x / c.w * 0.5f + 0.5f) * w, (0.5f - c.y / c.w * 0.5f) * h};
+}
+
+TEST_F(OffscreenRender, ThreeDPutsEachPointWhereTheProjectionSays) {
+    const PointsFixture f = fourPoints();
+    renderer_->setScene(f.scene, f.analysis);
+    ViewState view;
+    view.mode = ViewMode::View3D;
+    view.show_color_bar = false;
+    view.point_size = 5.0f;
+    view.camera = testPose();
+    const int w = 200, h = 150;
+    const Picture pic = render(view, w, h);
+    for (const Point& p : f.scene.points) {
+        const auto [x, y] = projectIndependently(view.camera, p, w, h);
+        ASSERT_GT(x, 5.0f);
+        ASSERT_LT(x, w - 5.0f);
+        const Rgb8 want = {static_cast<int>(p.r), static_cast<int>(p.g), static_cast<int>(p.b)};
+        EXPECT_TRUE(near(pic.at(static_cast<int>(x), static_cast<int>(y)), want, 1))
+            << "point at " << x << "," << y;
+        // Five pixels wide: eight pixels off is background again.
+        const Rgb8 bg = {static_cast<int>(std::lround(kBackground[0] * 255)),
+                         static_cast<int>(std::lround(kBackground[1] * 255)),
+                         static_cast<int>(std::lround(kBackground[2] * 255))};
+        EXPECT_TRUE(near(pic.at(static_cast<int>(x) + 8, static_cast<int>(y)), bg, 1));
+    }
+}
+
+TEST_F(OffscreenRender, OrthographicToggleChangesWhereOffCentrePointsLand) {
+    const PointsFixture f = fourPoints();
+    renderer_->setScene(f.scene, f.analysis);
+    ViewState view;
+    view.mode = ViewMode::View3D;
+    view.show_color_bar = false;
+    view.point_size = 3.0f;
+    view.camera = testPose();
+    view.camera.perspective = false;
+    const int w = 200, h = 150;
+    const Picture pic = render(view, w, h);
+    const glm::mat4 m = projectionMatrix(view.camera, float(w) / h) * viewMatrix(view.camera);
+    // The far yellow point: orthographic keeps it where a parallel projection puts it.
+    const Point& p = f.scene.points[3];
+    const glm::vec4 c = m * glm::vec4(p.x, p.y, p.z, 1.0f);
+    EXPECT_NEAR(c.w, 1.0f, 1e-6);  // no perspective divide
+    const int x = static_cast<int>((c.x * 0.5f + 0.5f) * w), y = static_cast<int>((0.5f - c.y * 0.5f) * h);
+    EXPECT_TRUE(near(pic.at(x, y), {255, 255, 0}, 1));
+}
+
+TEST_F(OffscreenRender, PickIn2DGivesTheCellUnderThePixel) {
+    const Scene scene = foldScene(false);
+    renderer_->setScene(scene, analyzeScene(scene, foldOptions()));
+    ViewState view;
+    for (int r = 0; r < kRows; ++r)
+        for (int c = 0; c < kCols; ++c) {
+            const std::optional<CellId> hit = renderer_->pick(view, kW, kH, cellCentreX(c), cellCentreY(r));
+            ASSERT_TRUE(hit.has_value());
+            EXPECT_EQ(*hit, (CellId{r, c}));
+        }
+    // Cell edges: pixel 19 is column 0, pixel 20 column 1.
+    EXPECT_EQ(renderer_->pick(view, kW, kH, 19, 0), (CellId{0, 0}));
+    EXPECT_EQ(renderer_->pick(view, kW, kH, 20, 0), (CellId{0, 1}));
+    EXPECT_EQ(renderer_->pick(view, kW, kH, kW - 1, kH - 1), (CellId{kRows - 1, kCols - 1}));
+    // In a wider viewport the margins hold no cell.
+    EXPECT_FALSE(renderer_->pick(view, kW + 100, kH, 10, kH / 2).has_value());
+    EXPECT_EQ(renderer_->pick(view, kW + 100, kH, 50 + cellCentreX(3), cellCentreY(1)), (CellId{1, 3}));
+    EXPECT_FALSE(renderer_->pick(view, kW, kH, -1, 3).has_value());
+    EXPECT_FALSE(renderer_->pick(view, kW, kH, kW, 3).has_value());
+}
+
+TEST_F(OffscreenRender, PickLeavesTheDrawingFramebufferBound) {
+    const Scene scene = foldScene(false);
+    renderer_->setScene(scene, analyzeScene(scene, foldOptions()));
+    context_->bind();
+    renderer_->pick(ViewState{}, kW, kH, 5, 5);
+    GLint bound = 0, viewport[4] = {0, 0, 0, 0};
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &bound);
+    glGetIntegerv(GL_VIEWPORT, viewport);
+    EXPECT_EQ(static_cast<unsigned>(bound), context_->framebuffer());
+    EXPECT_EQ(viewport[2], kW);
+    EXPECT_EQ(viewport[3], kH);
+}
+
+// Two planes facing the eye (pose zero looks along +z): a small one `near_z` away, a large one
+// behind it. Cell 0 is the small plane unless `swap`.
+GridAnalysis twoPlanes(float small_z, float large_z) {
+    GridAnalysis a;
+    a.options.rows = 1;
+    a.options.cols = 2;
+    a.cells.resize(2);
+    auto square = [](CellResult& c, double half, double z) {
+        c.has_plane = true;
+        c.centroid = {0, 0, z};
+        c.corners = {Eigen::Vector3d(-half, -half, z), Eigen::Vector3d(half, -half, z),
+                     Eigen::Vector3d(half, half, z), Eigen::Vector3d(-half, half, z)};
+    };
+    square(a.cells[0], 0.5, small_z);
+    square(a.cells[1], 1.5, large_z);
+    a.cells[1].col = 1;
+    return a;
+}
+
+TEST_F(OffscreenRender, PickIn3DHonoursOcclusion) {
+    Scene scene;
+    scene.image = Image(2, 1);
+    ViewState view;
+    view.mode = ViewMode::View3D;
+    view.camera = CameraPose{};
+    const int w = 120, h = 120;
+    // At the centre both planes cover the pixel: the nearer wins, whichever cell it is and
+    // whichever is drawn first.
+    renderer_->setScene(scene, twoPlanes(2.0f, 4.0f));
+    EXPECT_EQ(renderer_->pick(view, w, h, w / 2, h / 2), (CellId{0, 0}));
+    renderer_->setScene(scene, twoPlanes(6.0f, 4.0f));  // the small plane now behind the large
+    EXPECT_EQ(renderer_->pick(view, w, h, w / 2, h / 2), (CellId{0, 1}));
+    // Off centre, only the large plane is there (tan 0.3 is past the small one's 0.25 at z = 2).
+    renderer_->setScene(scene, twoPlanes(2.0f, 4.0f));
+    const float edge = 0.3f / std::tan(glm::radians(22.5f));
+    const int x = static_cast<int>((edge * 0.5f + 0.5f) * w);
+    EXPECT_EQ(renderer_->pick(view, w, h, x, h / 2), (CellId{0, 1}));
+    // Hidden planes (key B) cannot be picked.
+    view.show_planes = false;
+    EXPECT_FALSE(renderer_->pick(view, w, h, w / 2, h / 2).has_value());
+}
+
+TEST_F(OffscreenRender, NearerPlaneIsAlsoTheOneDrawn) {
+    Scene scene;
+    scene.image = Image(2, 1);
+    GridAnalysis a = twoPlanes(6.0f, 4.0f);  // cell 0 (small) behind cell 1 (large)
+    a.cells[0].verdict = Verdict::Safe;
+    a.cells[1].verdict = Verdict::Unsafe;
+    renderer_->setScene(scene, a);
+    ViewState view;
+    view.mode = ViewMode::View3D;
+    view.camera = CameraPose{};
+    view.show_color_bar = false;
+    const Picture pic = render(view, 120, 120);
+    EXPECT_TRUE(near(pic.at(60, 60), toRgb8(kUnsafeColor), 2));
+}
+
+TEST_F(OffscreenRender, PickIn3DFindsAPointsCellWithinThreePixels) {
+    const PointsFixture f = fourPoints();
+    renderer_->setScene(f.scene, f.analysis);
+    ViewState view;
+    view.mode = ViewMode::View3D;
+    view.point_size = 1.0f;
+    view.camera = testPose();
+    const int w = 200, h = 150;
+    for (int k = 0; k < 4; ++k) {
+        const auto [x, y] = projectIndependently(view.camera, f.scene.points[k], w, h);
+        const CellId want{k / 2, k % 2};
+        EXPECT_EQ(renderer_->pick(view, w, h, static_cast<int>(x), static_cast<int>(y)), want);
+        EXPECT_EQ(renderer_->pick(view, w, h, static_cast<int>(x) + 2, static_cast<int>(y) - 2), want);
+        EXPECT_FALSE(renderer_->pick(view, w, h, static_cast<int>(x) + 12, static_cast<int>(y)).has_value());
+    }
+}
+
+TEST_F(OffscreenRender, OverlayDrawsTheSelectedCellsPointsOverThe2DView) {
+    const PointsFixture f = fourPoints();
+    renderer_->setScene(f.scene, f.analysis);
+    ViewState view;
+    view.show_color_bar = false;
+    view.point_size = 5.0f;
+    view.camera = testPose();
+    view.selection = {{1, 1}};  // the yellow point's cell
+    const int w = 200, h = 150;
+    const auto [x, y] = projectIndependently(view.camera, f.scene.points[3], w, h);
+    const auto [bx, by] = projectIndependently(view.camera, f.scene.points[2], w, h);
+    Picture pic = render(view, w, h);
+    EXPECT_TRUE(near(pic.at(static_cast<int>(x), static_cast<int>(y)), {255, 255, 0}, 1));
+    EXPECT_FALSE(near(pic.at(static_cast<int>(bx), static_cast<int>(by)), {0, 0, 255}, 40));
+    view.overlay3d = false;  // key 5
+    pic = render(view, w, h);
+    EXPECT_FALSE(near(pic.at(static_cast<int>(x), static_cast<int>(y)), {255, 255, 0}, 40));
+}
+
+TEST_F(OffscreenRender, DrawWithoutASceneClearsToTheBackground) {
+    ViewState view;
+    const Picture pic = render(view, 10, 10);
+    EXPECT_TRUE(near(pic.at(5, 5), toRgb8({kBackground[0], kBackground[1], kBackground[2], 1}), 1));
+    EXPECT_FALSE(renderer_->hasScene());
+    EXPECT_FALSE(renderer_->pick(view, 10, 10, 5, 5).has_value());
+}
+
+TEST_F(OffscreenRender, MissingShaderFolderIsAnErrorNamingTheFile) {
+    try {
+        Renderer bad("/nonexistent/shaders");
+        FAIL() << "no error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("cell.vert"), std::string::npos) << e.what();
+    }
+}
+
+}  // namespace
+}  // namespace landsite

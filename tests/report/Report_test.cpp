@@ -1,0 +1,133 @@
+#include "landsite/report/Report.h"
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+namespace landsite {
+namespace {
+
+// A 2x2 analysis built by hand, so that the report is tested apart from the analysis itself.
+GridAnalysis twoByTwo() {
+    GridAnalysis a;
+    a.options.rows = 2;
+    a.options.cols = 2;
+    a.cells.resize(4);
+    for (int k = 0; k < 4; ++k) {
+        CellResult& c = a.cells[k];
+        c.row = k / 2;
+        c.col = k % 2;
+        c.pixels = {c.col * 10, c.col * 10 + 10, c.row * 8, c.row * 8 + 8};
+    }
+    CellResult& safe = a.cells[0];
+    safe.points = 120;
+    safe.verdict = Verdict::Safe;
+    safe.has_plane = true;
+    safe.normal = {0, 0, 1};
+    safe.centroid = {0.25, -0.5, 2.44};
+    safe.slope_deg = 1.5;
+    safe.slope_sigma_deg = 0.3;
+    safe.neighbor_deg = 2.0;
+    safe.kurtosis = -0.2;
+    safe.rms_m = 0.004;
+    safe.max_residual_m = 0.012;
+    safe.size_m = {0.1, 0.09};
+    CellResult& steep = a.cells[1];
+    steep = safe;
+    steep.row = 0;
+    steep.col = 1;
+    steep.pixels = {10, 20, 0, 8};
+    steep.verdict = Verdict::Unsafe;
+    steep.reasons = kTooSteep | kTooRough;
+    steep.slope_deg = 40;
+    steep.kurtosis.reset();
+    a.cells[2].points = 3;
+    a.cells[2].reasons = kTooFewPoints;
+    a.cells[3].points = 0;
+    a.cells[3].reasons = kTooFewPoints;
+    a.sites.push_back({1, 0, 0, {0.25, -0.5, 2.44}, 0.35, 0.8});
+    return a;
+}
+
+Scene smallScene() {
+    Scene s;
+    s.timestamp = 1226880000;
+    s.image = Image(20, 16);
+    s.points.resize(7);
+    return s;
+}
+
+TEST(Report, HoldsTheFieldsOfTheSchema) {
+    const GridAnalysis a = twoByTwo();
+    const auto j = makeReport(smallScene(), a, {12.5, 1.25}, "scene.ppm");
+    EXPECT_EQ(j["format"], "landsite.report/1");
+    EXPECT_EQ(j["scene"]["points"], 7);
+    EXPECT_EQ(j["scene"]["width"], 20);
+    EXPECT_EQ(j["scene"]["height"], 16);
+    EXPECT_EQ(j["scene"]["timestamp"], 1226880000);
+    EXPECT_EQ(j["grid"]["rows"], 2);
+    EXPECT_EQ(j["grid"]["cols"], 2);
+    EXPECT_DOUBLE_EQ(j["criteria"]["max_slope_deg"].get<double>(), 25.0);
+    EXPECT_EQ(j["criteria"]["fit"], toString(a.options.fit));
+    EXPECT_DOUBLE_EQ(j["timing_ms"]["load"].get<double>(), 12.5);
+    EXPECT_DOUBLE_EQ(j["timing_ms"]["analyze"].get<double>(), 1.25);
+    EXPECT_EQ(j["counts"]["safe"], 1);
+    EXPECT_EQ(j["counts"]["unsafe"], 1);
+    EXPECT_EQ(j["counts"]["unknown"], 2);
+    ASSERT_EQ(j["cells"].size(), 4u);
+    // Row-major order.
+    EXPECT_EQ(j["cells"][1]["row"], 0);
+    EXPECT_EQ(j["cells"][1]["col"], 1);
+    EXPECT_EQ(j["cells"][0]["verdict"], "safe");
+    EXPECT_DOUBLE_EQ(j["cells"][0]["centroid"][2].get<double>(), 2.44);
+    EXPECT_DOUBLE_EQ(j["cells"][0]["kurtosis"].get<double>(), -0.2);
+    EXPECT_EQ(j["cells"][1]["verdict"], "unsafe");
+    EXPECT_EQ(j["cells"][1]["reasons"], nlohmann::json::array({"too_steep", "too_rough"}));
+    EXPECT_TRUE(j["cells"][1]["kurtosis"].is_null());
+    // A cell without a plane reports nulls, not zeros that would read as a flat plane.
+    EXPECT_EQ(j["cells"][2]["verdict"], "unknown");
+    EXPECT_TRUE(j["cells"][2]["slope_deg"].is_null());
+    EXPECT_TRUE(j["cells"][2]["normal"].is_null());
+    ASSERT_EQ(j["sites"].size(), 1u);
+    EXPECT_EQ(j["sites"][0]["rank"], 1);
+    EXPECT_DOUBLE_EQ(j["sites"][0]["clearance_m"].get<double>(), 0.35);
+}
+
+TEST(Report, NonFiniteFiguresBecomeNull) {
+    GridAnalysis a = twoByTwo();
+    a.cells[0].kurtosis = std::numeric_limits<double>::infinity();
+    const auto j = makeReport(smallScene(), a, {}, "x");
+    EXPECT_TRUE(j["cells"][0]["kurtosis"].is_null());
+    EXPECT_NO_THROW((void)nlohmann::json::parse(j.dump()));
+}
+
+TEST(Report, CsvHasAHeaderAndOneLinePerCell) {
+    const std::string csv = formatCellsCsv(twoByTwo());
+    std::istringstream in(csv);
+    std::string line;
+    std::vector<std::string> lines;
+    while (std::getline(in, line)) lines.push_back(line);
+    ASSERT_EQ(lines.size(), 5u);
+    EXPECT_EQ(lines[0].rfind("row,col,points,verdict,reasons,slope_deg", 0), 0u);
+    EXPECT_EQ(lines[2].rfind("0,1,120,unsafe,too_steep;too_rough,40,", 0), 0u);
+    // Same number of fields on every line, planes or not.
+    const auto fields = [](const std::string& s) { return std::count(s.begin(), s.end(), ','); };
+    for (const auto& l : lines) EXPECT_EQ(fields(l), fields(lines[0])) << l;
+}
+
+TEST(Report, SummaryNamesCountsAndTopSite) {
+    const std::string text = formatSummary(smallScene(), twoByTwo(), {3.0, 0.5}, "scene.ppm");
+    EXPECT_NE(text.find("1 safe, 1 unsafe, 2 unknown"), std::string::npos) << text;
+    EXPECT_NE(text.find("1. cell (0, 0) at (+0.250, -0.500, 2.440), clearance 0.35 m"), std::string::npos) << text;
+    EXPECT_NE(text.find("2008-11-17"), std::string::npos) << text;
+}
+
+TEST(Report, SummarySaysWhenThereIsNoSite) {
+    GridAnalysis a = twoByTwo();
+    a.sites.clear();
+    const std::string text = formatSummary(smallScene(), a, {}, "scene.ppm");
+    EXPECT_NE(text.find("no landing site"), std::string::npos) << text;
+}
+
+}  // namespace
+}  // namespace landsite

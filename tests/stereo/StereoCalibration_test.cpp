@@ -1,0 +1,157 @@
+#include "landsite/stereo/StereoCalibration.h"
+
+#include <unistd.h>
+
+#include <fstream>
+#include <functional>
+
+#include <gtest/gtest.h>
+#include <opencv2/calib3d.hpp>
+
+#include "StereoTestData.h"
+#include "landsite/core/Error.h"
+
+namespace landsite {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct TempDir {
+    fs::path path;
+    TempDir() {
+        path = fs::temp_directory_path() / ("landsite-calib-" + std::to_string(::getpid()) + "-" +
+                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(path);
+        fs::create_directories(path);
+    }
+    ~TempDir() { fs::remove_all(path); }
+    fs::path write(const std::string& name, const std::string& text) const {
+        std::ofstream(path / name, std::ios::binary) << text;
+        return path / name;
+    }
+};
+
+std::string messageOf(const std::function<void()>& f) {
+    try {
+        f();
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "(no InputError)";
+}
+
+TEST(StereoCalibration, MiddleburyWithExtraWhitespaceAndAnyKeyOrder) {
+    const std::string text =
+        "  baseline= 176.252  \n"
+        "cam1=[ 1038.018 0 375.308 ; 0 1038.018 243.393 ; 0 0 1 ]\r\n"
+        "\n"
+        " ndisp= 73 \n"
+        "cam0=[1038.018 0 322.037;0 1038.018 243.393;0 0 1]   \n"
+        "height= 496\n"
+        " doffs= 53.271 \n"
+        "width=718\n";
+    const StereoCalibration c = parseMiddleburyCalibration(text, "calib.txt");
+    EXPECT_FALSE(c.needsRectification());
+    EXPECT_EQ(c.image_size, cv::Size(718, 496));
+    EXPECT_EQ(c.num_disparities, 73);
+    const RectifiedGeometry g = c.geometry();
+    EXPECT_DOUBLE_EQ(g.f, 1038.018);
+    EXPECT_DOUBLE_EQ(g.cx_left, 322.037);
+    EXPECT_DOUBLE_EQ(g.cx_right, 375.308);
+    EXPECT_DOUBLE_EQ(g.cy, 243.393);
+    EXPECT_DOUBLE_EQ(g.baseline, 0.176252);  // millimetres become metres
+    // Z = baseline * f / (d + doffs): d = 30 px -> 176.252 * 1038.018 / 83.271 mm.
+    EXPECT_NEAR(g.depth(30.0), 176.252 * 1038.018 / (30.0 + 53.271) / 1000.0, 1e-9);
+    EXPECT_NEAR(g.disparityAt(g.depth(30.0)), 30.0, 1e-9);
+    // Q agrees with the same formula: W = (d + doffs) / B, Z = f / W.
+    cv::Mat p = (cv::Mat_<double>(4, 1) << 100, 200, 30, 1);
+    cv::Mat q = c.Q * p;
+    EXPECT_NEAR(q.at<double>(2) / q.at<double>(3), g.depth(30.0), 1e-9);
+    EXPECT_NEAR(q.at<double>(0) / q.at<double>(3), (100 - 322.037) * g.depth(30.0) / g.f, 1e-9);
+}
+
+TEST(StereoCalibration, ReadsEverySharedMiddleburyFile) {
+    for (const char* scene : {"Adirondack", "Motorcycle", "Piano", "Recycle"}) {
+        const auto path = test::middlebury(scene) / "calib.txt";
+        LANDSITE_REQUIRE_DATA(path);
+        const StereoCalibration c = readStereoCalibration(path);
+        EXPECT_GT(c.geometry().baseline, 0.17) << scene;
+        EXPECT_LT(c.geometry().baseline, 0.20) << scene;
+        EXPECT_GE(c.num_disparities, 65) << scene;
+    }
+}
+
+TEST(StereoCalibration, MiddleburyFaultsNameTheKey) {
+    const std::string good_cams =
+        "cam0=[1 0 2; 0 1 3; 0 0 1]\ncam1=[1 0 4; 0 1 3; 0 0 1]\n";
+    EXPECT_NE(messageOf([&] { parseMiddleburyCalibration(good_cams, "m.txt"); }).find("baseline"), std::string::npos);
+    EXPECT_NE(messageOf([&] { parseMiddleburyCalibration(good_cams + "baseline=abc\n", "m.txt"); }).find("baseline"),
+              std::string::npos);
+    EXPECT_NE(messageOf([&] { parseMiddleburyCalibration("cam0=[1 0 2; 0 1 3]\ncam1=[1 0 4; 0 1 3; 0 0 1]\nbaseline=5", "m.txt"); })
+                  .find("cam0"),
+              std::string::npos);
+    EXPECT_NE(messageOf([&] { parseMiddleburyCalibration(good_cams + "baseline=-5\n", "m.txt"); }).find("positive"),
+              std::string::npos);
+    EXPECT_NE(messageOf([&] { parseMiddleburyCalibration(good_cams + "baseline=5\ndoffs=7\n", "m.txt"); }).find("doffs"),
+              std::string::npos);
+    EXPECT_NE(messageOf([&] { parseMiddleburyCalibration(good_cams + "baseline 5\n", "m.txt"); }).find("key=value"),
+              std::string::npos);
+}
+
+TEST(StereoCalibration, CamerasWithoutTheirPoseAskForCalibrate) {
+    const auto path = test::sharedData() / "opencv-calib" / "intrinsics.yml";
+    LANDSITE_REQUIRE_DATA(path);
+    const std::string message = messageOf([&] { readStereoCalibration(path); });
+    EXPECT_NE(message.find("R T"), std::string::npos) << message;
+    EXPECT_NE(message.find("landsite calibrate"), std::string::npos) << message;
+}
+
+TEST(StereoCalibration, BadFilesAreInputErrors) {
+    TempDir dir;
+    EXPECT_NE(messageOf([&] { readStereoCalibration(dir.path / "missing.yml"); }).find("no such file"), std::string::npos);
+    EXPECT_NE(messageOf([&] { readStereoCalibration(dir.path); }).find("folder"), std::string::npos);
+    EXPECT_NE(messageOf([&] { readStereoCalibration(dir.write("empty.yml", "")); }).find("empty"), std::string::npos);
+    EXPECT_THROW(readStereoCalibration(dir.write("junk.yml", "\x01\x02 not yaml {{{")), InputError);
+    EXPECT_NE(messageOf([&] { readStereoCalibration(dir.write("nothing.yml", "%YAML:1.0\nfoo: 3\n")); }).find("P1 P2"),
+              std::string::npos);
+    const std::string bad_m1 =
+        "%YAML:1.0\nM1: !!opencv-matrix\n   rows: 2\n   cols: 2\n   dt: d\n   data: [1, 0, 0, 1]\n"
+        "D1: [0, 0, 0, 0, 0]\nM2: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n   data: [1, 0, 0, 0, 1, 0, 0, 0, 1]\n"
+        "D2: [0, 0, 0, 0, 0]\n";
+    EXPECT_NE(messageOf([&] { readStereoCalibration(dir.write("m1.yml", bad_m1)); }).find("M1"), std::string::npos);
+    const std::string swapped =
+        "%YAML:1.0\nP1: !!opencv-matrix\n   rows: 3\n   cols: 4\n   dt: d\n   data: [500, 0, 320, 0, 0, 500, 240, 0, 0, 0, 1, 0]\n"
+        "P2: !!opencv-matrix\n   rows: 3\n   cols: 4\n   dt: d\n   data: [500, 0, 320, 50, 0, 500, 240, 0, 0, 0, 1, 0]\n";
+    EXPECT_NE(messageOf([&] { readStereoCalibration(dir.write("swapped.yml", swapped)); }).find("swapped"),
+              std::string::npos);
+}
+
+TEST(StereoCalibration, WritesWhatItReads) {
+    TempDir dir;
+    StereoCalibration c;
+    c.image_size = cv::Size(640, 480);
+    c.M1 = (cv::Mat_<double>(3, 3) << 530, 0, 320, 0, 531, 240, 0, 0, 1);
+    c.M2 = (cv::Mat_<double>(3, 3) << 529, 0, 322, 0, 530, 238, 0, 0, 1);
+    c.D1 = (cv::Mat_<double>(1, 5) << 0.1, -0.2, 0.001, 0.002, 0);
+    c.D2 = (cv::Mat_<double>(1, 5) << -0.1, 0.05, 0, 0, 0);
+    cv::Mat rvec = (cv::Mat_<double>(3, 1) << 0.01, -0.02, 0.005);
+    cv::Rodrigues(rvec, c.R);
+    c.T = (cv::Mat_<double>(3, 1) << -0.12, 0.001, 0.002);
+    completeRectification(c, c.image_size);
+    ASSERT_TRUE(c.hasRectification());
+    EXPECT_NEAR(c.geometry().baseline, cv::norm(c.T), 1e-6);
+
+    const fs::path path = dir.path / "stereo.yml";
+    writeStereoCalibration(c, path, false);
+    const StereoCalibration back = readStereoCalibration(path);
+    EXPECT_EQ(back.image_size, c.image_size);
+    for (auto [a, b] : {std::pair{&c.M1, &back.M1}, {&c.D1, &back.D1}, {&c.R, &back.R}, {&c.T, &back.T},
+                        {&c.P2, &back.P2}, {&c.Q, &back.Q}, {&c.R2, &back.R2}})
+        EXPECT_LT(cv::norm(*a, *b, cv::NORM_INF), 1e-12);
+    // Never overwritten silently.
+    EXPECT_THROW(writeStereoCalibration(c, path, false), InputError);
+    EXPECT_NO_THROW(writeStereoCalibration(c, path, true));
+}
+
+}  // namespace
+}  // namespace landsite

@@ -1,0 +1,74 @@
+#include "landsite/synth/SynthSpec.h"
+
+#include <functional>
+
+#include <gtest/gtest.h>
+
+#include "landsite/core/Error.h"
+#include "landsite/synth/StereoCamera.h"
+#include "landsite/synth/SurfaceLabel.h"
+
+namespace landsite {
+namespace {
+
+TEST(SynthSpec, DefaultsAreTheThesisCamera) {
+    const SynthSpec spec;
+    EXPECT_NO_THROW(spec.check());
+    EXPECT_DOUBLE_EQ(spec.camera_height_m, 2.44);
+    EXPECT_DOUBLE_EQ(spec.tilt_deg, 15.89);
+    EXPECT_DOUBLE_EQ(spec.noise_px, 0.15);
+    EXPECT_DOUBLE_EQ(spec.max_depth_m, 5.0);
+    const StereoCamera camera = StereoCamera::bumblebee2();
+    EXPECT_NO_THROW(camera.check());
+    EXPECT_DOUBLE_EQ(camera.focal_px, 493.0);
+    EXPECT_DOUBLE_EQ(camera.cx, 319.5);
+    EXPECT_DOUBLE_EQ(camera.cy, 239.5);
+    EXPECT_DOUBLE_EQ(StereoCamera::bumblebee2(1280, 960).focal_px, 986.0);
+}
+
+TEST(SynthSpec, CheckNamesWhatIsWrong) {
+    const std::vector<std::pair<std::function<void(SynthSpec&)>, std::string>> bad = {
+        {[](SynthSpec& s) { s.width = 640; }, "width and the height"},
+        {[](SynthSpec& s) { s.width = -4, s.height = -3; }, "image size"},
+        {[](SynthSpec& s) { s.noise_px = -0.1; }, "noise"},
+        {[](SynthSpec& s) { s.dropout = 1.0; }, "dropout"},
+        {[](SynthSpec& s) { s.low_texture_fraction = -0.5; }, "low-texture"},
+        {[](SynthSpec& s) { s.camera_height_m = 0.0; }, "camera height"},
+        {[](SynthSpec& s) { s.tilt_deg = 90.0; }, "tilt"},
+        {[](SynthSpec& s) { s.scene = SynthSceneKind::Large; }, "large"},
+        {[](SynthSpec& s) { s.points = -1; }, "point count"},
+        {[](SynthSpec& s) { s.baseline_m = 0.0; }, "baseline"},
+        {[](SynthSpec& s) { s.pallet_width_m = 0.0; }, "pallet size"},
+        {[](SynthSpec& s) { s.holes.push_back({0.5, 0.5, 0.0}); }, "hole"},
+        {[](SynthSpec& s) { s.ground_tilt_deg = 85.0; }, "ground tilt"},
+    };
+    for (const auto& [change, words] : bad) {
+        SynthSpec spec;
+        change(spec);
+        try {
+            spec.check();
+            ADD_FAILURE() << "no error for " << words;
+        } catch (const OptionsError& e) {
+            EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+        }
+    }
+}
+
+TEST(SynthSpec, SceneNamesRoundTrip) {
+    for (SynthSceneKind k : {SynthSceneKind::Pallet, SynthSceneKind::Obstacles, SynthSceneKind::Holes,
+                             SynthSceneKind::Large})
+        EXPECT_EQ(parseSynthSceneKind(toString(k)), k);
+    EXPECT_THROW(parseSynthSceneKind("palette"), OptionsError);
+}
+
+TEST(SurfaceLabel, NamesAndNumbersAreFixed) {
+    EXPECT_EQ(static_cast<int>(SurfaceLabel::None), 0);
+    EXPECT_EQ(static_cast<int>(SurfaceLabel::Hole), 8);
+    for (int k = 0; k < kSurfaceLabelCount; ++k)
+        EXPECT_EQ(static_cast<int>(parseSurfaceLabel(toString(static_cast<SurfaceLabel>(k)))), k);
+    EXPECT_STREQ(toString(SurfaceLabel::Barrel), "barrel");
+    EXPECT_THROW(parseSurfaceLabel("tree"), InputError);
+}
+
+}  // namespace
+}  // namespace landsite
