@@ -94,49 +94,50 @@ void judgeCells(std::vector<CellResult>& cells, const AnalysisOptions& options) 
     const int rows = options.rows, cols = options.cols;
     auto at = [&](int r, int c) -> CellResult& { return cells[static_cast<std::size_t>(r) * cols + c]; };
     // The thesis's ProximityEvaluation: the mean angle to the (up to 8) neighbours with planes.
-    // Each angle is computed once, for the four neighbours ahead in row-major order, and read
-    // back for the four behind; NaN marks a pair without two planes.
+    // Each angle is computed once, for the four neighbours ahead in row-major order (right, and
+    // the three below), and read back for the four behind. Two rows of these are kept: a row's
+    // means are complete once the row below it is done. NaN marks a pair without two planes.
     constexpr int kAhead[4][2] = {{0, 1}, {1, -1}, {1, 0}, {1, 1}};
-    const std::size_t n = cells.size();
-    std::vector<double> ahead(4 * n, std::numeric_limits<double>::quiet_NaN());
-    for (int r = 0; r < rows; ++r)
+    // The eight neighbours in the thesis's order, and which cell's slot holds each angle.
+    struct Neighbour {
+        int dr, dc, slot;
+        bool own;  // in this cell's slots, else in the neighbour's
+    };
+    constexpr Neighbour kNeighbours[8] = {{-1, -1, 3, false}, {-1, 0, 2, false}, {-1, 1, 1, false},
+                                          {0, -1, 0, false},  {0, 1, 0, true},   {1, -1, 1, true},
+                                          {1, 0, 2, true},    {1, 1, 3, true}};
+    constexpr double kNoAngle = std::numeric_limits<double>::quiet_NaN();
+    std::vector<double> ahead(2 * static_cast<std::size_t>(cols) * 4, kNoAngle);
+    auto slot = [&](int r, int c, int k) -> double& {
+        return ahead[(static_cast<std::size_t>(r & 1) * cols + c) * 4 + k];
+    };
+    for (int r = 0; r < rows; ++r) {
         for (int c = 0; c < cols; ++c) {
             const CellResult& cell = at(r, c);
-            if (!cell.has_plane) continue;
             for (int k = 0; k < 4; ++k) {
                 const int nr = r + kAhead[k][0], nc = c + kAhead[k][1];
-                if (nr >= rows || nc < 0 || nc >= cols || !at(nr, nc).has_plane) continue;
-                ahead[4 * (static_cast<std::size_t>(r) * cols + c) + k] =
-                    angleBetweenDegrees(cell.normal, at(nr, nc).normal);
+                const bool both = cell.has_plane && nr < rows && nc >= 0 && nc < cols && at(nr, nc).has_plane;
+                slot(r, c, k) = both ? angleBetweenDegrees(cell.normal, at(nr, nc).normal) : kNoAngle;
             }
         }
-    auto angleTo = [&](int r, int c, int dr, int dc) {
-        if (r + dr < 0 || c + dc < 0 || r + dr >= rows || c + dc >= cols) return std::numeric_limits<double>::quiet_NaN();
-        for (int k = 0; k < 4; ++k) {
-            if (kAhead[k][0] == dr && kAhead[k][1] == dc)
-                return ahead[4 * (static_cast<std::size_t>(r) * cols + c) + k];
-            if (kAhead[k][0] == -dr && kAhead[k][1] == -dc)
-                return ahead[4 * (static_cast<std::size_t>(r + dr) * cols + (c + dc)) + k];
-        }
-        return std::numeric_limits<double>::quiet_NaN();
-    };
-    for (int r = 0; r < rows; ++r)
+        // Row r - 1's slots are still those of row r - 1.
         for (int c = 0; c < cols; ++c) {
             CellResult& cell = at(r, c);
             cell.neighbor_deg.reset();
             if (!cell.has_plane) continue;
             double sum = 0;
             int count = 0;
-            for (int dr = -1; dr <= 1; ++dr)
-                for (int dc = -1; dc <= 1; ++dc) {
-                    if (dr == 0 && dc == 0) continue;
-                    const double angle = angleTo(r, c, dr, dc);
-                    if (std::isnan(angle)) continue;
-                    sum += angle;
-                    ++count;
-                }
+            for (const Neighbour& nb : kNeighbours) {
+                const int nr = r + nb.dr, nc = c + nb.dc;
+                if (nr < 0 || nc < 0 || nr >= rows || nc >= cols) continue;
+                const double angle = nb.own ? slot(r, c, nb.slot) : slot(nr, nc, nb.slot);
+                if (std::isnan(angle)) continue;
+                sum += angle;
+                ++count;
+            }
             if (count > 0) cell.neighbor_deg = sum / count;
         }
+    }
 
     for (CellResult& cell : cells) {
         std::uint32_t reasons = 0;
@@ -160,13 +161,13 @@ void judgeCells(std::vector<CellResult>& cells, const AnalysisOptions& options) 
     }
 }
 
-GridAnalysis analyzeScene(const Scene& scene, AnalysisOptions options) {
+void analyzeScene(const Scene& scene, AnalysisOptions options, GridAnalysis& analysis) {
     options.check();
-    GridAnalysis analysis;
     analysis.options = options;
-    analysis.binning = GridBinning(scene, options.rows, options.cols);
+    const int threads = threadsFor(options, scene.points.size());
+    analysis.binning.assign(scene, options.rows, options.cols, threads);
     const GridBinning& binning = analysis.binning;
-    analysis.cells.resize(static_cast<std::size_t>(options.rows) * options.cols);
+    analysis.cells.assign(static_cast<std::size_t>(options.rows) * options.cols, CellResult{});
 
     std::size_t largest = 0;
     for (int r = 0; r < options.rows; ++r)
@@ -181,14 +182,18 @@ GridAnalysis analyzeScene(const Scene& scene, AnalysisOptions options) {
                 measureOwnCell(scene, binning, r, c, options, scratch,
                                analysis.cells[static_cast<std::size_t>(r) * options.cols + c]);
     };
-    const int threads = threadsFor(options, scene.points.size());
     std::vector<std::jthread> helpers;
     for (int t = 1; t < threads; ++t) helpers.emplace_back(work);
     work();
     helpers.clear();  // joins
 
     judgeCells(analysis.cells, options);
-    analysis.sites = findLandingSites(analysis.cells, options);
+    findLandingSites(analysis.cells, options, analysis.sites);
+}
+
+GridAnalysis analyzeScene(const Scene& scene, AnalysisOptions options) {
+    GridAnalysis analysis;
+    analyzeScene(scene, std::move(options), analysis);
     return analysis;
 }
 

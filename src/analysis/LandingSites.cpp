@@ -44,6 +44,27 @@ void distanceTransform1d(const double* f, int n, std::ptrdiff_t stride, double* 
     }
 }
 
+// Squared centre-to-centre distances to the nearest blocked cell, in place, on a grid padded by a
+// ring of blocked cells: `padded` holds 0 for blocked and kFar for free on entry.
+void squaredDistancesInPlace(std::vector<double>& padded, int padded_rows, int padded_cols) {
+    const int longest = std::max(padded_rows, padded_cols);
+    std::vector<int> v(static_cast<std::size_t>(longest));
+    std::vector<double> z(static_cast<std::size_t>(longest) + 1);
+    std::vector<double> line(static_cast<std::size_t>(longest));
+    for (int c = 0; c < padded_cols; ++c) {  // down the columns
+        distanceTransform1d(padded.data() + c, padded_rows, padded_cols, line.data(), v.data(), z.data());
+        for (int r = 0; r < padded_rows; ++r)
+            padded[static_cast<std::size_t>(r) * padded_cols + c] = line[static_cast<std::size_t>(r)];
+    }
+    for (int r = 0; r < padded_rows; ++r) {  // then along the rows
+        double* row = padded.data() + static_cast<std::size_t>(r) * padded_cols;
+        distanceTransform1d(row, padded_cols, 1, line.data(), v.data(), z.data());
+        std::copy(line.begin(), line.begin() + padded_cols, row);
+    }
+}
+
+double clearanceFromSquared(double d2) { return d2 > 0 ? std::sqrt(d2) - 0.5 : 0.0; }
+
 }  // namespace
 
 std::vector<double> clearanceInCells(std::span<const std::uint8_t> blocked, int rows, int cols) {
@@ -54,27 +75,12 @@ std::vector<double> clearanceInCells(std::span<const std::uint8_t> blocked, int 
         for (int c = 0; c < cols; ++c)
             grid[static_cast<std::size_t>(r + 1) * pc + (c + 1)] =
                 blocked[static_cast<std::size_t>(r) * cols + c] ? 0.0 : kFar;
-
-    const int longest = std::max(pr, pc);
-    std::vector<int> v(static_cast<std::size_t>(longest));
-    std::vector<double> z(static_cast<std::size_t>(longest) + 1);
-    std::vector<double> line(static_cast<std::size_t>(longest));
-    for (int c = 0; c < pc; ++c) {  // down the columns
-        distanceTransform1d(grid.data() + c, pr, pc, line.data(), v.data(), z.data());
-        for (int r = 0; r < pr; ++r) grid[static_cast<std::size_t>(r) * pc + c] = line[static_cast<std::size_t>(r)];
-    }
-    for (int r = 0; r < pr; ++r) {  // then along the rows
-        double* row = grid.data() + static_cast<std::size_t>(r) * pc;
-        distanceTransform1d(row, pc, 1, line.data(), v.data(), z.data());
-        std::copy(line.begin(), line.begin() + pc, row);
-    }
-
+    squaredDistancesInPlace(grid, pr, pc);
     std::vector<double> clearance(static_cast<std::size_t>(rows) * cols, 0.0);
     for (int r = 0; r < rows; ++r)
-        for (int c = 0; c < cols; ++c) {
-            const double d2 = grid[static_cast<std::size_t>(r + 1) * pc + (c + 1)];
-            clearance[static_cast<std::size_t>(r) * cols + c] = d2 > 0 ? std::sqrt(d2) - 0.5 : 0.0;
-        }
+        for (int c = 0; c < cols; ++c)
+            clearance[static_cast<std::size_t>(r) * cols + c] =
+                clearanceFromSquared(grid[static_cast<std::size_t>(r + 1) * pc + (c + 1)]);
     return clearance;
 }
 
@@ -83,16 +89,26 @@ double siteScore(double clearance_m, double slope_deg, double max_residual_m, co
            ((1.0 + slope_deg / options.max_slope_deg) * (1.0 + max_residual_m / options.max_residual_m));
 }
 
-std::vector<LandingSite> findLandingSites(std::span<const CellResult> cells, const AnalysisOptions& options) {
+void findLandingSites(std::span<const CellResult> cells, const AnalysisOptions& options,
+                      std::vector<LandingSite>& sites) {
+    sites.clear();
     const int rows = options.rows, cols = options.cols;
     auto index = [cols](int r, int c) { return static_cast<std::size_t>(r) * cols + c; };
     auto safe = [&](int r, int c) { return cells[index(r, c)].verdict == Verdict::Safe; };
 
-    std::vector<std::uint8_t> blocked(cells.size());
-    for (std::size_t k = 0; k < cells.size(); ++k) blocked[k] = cells[k].verdict != Verdict::Safe;
-    const std::vector<double> clearance = clearanceInCells(blocked, rows, cols);
+    const int pr = rows + 2, pc = cols + 2;
+    std::vector<double> distance2(static_cast<std::size_t>(pr) * pc, 0.0);
+    for (int r = 0; r < rows; ++r)
+        for (int c = 0; c < cols; ++c)
+            distance2[static_cast<std::size_t>(r + 1) * pc + (c + 1)] = safe(r, c) ? kFar : 0.0;
+    squaredDistancesInPlace(distance2, pr, pc);
 
-    std::vector<LandingSite> candidates;
+    struct Candidate {
+        double score;
+        std::uint32_t cell;
+        double clearance_cells, clearance_m;
+    };
+    std::vector<Candidate> candidates;
     for (int r = 1; r + 1 < rows; ++r)
         for (int c = 1; c + 1 < cols; ++c) {
             bool all_safe = true;
@@ -105,32 +121,40 @@ std::vector<LandingSite> findLandingSites(std::span<const CellResult> cells, con
                 }
             if (!all_safe) continue;
             const CellResult& cell = cells[index(r, c)];
-            LandingSite site;
-            site.row = r;
-            site.col = c;
-            site.centroid = cell.centroid;
-            site.clearance_cells = clearance[index(r, c)];
-            site.clearance_m = site.clearance_cells * ground;
-            site.score = siteScore(site.clearance_m, cell.slope_deg, cell.max_residual_m, options);
-            candidates.push_back(site);
+            const double clearance_cells = clearanceFromSquared(distance2[static_cast<std::size_t>(r + 1) * pc + (c + 1)]);
+            const double clearance_m = clearance_cells * ground;
+            candidates.push_back({siteScore(clearance_m, cell.slope_deg, cell.max_residual_m, options),
+                                  static_cast<std::uint32_t>(index(r, c)), clearance_cells, clearance_m});
         }
-    // Best first; ties by position so the order never depends on anything else.
-    std::sort(candidates.begin(), candidates.end(), [](const LandingSite& a, const LandingSite& b) {
+    // Best first; ties in row-major order, so the ranking depends on nothing else.
+    std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
         if (a.score != b.score) return a.score > b.score;
-        if (a.row != b.row) return a.row < b.row;
-        return a.col < b.col;
+        return a.cell < b.cell;
     });
 
-    std::vector<LandingSite> sites;
-    for (const LandingSite& candidate : candidates) {
+    // Cells within 2 (Chebyshev) of a kept site.
+    std::vector<std::uint8_t> suppressed(cells.size(), 0);
+    for (const Candidate& candidate : candidates) {
         if (static_cast<int>(sites.size()) >= options.max_sites) break;
-        const bool near_better = std::any_of(sites.begin(), sites.end(), [&](const LandingSite& s) {
-            return std::max(std::abs(s.row - candidate.row), std::abs(s.col - candidate.col)) <= 2;
-        });
-        if (near_better) continue;
-        sites.push_back(candidate);
-        sites.back().rank = static_cast<int>(sites.size());
+        if (suppressed[candidate.cell]) continue;
+        const int r = static_cast<int>(candidate.cell) / cols, c = static_cast<int>(candidate.cell) % cols;
+        for (int sr = std::max(0, r - 2); sr <= std::min(rows - 1, r + 2); ++sr)
+            for (int sc = std::max(0, c - 2); sc <= std::min(cols - 1, c + 2); ++sc) suppressed[index(sr, sc)] = 1;
+        LandingSite site;
+        site.rank = static_cast<int>(sites.size()) + 1;
+        site.row = r;
+        site.col = c;
+        site.centroid = cells[candidate.cell].centroid;
+        site.clearance_cells = candidate.clearance_cells;
+        site.clearance_m = candidate.clearance_m;
+        site.score = candidate.score;
+        sites.push_back(site);
     }
+}
+
+std::vector<LandingSite> findLandingSites(std::span<const CellResult> cells, const AnalysisOptions& options) {
+    std::vector<LandingSite> sites;
+    findLandingSites(cells, options, sites);
     return sites;
 }
 

@@ -93,7 +93,11 @@ Matrix3d frameWithUpAsZ(const Vector3d& up) {
 }
 
 std::optional<PlaneFit> fitTls(const Moments& m, const Vector3d& up) {
-    Eigen::SelfAdjointEigenSolver<Matrix3d> solver(m.scatter);
+    // The closed form for 3 x 3 (a third of the iterative solver's time): its error in the smallest
+    // eigenvalue is a rounding of the largest, so the normal of a planar set, whose two smaller
+    // eigenvalues are far apart, comes out to rounding.
+    Eigen::SelfAdjointEigenSolver<Matrix3d> solver;
+    solver.computeDirect(m.scatter);
     if (solver.info() != Eigen::Success) return std::nullopt;
     const Vector3d lambda = solver.eigenvalues();  // ascending
     if (!(lambda(2) > 0) || lambda(1) <= kDegenerateRatio * lambda(2)) return std::nullopt;
@@ -252,12 +256,14 @@ double angleBetweenDegrees(const Vector3d& a, const Vector3d& b) {
 double slopeDegrees(const Vector3d& normal, const Vector3d& up) { return angleBetweenDegrees(normal, up); }
 
 double slopeSigmaDegrees(const PlaneFit& fit, const Vector3d& up_in) {
-    const Vector3d up = up_in.normalized();
+    const double up_norm2 = up_in.squaredNorm();
+    const Vector3d up = std::abs(up_norm2 - 1.0) < 1e-12 ? up_in : Vector3d(up_in / std::sqrt(up_norm2));
     const double rms = std::sqrt(std::max(0.0, fit.normal_cov.trace()));
     const Vector3d tangent = up - up.dot(fit.normal) * fit.normal;  // the direction the slope grows
-    const double sine = tangent.norm();
-    const double slope = std::atan2(sine, up.dot(fit.normal));
-    if (slope <= rms || sine <= 1e-12) return rms * kDegreesPerRadian;
+    const double sine = tangent.norm();  // sin(slope), slope in [0, 90] degrees
+    // Within its own noise of level (sin(slope) <= rms, the same as slope <= rms to second
+    // order) the direction of tilt is noise too: give the RMS angular error.
+    if (sine <= rms || sine <= 1e-12) return rms * kDegreesPerRadian;
     const Vector3d t = tangent / sine;
     return std::sqrt(std::max(0.0, t.dot(fit.normal_cov * t))) * kDegreesPerRadian;
 }

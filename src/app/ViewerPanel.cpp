@@ -196,8 +196,9 @@ void drawAnalysisSection(ViewerSession& session, PanelState& panel) {
     ImGui::SameLine();
     if (session.analysing())
         ImGui::TextColored(kAccent, "analysing\xE2\x80\xA6");
-    else if (const GridAnalysis* analysis = session.analysis())
-        drawVerdictCounts(*analysis);
+    else if (session.analysis())
+        ImGui::TextColored(kMutedText, "%.0f ms", session.analysisMs());
+    if (const GridAnalysis* analysis = session.analysis()) drawVerdictCounts(*analysis);
     if (changed) session.setOptions(o);
 }
 
@@ -375,9 +376,15 @@ void drawTimingSection(const ViewerSession& session, const FrameStats& stats) {
 void drawKeyTable(float width) {
     if (!ImGui::BeginTable("##keys", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit, ImVec2(width, 0)))
         return;
+    // Table 1's rows, then a gap, then the viewer's own.
     ImGui::TableSetupColumn("Input", ImGuiTableColumnFlags_WidthFixed);
     ImGui::TableSetupColumn("Effect", ImGuiTableColumnFlags_WidthStretch);
+    bool in_table1 = true;
     for (const KeyBinding& binding : keyBindings()) {
+        if (in_table1 && !binding.from_table1) {
+            in_table1 = false;
+            ImGui::TableNextRow(0, ImGui::GetTextLineHeight() * 0.6f);
+        }
         ImGui::TableNextRow();
         ImGui::TableNextColumn();
         ImGui::TextColored(kAccent, "%s", binding.input);
@@ -498,18 +505,21 @@ PanelRequests drawPanel(ViewerSession& session, PanelState& panel, const FrameSt
 
 void drawHelpOverlay(ViewState& view, float view_x, float view_width, float window_height) {
     if (!view.show_help) return;
-    const float width = std::min(view_width - 40.0f, ImGui::GetFontSize() * 36.0f);
+    // A fixed size (the table scrolls when the window is short): an auto-fitting window around a
+    // table of wrapped text has no size to settle on.
+    const float font = ImGui::GetFontSize();
+    const float width = std::max(200.0f, std::min(view_width - 2 * font, font * 40.0f));
+    const float height = std::max(150.0f, std::min(window_height - 2 * font, font * 44.0f));
     ImGui::SetNextWindowPos(ImVec2(view_x + view_width * 0.5f, window_height * 0.5f), ImGuiCond_Always,
                             ImVec2(0.5f, 0.5f));
-    ImGui::SetNextWindowSize(ImVec2(width, 0), ImGuiCond_Always);
-    ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(width, window_height - 40.0f));
+    ImGui::SetNextWindowSize(ImVec2(width, height), ImGuiCond_Always);
     ImGui::SetNextWindowBgAlpha(0.94f);
     bool open = true;
     if (ImGui::Begin("Keys and mouse  (H to close)", &open,
                      ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
                          ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize)) {
-        drawKeyTable(-1);
-        ImGui::TextColored(kMutedText, "Table 1 of the thesis, plus F5, P, +/-, H, F12, Tab, Esc.");
+        ImGui::TextColored(kMutedText, "Table 1 of the thesis first, then the viewer's own keys.");
+        drawKeyTable(0);
     }
     ImGui::End();
     if (!open) view.show_help = false;

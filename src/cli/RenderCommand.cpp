@@ -39,6 +39,7 @@ struct RenderArgs {
     float tint = ViewState{}.tint_opacity;
     bool no_overlay = false, no_planes = false, no_legend = false;
     int samples = 4;
+    int max_points = 0;
     int bench = 0;
     bool force = false;
 };
@@ -107,6 +108,8 @@ void runRender(const RenderArgs& a) {
     if (!(a.point_size >= 1.0f && a.point_size <= 64.0f))
         throw OptionsError("--point-size: expected 1 to 64 pixels");
     if (!(a.tint >= 0.0f && a.tint <= 1.0f)) throw OptionsError("--tint: expected 0 to 1");
+    if (a.samples < 0 || a.samples > 16) throw OptionsError("--samples: expected 0 (none) to 16");
+    if (a.max_points < 0) throw OptionsError("--max-points: expected 0 (all) or a positive count");
     ViewState view;
     view.mode = parseView(a.view);
     view.color = parseColor(a.color);
@@ -115,6 +118,7 @@ void runRender(const RenderArgs& a) {
     view.overlay3d = !a.no_overlay;
     view.show_planes = !a.no_planes;
     view.show_color_bar = !a.no_legend;
+    view.max_points = a.max_points;
     for (const std::string& cell : a.select) {
         const std::vector<double> rc = parseNumbers(cell, "--select", 2, "3,4");
         const int r = static_cast<int>(rc[0]), c = static_cast<int>(rc[1]);
@@ -199,6 +203,8 @@ void addRenderCommand(CLI::App& app) {
     cmd->add_flag("--no-planes", args->no_planes, "3D: hide the planes (key B)");
     cmd->add_flag("--no-legend", args->no_legend, "no colour bar");
     cmd->add_option("--samples", args->samples, "multisampling, 0 for none")->capture_default_str();
+    cmd->add_option("--max-points", args->max_points, "3D: draw at most this many points (an even subsample), 0 for all")
+        ->capture_default_str();
     cmd->add_option("--bench", args->bench, "draw this many frames and print their mean and max time (ms)");
     cmd->add_flag("--force", args->force, "replace the output file if it exists");
     cmd->callback([args] { runRender(*args); });

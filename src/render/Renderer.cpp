@@ -219,7 +219,14 @@ struct Renderer::Impl {
                                                  glm::vec2(x1 / iw, y1 / ih), glm::vec2(x0 / iw, y1 / ih)};
             appendQuad(quads, corner, uv, color, strength, id);
         };
-        rect(0, 0, iw, ih, Rgba{}, 0.0f, 0);
+        // The whole image under the cells, unless they tile it (the binning's cells do): a
+        // software GL pays for every pixel drawn twice.
+        long long covered = 0;
+        for (const CellView& cell : model.cells)
+            covered += static_cast<long long>(std::max(cell.pixels.x1 - cell.pixels.x0, 0)) *
+                       std::max(cell.pixels.y1 - cell.pixels.y0, 0);
+        if (covered != static_cast<long long>(scene->imageWidth()) * scene->imageHeight())
+            rect(0, 0, iw, ih, Rgba{}, 0.0f, 0);
         const float tint = std::clamp(view.tint_opacity, 0.0f, 1.0f);
         for (const CellView& cell : model.cells) {
             const auto& p = cell.pixels;
@@ -276,8 +283,10 @@ struct Renderer::Impl {
         glBindVertexArray(0);
     }
 
+    // The whole cloud (only_cells null; every `step`-th point when over `max_points`) or the
+    // points of the listed cells.
     void drawPoints(const ShaderProgram& program, const glm::mat4& mvp, float size,
-                    const std::vector<int>* only_cells) {
+                    const std::vector<int>* only_cells, int max_points = 0) {
         if (scene->pointCount() == 0) return;
         program.use();
         glUniformMatrix4fv(program.uniform("u_mvp"), 1, GL_FALSE, glm::value_ptr(mvp));
@@ -285,7 +294,14 @@ struct Renderer::Impl {
         glEnable(GL_PROGRAM_POINT_SIZE);
         glBindVertexArray(scene->pointArray());
         if (!only_cells) {
-            glDrawArrays(GL_POINTS, 0, scene->pointCount());
+            const GLsizei n = scene->pointCount();
+            // Mesa caps a vertex stride at 2048 bytes: past that the budget is exceeded.
+            constexpr GLsizei kMaxStep = 2048 / sizeof(PointVertex);
+            const GLsizei step =
+                max_points > 0 ? std::min((n + max_points - 1) / max_points, kMaxStep) : 1;
+            if (step > 1) scene->setPointStride(step);  // reads every step-th vertex
+            glDrawArrays(GL_POINTS, 0, n / step);
+            if (step > 1) scene->setPointStride(1);
         } else {
             for (int k : *only_cells)
                 if (k < scene->cellTotal() && scene->cellCount(k) > 0)
@@ -351,9 +367,13 @@ struct Renderer::Impl {
     }
 
     void draw(const ViewState& view, int width, int height) {
+        // A window shares the context with ImGui and whatever else: set every state this relies on.
         glViewport(0, 0, width, height);
         glDisable(GL_SCISSOR_TEST);
         glDisable(GL_BLEND);
+        glDisable(GL_CULL_FACE);  // a plane's winding depends on the side it is seen from
+        glDisable(GL_STENCIL_TEST);
+        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
         glDepthMask(GL_TRUE);
         glClearColor(kBackground[0], kBackground[1], kBackground[2], 1.0f);
         glClearDepth(1.0);
@@ -377,7 +397,7 @@ struct Renderer::Impl {
             glEnable(GL_DEPTH_TEST);
             glDepthFunc(GL_LEQUAL);
             const glm::mat4 mvp = cameraMatrix(view.camera, width, height);
-            drawPoints(points, mvp, view.point_size, nullptr);
+            drawPoints(points, mvp, view.point_size, nullptr, view.max_points);
             if (!model.plane_cells.empty()) {
                 buildPlaneQuads(model, model.plane_cells, true, view.camera);
                 drawPlanes(plane, mvp);
@@ -422,6 +442,9 @@ struct Renderer::Impl {
         // Only the pixels around the click are rasterised.
         glEnable(GL_SCISSOR_TEST);
         glScissor(rx0, ry0, rx1 - rx0, ry1 - ry0);
+        glDisable(GL_CULL_FACE);
+        glDisable(GL_STENCIL_TEST);
+        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
         const GLuint zero[4] = {0, 0, 0, 0};
         glClearBufferuiv(GL_COLOR, 0, zero);
         glDepthMask(GL_TRUE);
@@ -438,7 +461,7 @@ struct Renderer::Impl {
             glEnable(GL_DEPTH_TEST);
             glDepthFunc(GL_LEQUAL);
             const glm::mat4 mvp = cameraMatrix(view.camera, width, height);
-            drawPoints(points_id, mvp, view.point_size, nullptr);
+            drawPoints(points_id, mvp, view.point_size, nullptr, view.max_points);
             if (!model.plane_cells.empty()) {
                 buildPlaneQuads(model, model.plane_cells, false, view.camera);
                 drawPlanes(cell_id, mvp);

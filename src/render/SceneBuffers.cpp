@@ -101,7 +101,14 @@ SceneBuffers::SceneBuffers(const Scene& scene, int rows, int cols) {
     glBufferData(GL_ARRAY_BUFFER,
                  static_cast<GLsizeiptr>(points.vertices.size() * sizeof(PointVertex)),
                  points.vertices.data(), GL_STATIC_DRAW);
-    const auto stride = static_cast<GLsizei>(sizeof(PointVertex));
+    setPointStride(1);
+    glBindVertexArray(0);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+}
+
+void SceneBuffers::setPointStride(int step) const {
+    glBindBuffer(GL_ARRAY_BUFFER, point_vbo_);
+    const auto stride = static_cast<GLsizei>(sizeof(PointVertex) * static_cast<std::size_t>(step));
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride,
                           reinterpret_cast<void*>(offsetof(PointVertex, x)));
@@ -111,7 +118,6 @@ SceneBuffers::SceneBuffers(const Scene& scene, int rows, int cols) {
     glEnableVertexAttribArray(2);
     glVertexAttribIPointer(2, 1, GL_UNSIGNED_INT, stride,
                            reinterpret_cast<void*>(offsetof(PointVertex, id)));
-    glBindVertexArray(0);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
 }
 

@@ -39,6 +39,9 @@ public:
     GLint cellFirst(int k) const { return static_cast<GLint>(first_[k]); }
     GLsizei cellCount(int k) const { return static_cast<GLsizei>(count_[k]); }
     int cellTotal() const { return static_cast<int>(first_.size()); }
+    // Points the attributes of the point array at every step-th vertex (1: all), so that a draw
+    // of n / step vertices is an even subsample. The point array must be bound.
+    void setPointStride(int step) const;
     int imageWidth() const { return image_width_; }
     int imageHeight() const { return image_height_; }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -101,6 +102,54 @@ bool looksLikeMiddlebury(const std::string& text) {
 }
 
 // An !!opencv-matrix, or a plain list of numbers (shaped with `rows` rows when it divides).
+// "name: n n n ..." lines (the KIT Karlsruhe sequences' calib.txt): the numbers of `key`, if the
+// line holds only numbers.
+std::optional<std::vector<double>> numbersAfter(const std::string& text, const std::string& key) {
+    std::istringstream in(text);
+    std::string line;
+    while (std::getline(in, line)) {
+        line = trim(line);
+        if (line.rfind(key + ":", 0) != 0) continue;
+        std::istringstream values(line.substr(key.size() + 1));
+        std::vector<double> numbers;
+        std::string token;
+        while (values >> token) {
+            try {
+                std::size_t used = 0;
+                numbers.push_back(std::stod(token, &used));
+                if (used != token.size()) return std::nullopt;
+            } catch (const std::exception&) {
+                return std::nullopt;
+            }
+        }
+        return numbers;
+    }
+    return std::nullopt;
+}
+
+bool looksLikeRowMajorLines(const std::string& text) {
+    for (const char* key : {"P2_roi", "P2"}) {
+        const auto n = numbersAfter(text, key);
+        if (n && n->size() == 12) return true;
+    }
+    return false;
+}
+
+// The rectified projections of a "name: values" file: P1_roi P2_roi (images cropped to the
+// calibration's region of interest) when present, else P1 P2.
+StereoCalibration parseRowMajorLines(const std::string& text, const std::string& name) {
+    const bool roi = numbersAfter(text, "P1_roi") && numbersAfter(text, "P2_roi");
+    StereoCalibration c;
+    c.source = name;
+    for (auto [key, target] : {std::pair{roi ? "P1_roi" : "P1", &c.P1}, {roi ? "P2_roi" : "P2", &c.P2}}) {
+        const auto n = numbersAfter(text, key);
+        if (!n || n->size() != 12) fail(name, std::string("'") + key + "' should be 12 numbers (a 3x4 projection, by rows)");
+        *target = cv::Mat(*n, true).reshape(1, 3);
+    }
+    c.Q = disparityToDepth(c.geometry());
+    return c;
+}
+
 cv::Mat readMatrix(const cv::FileStorage& fs, const char* key, const std::string& name, int rows) {
     cv::Mat m;
     const cv::FileNode node = fs[key];
@@ -302,6 +351,7 @@ StereoCalibration readStereoCalibration(const std::filesystem::path& path) {
     const std::string name = path.string();
     if (trim(text).empty()) fail(name, "is empty");
     if (looksLikeMiddlebury(text)) return parseMiddleburyCalibration(text, name);
+    if (looksLikeRowMajorLines(text)) return parseRowMajorLines(text, name);
     try {
         return parseFileStorage(text, name);
     } catch (const cv::Exception& e) {

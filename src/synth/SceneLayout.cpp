@@ -1,5 +1,6 @@
 #include "SceneLayout.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -286,6 +287,31 @@ TEST(GridAnalysis, OneAndTwoThreadsGiveTheSameResult) {
     }
 }
 
+TEST(GridAnalysis, ReusingAResultGivesWhatAFreshOneGives) {
+    Scene steep = test::emptyScene(kCam);
+    std::mt19937 rng(9);
+    const Vector3d n = test::tiltedNormal(Vector3d(0, 0, 1), 30.0, 45.0);
+    test::addPlane(steep, kCam, n, 3.0 * n.z(), kWholeImage, 3e-4, rng, 0.5);
+    const Scene level = groundScene(3e-4, 10);
+    GridAnalysis reused;
+    AnalysisOptions o;
+    o.rows = 20;
+    o.cols = 25;
+    analyzeScene(steep, o, reused);
+    o = coarse();
+    analyzeScene(level, o, reused);
+    const GridAnalysis fresh = analyzeScene(level, o);
+    ASSERT_EQ(reused.cells.size(), fresh.cells.size());
+    EXPECT_EQ(reused.rows(), 12);
+    for (std::size_t k = 0; k < fresh.cells.size(); ++k) {
+        EXPECT_EQ(reused.cells[k].verdict, fresh.cells[k].verdict);
+        EXPECT_EQ(reused.cells[k].normal, fresh.cells[k].normal);
+        EXPECT_EQ(reused.cells[k].neighbor_deg, fresh.cells[k].neighbor_deg);
+    }
+    ASSERT_EQ(reused.sites.size(), fresh.sites.size());
+    for (std::size_t k = 0; k < fresh.sites.size(); ++k) EXPECT_EQ(reused.sites[k].score, fresh.sites[k].score);
+}
+
 TEST(GridAnalysis, CellsMatchFittingTheirPointsDirectly) {
     const Scene scene = groundScene(3e-4, 8);
     AnalysisOptions o = coarse();
@@ -309,6 +335,28 @@ TEST(GridAnalysis, PointsOutsideTheImageAreIgnored) {
     int total = 0;
     for (const CellResult& c : a.cells) total += c.points;
     EXPECT_EQ(total, 640 * 480);
+}
+
+TEST(GridAnalysis, NothingToSeeIsUnknownNotAnError) {
+    const GridAnalysis none = analyzeScene(Scene{}, AnalysisOptions{});
+    EXPECT_EQ(none.count(Verdict::Unknown), 30 * 30);
+    EXPECT_TRUE(none.sites.empty());
+    const GridAnalysis black = analyzeScene(test::emptyScene(kCam), coarse());
+    EXPECT_EQ(black.count(Verdict::Unknown), 12 * 16);
+}
+
+TEST(GridAnalysis, ANanPointSpoilsItsCellOnly) {
+    Scene scene = groundScene(1e-4);
+    for (Point& p : scene.points)
+        if (p.i == 130 && p.j == 170) p.x = std::numeric_limits<float>::quiet_NaN();  // cell (3, 4)
+    for (FitMethod method : {FitMethod::Tls, FitMethod::Ols, FitMethod::Disparity}) {
+        AnalysisOptions o = coarse();
+        o.fit = method;
+        const GridAnalysis a = analyzeScene(scene, o);
+        EXPECT_EQ(a.cell(3, 4).verdict, Verdict::Unknown) << toString(method);
+        EXPECT_EQ(a.cell(3, 4).reasons, static_cast<std::uint32_t>(kNoPlane)) << toString(method);
+        EXPECT_EQ(a.count(Verdict::Safe), 12 * 16 - 1) << toString(method);
+    }
 }
 
 TEST(GridAnalysis, OptionsAreChecked) {

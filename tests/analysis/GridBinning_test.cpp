@@ -1,5 +1,6 @@
 #include "landsite/analysis/GridBinning.h"
 
+#include <algorithm>
 #include <random>
 #include <utility>
 #include <vector>
@@ -98,6 +99,54 @@ TEST(GridBinning, PixelBoundsPartitionTheImageAndHoldTheirPoints) {
     EXPECT_EQ(binning.pixelBounds(0, 0).x1, 59);
 }
 
+TEST(GridBinning, ThreadsGiveTheSameCells) {
+    const Scene scene = randomCloud(640, 480, 60000, 9u);
+    for (const auto& [rows, cols] : {std::pair{30, 30}, std::pair{7, 13}, std::pair{480, 640}}) {
+        const GridBinning one(scene, rows, cols, 1);
+        for (const int threads : {2, 3}) {
+            const GridBinning many(scene, rows, cols, threads);
+            for (int r = 0; r < rows; ++r)
+                for (int c = 0; c < cols; ++c) {
+                    const auto a = one.cell(r, c), b = many.cell(r, c);
+                    ASSERT_TRUE(std::equal(a.begin(), a.end(), b.begin(), b.end()))
+                        << threads << " threads, cell " << r << "," << c;
+                }
+        }
+    }
+    const GridBinning three(scene, 5, 7, 3);
+    for (int r = 0; r < 5; ++r)
+        for (int c = 0; c < 7; ++c) {
+            const auto cell = three.cell(r, c);
+            EXPECT_EQ(std::vector<std::uint32_t>(cell.begin(), cell.end()), bruteForceCell(scene, 5, 7, r, c));
+        }
+}
+
+TEST(GridBinning, EachPointKnowsItsCell) {
+    const Scene scene = randomCloud(64, 48, 3000, 11u);
+    const GridBinning binning(scene, 5, 7);
+    std::vector<int> seen(scene.points.size(), -1);
+    for (int r = 0; r < 5; ++r)
+        for (int c = 0; c < 7; ++c)
+            for (const std::uint32_t k : binning.cell(r, c)) seen[k] = r * 7 + c;
+    for (std::size_t k = 0; k < scene.points.size(); ++k) EXPECT_EQ(binning.cellIndexOf(k), seen[k]) << k;
+}
+
+TEST(GridBinning, AssignReusesAndStartsAfresh) {
+    const Scene big = randomCloud(640, 480, 30000, 12u), small = randomCloud(64, 48, 2000, 13u);
+    GridBinning binning(big, 30, 30, 2);
+    binning.assign(small, 6, 9);
+    const GridBinning fresh(small, 6, 9);
+    ASSERT_EQ(binning.rows(), 6);
+    ASSERT_EQ(binning.cols(), 9);
+    for (int r = 0; r < 6; ++r)
+        for (int c = 0; c < 9; ++c) {
+            const auto a = binning.cell(r, c), b = fresh.cell(r, c);
+            EXPECT_TRUE(std::equal(a.begin(), a.end(), b.begin(), b.end()));
+            EXPECT_EQ(binning.pixelBounds(r, c).x1, fresh.pixelBounds(r, c).x1);
+        }
+    for (std::size_t k = 0; k < small.points.size(); ++k) EXPECT_EQ(binning.cellIndexOf(k), fresh.cellIndexOf(k));
+}
+
 TEST(GridBinning, NoImageMeansNoPoints) {
     Scene scene;
     Point p;
@@ -107,6 +156,7 @@ TEST(GridBinning, NoImageMeansNoPoints) {
     const GridBinning binning(scene, 3, 3);
     for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 3; ++c) EXPECT_EQ(binning.cellSize(r, c), 0u);
+    EXPECT_EQ(binning.cellIndexOf(4), -1);
 }
 
 }  // namespace

@@ -43,7 +43,7 @@ TEST(PalletAcceptance, MeanNormalOfPalletCellsHasTheTiltAtThirtyByThirty) {
             sum += c.normal.dot(pallet.top_normal) >= 0 ? c.normal : Eigen::Vector3d(-c.normal);
             ++cells;
         }
-        ASSERT_GE(cells, 40) << "tilt " << tilt;
+        ASSERT_GE(cells, 100) << "tilt " << tilt;
         const double slope = slopeOf(sum, s.truth.up);
         EXPECT_NEAR(slope, tilt, 0.5) << "tilt " << tilt << " over " << cells << " cells";
         EXPECT_LT(angleDeg(sum, pallet.top_normal), 0.5) << "tilt " << tilt;

@@ -15,5 +15,5 @@ landsite_add_test(landsite_app_tests
 # The real window under Xvfb: runs the landsite executable, so it is built first.
 landsite_add_test(landsite_app_window_tests
   SOURCES ViewerWindow_test.cpp
-  LIBS landsite_io nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs)
+  LIBS landsite_io landsite_render nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs)
 add_dependencies(landsite_app_window_tests landsite)

@@ -18,6 +18,7 @@
 
 #include "TestScene.h"
 #include "landsite/io/DataSet.h"
+#include "landsite/render/ColorMap.h"
 
 namespace landsite {
 namespace {
@@ -41,7 +42,13 @@ int run(const std::string& command) {
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-std::string quoted(const std::filesystem::path& path) { return "'" + path.string() + "'"; }
+// The path in single quotes for sh (the temporary folders' names have no quotes in them).
+std::string quoted(const std::filesystem::path& path) {
+    std::string text = "'";
+    text += path.string();
+    text += '\'';
+    return text;
+}
 
 // The mean colour of a 9 x 9 patch at the image's centre, as (r, g, b).
 cv::Vec3d centreColour(const std::filesystem::path& png) {
@@ -74,7 +81,7 @@ TEST_F(ViewerWindowTest, KeysClickDragAndWheelUnderXvfb) {
     // Everything that talks to the X server runs inside the one xvfb-run. The window is
     // 1000 x 700; once the panel is hidden (Tab) the view's centre is the window's, where the
     // home pose puts the middle of the cloud: cell (2, 2) of the 5 x 5 grid.
-    std::ofstream(script) << R"(set -u
+    std::ofstream(script) << R"SH(set -u
 shots() { ls "$OUT"/*.png 2>/dev/null | wc -l; }
 wait_shots() { for i in $(seq 100); do [ "$(shots)" -ge "$1" ] && return 0; sleep 0.1; done; echo "no screenshot $1" >&2; return 1; }
 "$LANDSITE" view "$SCENE" --grid 5x5 --size 1000x700 --output-dir "$OUT" --report-state "$STATE" &
@@ -97,7 +104,7 @@ xdotool click 4; sleep 0.3
 xdotool key Escape
 for i in $(seq 100); do kill -0 $pid 2>/dev/null || break; sleep 0.1; done
 wait $pid
-)";
+)SH";
     const std::string command = "cd " + quoted(folder.path()) + " && LANDSITE=" + quoted(kLandsite) +
                                 " SCENE=" + quoted(scene) + " OUT=" + quoted(out) + " STATE=" + quoted(state) +
                                 " timeout 150 xvfb-run -a -s '-screen 0 1280x1024x24' sh " + quoted(script) +
@@ -133,15 +140,50 @@ wait $pid
     const cv::Vec3d slope = centreColour(shots[0].get<std::string>());
     const cv::Vec3d verdict = centreColour(shots[1].get<std::string>());
     const cv::Vec3d selected = centreColour(shots[2].get<std::string>());
-    EXPECT_GT(slope[2], slope[1] + 20) << "slope colour " << slope;       // purple: blue over green
-    EXPECT_LT(slope[1], 90) << "slope colour " << slope;
-    EXPECT_GT(verdict[1], verdict[0] + 40) << "verdict colour " << verdict;  // green
-    EXPECT_GT(verdict[1], verdict[2] + 40) << "verdict colour " << verdict;
-    EXPECT_GT(selected[2], selected[0] + 80) << "selected colour " << selected;  // blue
-    EXPECT_GT(selected[2], selected[1] + 60) << "selected colour " << selected;
+    // Within a few levels of the renderer's colours: nothing is lit or blended over a plane seen
+    // face on (sRGB levels: 0.16 * 255 = 41 and so on).
+    std::uint8_t low_end[3];
+    viridisEntry(0, low_end);  // the flat cell's slope (0.1 degrees) is at the bottom of the bar
+    const auto expect_colour = [](const cv::Vec3d& got, double r, double g, double b, const char* what) {
+        EXPECT_NEAR(got[0], r, 12) << what << " " << got;
+        EXPECT_NEAR(got[1], g, 12) << what << " " << got;
+        EXPECT_NEAR(got[2], b, 12) << what << " " << got;
+    };
+    expect_colour(slope, low_end[0], low_end[1], low_end[2], "F1, slope");
+    expect_colour(verdict, kSafeColor.r * 255, kSafeColor.g * 255, kSafeColor.b * 255, "F3, safe");
+    expect_colour(selected, kSelectedColor.r * 255, kSelectedColor.g * 255, kSelectedColor.b * 255, "selected");
     // The panel was hidden for the third: it is the whole window wide.
     EXPECT_EQ(cv::imread(shots[2].get<std::string>()).cols, 1000);
     EXPECT_LT(cv::imread(shots[0].get<std::string>()).cols, 1000);
+}
+
+TEST_F(ViewerWindowTest, ExitAfterFramesReportsTheStartingState) {
+    if (!onPath("xvfb-run") || !onPath("Xvfb"))
+        GTEST_SKIP() << "xvfb-run or Xvfb is not installed: the real-window test cannot run";
+    const auto state = folder / "start.json";
+    const int status = run("timeout 90 xvfb-run -a -s '-screen 0 1280x1024x24' " + quoted(kLandsite) + " view " +
+                           quoted(scene) + " --grid 5x5 --max-slope 30 --size 900x600 --exit-after-frames 3" +
+                           " --report-state " + quoted(state) + " > " + quoted(folder / "log.txt") + " 2>&1");
+    const std::string log = readText(folder / "log.txt");
+    ASSERT_EQ(status, 0) << log;
+    const nlohmann::json report = nlohmann::json::parse(readText(state));
+    EXPECT_EQ(report["format"], "landsite.viewer-state/1");
+    EXPECT_EQ(report["view"]["mode"], "2d");  // as the thesis starts
+    EXPECT_EQ(report["view"]["color"], "threshold");
+    EXPECT_EQ(report["view"]["sticky_selection"], true);
+    EXPECT_TRUE(report["view"]["last_selected"].is_null());
+    EXPECT_EQ(report["scene"]["points"], test::makeRampScene().points.size());
+    EXPECT_EQ(report["analysis"]["rows"], 5);
+    EXPECT_EQ(report["analysis"]["max_slope_deg"], 30.0);  // the flag reached the analysis
+    EXPECT_GT(report["analysis"]["safe"].get<int>(), 0);
+    EXPECT_GT(report["analysis"]["unsafe"].get<int>(), 0);
+    EXPECT_GE(report["frames"].get<int>(), 3);
+    EXPECT_EQ(report["window"]["width"], 900);
+    // The home pose frames the cloud: pivot at its middle (about 5 m down), the camera there.
+    EXPECT_GT(report["view"]["home"]["z"].get<double>(), 0.0);
+    EXPECT_NEAR(report["view"]["home"]["pivot"][2].get<double>(), 4.5, 0.6);
+    EXPECT_EQ(report["view"]["camera"], report["view"]["home"]);
+    EXPECT_EQ(report["title"], "landsite \xE2\x80\x94 ramp.ppm");
 }
 
 TEST_F(ViewerWindowTest, WithoutADisplayItFailsWithOneLine) {

@@ -85,7 +85,7 @@ double thesisMilliseconds(int points, int grid) {
     return grid == 15 ? it->second.first : grid == 30 ? it->second.second : 0;
 }
 
-// Args: point count, grid side, threads, fit method.
+// Args: point count, grid side, threads, fit method. A new result each time, as the CLI does.
 void BM_AnalyzeScene(benchmark::State& state) {
     const int points = static_cast<int>(state.range(0)), grid = static_cast<int>(state.range(1));
     const Scene& scene = sceneOf(points);
@@ -122,6 +122,27 @@ void tableArguments(benchmark::internal::Benchmark* b) {
 BENCHMARK(BM_AnalyzeScene)
     ->ArgNames({"points", "grid", "threads", "fit"})
     ->Apply(tableArguments)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// Into one result reused from frame to frame, as a viewer does: no allocation once warm.
+void BM_AnalyzeSceneReused(benchmark::State& state) {
+    const int points = static_cast<int>(state.range(0)), grid = static_cast<int>(state.range(1));
+    const Scene& scene = sceneOf(points);
+    AnalysisOptions options;
+    options.rows = options.cols = grid;
+    options.threads = static_cast<int>(state.range(2));
+    GridAnalysis analysis;
+    for (auto _ : state) {
+        analyzeScene(scene, options, analysis);
+        benchmark::DoNotOptimize(analysis.cells.data());
+    }
+    state.counters["cells"] = grid * grid;
+    if (const double thesis = thesisMilliseconds(points, grid); thesis > 0) state.counters["thesis_ms"] = thesis;
+}
+BENCHMARK(BM_AnalyzeSceneReused)
+    ->ArgNames({"points", "grid", "threads"})
+    ->ArgsProduct({{214971}, {15, 30, 60, 120}, {1, 2}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

@@ -340,6 +340,26 @@ TEST_F(OffscreenRender, ThreeDPutsEachPointWhereTheProjectionSays) {
     }
 }
 
+TEST_F(OffscreenRender, PointBudgetDrawsAnEvenSubsample) {
+    const PointsFixture f = fourPoints();  // one point a cell, cells in row-major order
+    renderer_->setScene(f.scene, f.analysis);
+    ViewState view;
+    view.mode = ViewMode::View3D;
+    view.show_color_bar = false;
+    view.point_size = 5.0f;
+    view.camera = testPose();
+    view.max_points = 2;  // every second point: cells 0 and 2 (red, blue), not 1 and 3
+    const int w = 200, h = 150;
+    const Picture pic = render(view, w, h);
+    for (int k = 0; k < 4; ++k) {
+        const Point& p = f.scene.points[k];
+        const auto [x, y] = projectIndependently(view.camera, p, w, h);
+        const Rgb8 colour = {static_cast<int>(p.r), static_cast<int>(p.g), static_cast<int>(p.b)};
+        EXPECT_EQ(near(pic.at(static_cast<int>(x), static_cast<int>(y)), colour, 1), k % 2 == 0)
+            << "point " << k;
+    }
+}
+
 TEST_F(OffscreenRender, OrthographicToggleChangesWhereOffCentrePointsLand) {
     const PointsFixture f = fourPoints();
     renderer_->setScene(f.scene, f.analysis);

@@ -1,4 +1,4 @@
-// landsite_render_bench [FRAMES]: frame times of the renderer on llvmpipe (or whatever EGL gives)
+// landsite_render_bench [FRAMES [SAMPLES [MOST_POINTS]]]: frame times of the renderer on llvmpipe (or whatever EGL gives)
 // for clouds of the thesis's size (214,971 points) and of 1 and 5 million points, made in memory.
 // Prints one line per cloud and view; docs/performance.md ("Rendering") quotes the figures.
 #include <algorithm>
@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <random>
 
 #include <epoxy/gl.h>
@@ -59,17 +60,28 @@ double msSince(std::chrono::steady_clock::time_point t) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
 }
 
+// CPU time of the whole process (llvmpipe's rasteriser threads included), in ms: on a machine
+// shared with other work it says what a frame costs better than the wall clock does.
+double processCpuMs() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return t.tv_sec * 1e3 + t.tv_nsec / 1e6;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
     const int frames = argc > 1 ? std::max(1, std::atoi(argv[1])) : 20;
+    const int samples = argc > 2 ? std::atoi(argv[2]) : 4;
+    const std::size_t most = argc > 3 ? std::strtoull(argv[3], nullptr, 10) : 5000000;
     const int width = 1280, height = 960;
     try {
-        landsite::OffscreenContext context(landsite::OffscreenOptions{width, height, 4});
+        landsite::OffscreenContext context(landsite::OffscreenOptions{width, height, samples});
         landsite::Renderer renderer(landsite::findShaderDir(LANDSITE_SHADER_DIR));
-        std::printf("renderer: %s, %dx%d, 4x MSAA, %d frames each\n", context.glRenderer().c_str(), width,
-                    height, frames);
+        std::printf("renderer: %s, %dx%d, %dx MSAA, %d frames each\n", context.glRenderer().c_str(), width,
+                    height, samples, frames);
         for (std::size_t count : {std::size_t{214971}, std::size_t{1000000}, std::size_t{5000000}}) {
+            if (count > most) break;
             const Scene scene = makeScene(count);
             landsite::AnalysisOptions options;
             const landsite::GridAnalysis analysis = landsite::analyzeScene(scene, options);
@@ -86,15 +98,20 @@ int main(int argc, char** argv) {
                 const char* name;
                 landsite::ViewMode mode;
                 bool planes;
+                int max_points;
             };
-            for (const Case& kase : {Case{"2d+overlay", landsite::ViewMode::View2D, true},
-                                     Case{"3d points", landsite::ViewMode::View3D, false},
-                                     Case{"3d points+planes", landsite::ViewMode::View3D, true}}) {
+            for (const Case& kase : {Case{"2d+overlay", landsite::ViewMode::View2D, true, 0},
+                                     Case{"3d points", landsite::ViewMode::View3D, false, 0},
+                                     Case{"3d points+planes", landsite::ViewMode::View3D, true, 0},
+                                     Case{"3d budget 500k", landsite::ViewMode::View3D, true, 500000}}) {
+                if (kase.max_points > 0 && count <= static_cast<std::size_t>(kase.max_points)) continue;
                 view.mode = kase.mode;
                 view.show_planes = kase.planes;
+                view.max_points = kase.max_points;
                 renderer.draw(view, width, height);  // warm-up: shader variants, buffers
                 glFinish();
                 double total = 0, worst = 0;
+                const double cpu0 = processCpuMs();
                 for (int f = 0; f < frames; ++f) {
                     t = std::chrono::steady_clock::now();
                     renderer.draw(view, width, height);
@@ -103,11 +120,13 @@ int main(int argc, char** argv) {
                     total += ms;
                     worst = std::max(worst, ms);
                 }
+                const double cpu = (processCpuMs() - cpu0) / frames;
                 t = std::chrono::steady_clock::now();
                 renderer.pick(view, width, height, width / 2, height / 2);
                 const double pick = msSince(t);
-                std::printf("%9zu points  %-17s mean %8.2f ms  max %8.2f ms  pick %7.2f ms  upload %7.1f ms\n",
-                            count, kase.name, total / frames, worst, pick, upload);
+                std::printf("%9zu points  %-17s mean %8.2f ms  max %8.2f ms  cpu %8.2f ms  pick %7.2f ms  "
+                            "upload %7.1f ms\n",
+                            count, kase.name, total / frames, worst, cpu, pick, upload);
             }
         }
     } catch (const std::exception& e) {

@@ -81,6 +81,21 @@ TEST(StereoCalibration, ReadsEverySharedMiddleburyFile) {
     }
 }
 
+TEST(StereoCalibration, KarlsruheProjectionsByRows) {
+    const auto path = test::sharedData() / "karlsruhe" / "calib.txt";
+    LANDSITE_REQUIRE_DATA(path);
+    const StereoCalibration c = readStereoCalibration(path);
+    EXPECT_FALSE(c.needsRectification());
+    const RectifiedGeometry g = c.geometry();
+    // The README's figures for the cropped images: f = 645.2401, cx = 635.9587, cy = 194.1291,
+    // B = 368.2632 / f = 0.5707 m, no doffs.
+    EXPECT_NEAR(g.f, 645.2401, 1e-4);
+    EXPECT_NEAR(g.cx_left, 635.9587, 1e-4);
+    EXPECT_NEAR(g.cy, 194.1291, 1e-4);
+    EXPECT_NEAR(g.baseline, 0.5707, 1e-4);
+    EXPECT_NEAR(g.depth(85.0), 368.2632 / 85.0, 1e-3);
+}
+
 TEST(StereoCalibration, MiddleburyFaultsNameTheKey) {
     const std::string good_cams =
         "cam0=[1 0 2; 0 1 3; 0 0 1]\ncam1=[1 0 4; 0 1 3; 0 0 1]\n";

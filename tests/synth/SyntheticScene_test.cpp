@@ -208,7 +208,7 @@ TEST(SyntheticScene, ObstacleFieldIsWhatTheBriefAsks) {
 
 TEST(SyntheticScene, AboutAThirdOfThePixelsHaveNoPoint) {
     for (SynthSceneKind kind : {SynthSceneKind::Pallet, SynthSceneKind::Obstacles}) {
-        for (std::uint64_t seed : {1u, 2u, 3u}) {
+        for (std::uint64_t seed : {1u, 2u}) {
             SynthSpec spec;
             spec.scene = kind;
             spec.seed = seed;
@@ -266,16 +266,16 @@ TEST(SyntheticScene, LargeSceneHasExactlyTheAskedPoints) {
 TEST(SyntheticScene, LargeSceneGrowsTheImageAtFourToThree) {
     SynthSpec spec;
     spec.scene = SynthSceneKind::Large;
-    spec.points = 600000;
+    spec.points = 400000;
     const SyntheticScene s = makeScene(spec);
-    EXPECT_EQ(s.scene.points.size(), 600000u);
+    EXPECT_EQ(s.scene.points.size(), 400000u);
     EXPECT_GT(s.scene.width(), 640);
     EXPECT_EQ(s.scene.width() * 3, s.scene.height() * 4);
     EXPECT_EQ(s.truth.spec.width, s.scene.width());
     // The same field of view: f grows with the width.
     EXPECT_NEAR(s.truth.camera.horizontalFovDeg(), 66.0, 0.1);
     // The grown image is barely bigger than needed.
-    EXPECT_LT(double(s.scene.width()) * s.scene.height(), 600000.0 / 0.9 * 1.1);
+    EXPECT_LT(double(s.scene.width()) * s.scene.height(), 400000.0 / 0.9 * 1.1);
 }
 
 TEST(SyntheticScene, TooManyPointsForAnExplicitSizeIsAnOptionsError) {

@@ -82,6 +82,10 @@ struct GridAnalysis {
 // depend only on its own points, so the result is the same for any number of threads.
 GridAnalysis analyzeScene(const Scene& scene, AnalysisOptions options);
 
+// The same into `analysis`, reusing the storage of what it held: a viewer that analyses every
+// frame then allocates nothing once the sizes have settled.
+void analyzeScene(const Scene& scene, AnalysisOptions options, GridAnalysis& analysis);
+
 // The neighbour angles and verdicts of chapter IV C for cells whose own figures (points, plane,
 // slope, sigma, residuals) are filled in: sets neighbor_deg, verdict and reasons of every cell.
 // Row-major, options.rows x options.cols. analyzeScene calls it; tests call it on built cells.

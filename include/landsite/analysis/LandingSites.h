@@ -23,5 +23,8 @@ double siteScore(double clearance_m, double slope_deg, double max_residual_m, co
 // all exist and are safe. Ranked by score; a candidate within 2 cells (Chebyshev) of a better site
 // is dropped so that the picks are distinct places; at most options.max_sites are kept.
 std::vector<LandingSite> findLandingSites(std::span<const CellResult> cells, const AnalysisOptions& options);
+// The same into `sites` (cleared first), reusing its storage.
+void findLandingSites(std::span<const CellResult> cells, const AnalysisOptions& options,
+                      std::vector<LandingSite>& sites);
 
 }  // namespace landsite

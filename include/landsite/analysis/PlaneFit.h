@@ -34,8 +34,8 @@ std::optional<PlaneFit> fitPlane(std::span<const Eigen::Vector3d> points, FitMet
 double slopeDegrees(const Eigen::Vector3d& normal, const Eigen::Vector3d& up);
 
 // Standard error in degrees of that angle, from the fit's normal covariance. Where the slope is
-// within its own noise of zero the direction of tilt is unknown and the RMS angular error of the
-// normal, sqrt(trace(normal_cov)), is returned instead.
+// within its own noise of zero (sin(slope) <= the RMS angular error of the normal) the direction of
+// tilt is unknown and that RMS error, sqrt(trace(normal_cov)), is returned instead.
 double slopeSigmaDegrees(const PlaneFit& fit, const Eigen::Vector3d& up);
 
 // Angle in degrees between two unit normals.

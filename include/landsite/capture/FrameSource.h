@@ -19,6 +19,8 @@ struct StereoFrame {
     std::string name;           // where it came from, for messages ("frame 3", "left07.jpg")
     // A finished cloud instead of images: a replayed data set. The stereo stage is skipped.
     std::shared_ptr<const Scene> scene;
+    // A calibration file that came with this frame (beside a replayed pair); empty: the source's.
+    std::string calibration_file;
 };
 
 class FrameSource {

@@ -21,9 +21,11 @@ inline constexpr Rgba kUnsafeColor{0.88f, 0.17f, 0.13f, 1.0f};
 inline constexpr Rgba kUnknownColor{0.55f, 0.55f, 0.55f, 1.0f};
 // A selected cell, in every mode (the thesis's glColor3f(0, 0, 1), a little lighter to read).
 inline constexpr Rgba kSelectedColor{0.10f, 0.30f, 1.0f, 1.0f};
-// Top-picks mode: gold, silver and bronze for the best three sites; the rest dimmed.
+// Top-picks mode: the best three sites in Okabe and Ito's yellow, sky blue and reddish purple
+// (told apart with every common colour-vision deficiency, and none of them a ground's colour, as
+// a silver would be on concrete); the rest dimmed.
 inline constexpr Rgba kPickColors[3] = {
-    {1.00f, 0.80f, 0.10f, 1.0f}, {0.86f, 0.88f, 0.92f, 1.0f}, {0.80f, 0.50f, 0.20f, 1.0f}};
+    {0.94f, 0.89f, 0.26f, 1.0f}, {0.34f, 0.71f, 0.91f, 1.0f}, {0.80f, 0.47f, 0.65f, 1.0f}};
 inline constexpr Rgba kDimmedColor{0.0f, 0.0f, 0.0f, 1.0f};
 inline constexpr int kTopPickCount = 3;  // the thesis's TopPickCount
 

@@ -45,6 +45,10 @@ struct ViewState {
     // How strongly the colour mode tints the image in the 2D view (0: the bare image, no grid).
     float tint_opacity = 0.45f;
     bool show_color_bar = true;  // the legend in the top-right corner
+    // 3D: draw at most this many points of the cloud (an even subsample: every k-th point of each
+    // cell), 0 for all of them. A software GL (llvmpipe) draws a few million points a second, so a
+    // window on such a machine wants a budget; selected cells' overlays are always drawn whole.
+    int max_points = 0;
 };
 
 }  // namespace landsite

@@ -9,6 +9,9 @@
 //    are already rectified. image_width / image_height, when present, fix the image size.
 //  - Middlebury's calib.txt (cam0=, cam1=, baseline= in mm, doffs=, width=, height=, ndisp=) for
 //    pairs that are already rectified.
+//  - "name: values" lines with 3x4 projections by rows (the KIT Karlsruhe sequences' calib.txt):
+//    P1_roi P2_roi when present (images cropped to the region of interest), else P1 P2; the
+//    images are rectified already.
 #include <filesystem>
 #include <string>
 

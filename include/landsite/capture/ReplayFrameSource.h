@@ -1,0 +1,45 @@
+#pragma once
+// A folder played back in order: stereo pairs on disk (im0/im1, left*/right*, I1_/I2_, cam0/cam1,
+// *_left/*_right, directly or one folder down as Middlebury keeps them) and saved data sets.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "landsite/capture/FrameSource.h"
+
+namespace landsite {
+
+struct ReplayItem {
+    std::string key;                       // what the items are ordered by
+    std::filesystem::path left, right;     // a stereo pair ...
+    std::filesystem::path dataset;         // ... or a data set (a .ppm with points)
+    std::filesystem::path calibration;     // a calibration file beside the pair, if there is one
+};
+
+// "frame2" before "frame10": digit runs compare as numbers, the rest as text.
+bool naturalLess(const std::string& a, const std::string& b);
+
+// What a folder holds, in play order. Throws InputError for a missing folder or one with nothing
+// to play.
+std::vector<ReplayItem> listReplayItems(const std::filesystem::path& folder);
+
+class ReplayFrameSource : public FrameSource {
+public:
+    explicit ReplayFrameSource(const std::filesystem::path& folder, bool loop = false);
+
+    // The next item; a pair's images are read now (InputError names an unreadable file).
+    std::optional<StereoFrame> next() override;
+    std::string describe() const override;
+    // The folder's calibration file, when the whole folder shares one.
+    std::optional<StereoCalibration> calibration() const override;
+
+    const std::vector<ReplayItem>& items() const { return items_; }
+
+private:
+    std::filesystem::path folder_;
+    std::vector<ReplayItem> items_;
+    std::size_t position_ = 0;
+    bool loop_ = false;
+};
+
+}  // namespace landsite

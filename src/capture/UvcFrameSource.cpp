@@ -1,0 +1,219 @@
+#include "landsite/capture/UvcFrameSource.h"
+
+#include <chrono>
+#include <ctime>
+#include <vector>
+
+#include <libusb.h>
+#include <libuvc/libuvc.h>
+
+#include "landsite/capture/DeviceError.h"
+#include "landsite/capture/RawFrame.h"
+#include "landsite/capture/UsbDevices.h"
+
+namespace landsite {
+namespace {
+
+std::string uvcError(uvc_error_t e) { return std::string(uvc_strerror(e)); }
+
+std::optional<PixelCoding> codingOf(uvc_frame_format f) {
+    switch (f) {
+        case UVC_FRAME_FORMAT_YUYV: return PixelCoding::Yuyv;
+        case UVC_FRAME_FORMAT_UYVY: return PixelCoding::Uyvy;
+        case UVC_FRAME_FORMAT_MJPEG: return PixelCoding::Mjpeg;
+        case UVC_FRAME_FORMAT_GRAY8: return PixelCoding::Grey8;
+        case UVC_FRAME_FORMAT_GRAY16: return PixelCoding::Grey16;
+        case UVC_FRAME_FORMAT_BY8:
+        case UVC_FRAME_FORMAT_BA81:
+        case UVC_FRAME_FORMAT_SGRBG8:
+        case UVC_FRAME_FORMAT_SGBRG8:
+        case UVC_FRAME_FORMAT_SRGGB8:
+        case UVC_FRAME_FORMAT_SBGGR8: return PixelCoding::Bayer8;
+        case UVC_FRAME_FORMAT_RGB: return PixelCoding::Rgb24;
+        case UVC_FRAME_FORMAT_BGR: return PixelCoding::Bgr24;
+        default: return std::nullopt;
+    }
+}
+
+// The Bayer pattern a format names, when it names one.
+BayerPattern patternOf(uvc_frame_format f) {
+    switch (f) {
+        case UVC_FRAME_FORMAT_SRGGB8: return BayerPattern::Rggb;
+        case UVC_FRAME_FORMAT_SBGGR8: return BayerPattern::Bggr;
+        case UVC_FRAME_FORMAT_SGRBG8: return BayerPattern::Grbg;
+        case UVC_FRAME_FORMAT_SGBRG8: return BayerPattern::Gbrg;
+        default: return BayerPattern::None;
+    }
+}
+
+// Formats to ask for, best first: lossless ones for matching, the 2-byte ones for interleaved.
+std::vector<uvc_frame_format> preferredFormats(const FrameFormat& f) {
+    if (f.layout == FrameLayout::Interleaved16) return {UVC_FRAME_FORMAT_YUYV, UVC_FRAME_FORMAT_GRAY16, UVC_FRAME_FORMAT_UYVY};
+    if (f.bayer != BayerPattern::None)
+        return {UVC_FRAME_FORMAT_BY8,    UVC_FRAME_FORMAT_SRGGB8, UVC_FRAME_FORMAT_SBGGR8,
+                UVC_FRAME_FORMAT_SGRBG8, UVC_FRAME_FORMAT_SGBRG8, UVC_FRAME_FORMAT_GRAY8};
+    return {UVC_FRAME_FORMAT_YUYV, UVC_FRAME_FORMAT_MJPEG, UVC_FRAME_FORMAT_GRAY8, UVC_FRAME_FORMAT_UYVY,
+            UVC_FRAME_FORMAT_RGB,  UVC_FRAME_FORMAT_BGR,   UVC_FRAME_FORMAT_ANY};
+}
+
+}  // namespace
+
+struct UvcFrameSource::Device {
+    uvc_context_t* context = nullptr;
+    uvc_device_t* device = nullptr;
+    uvc_device_handle_t* handle = nullptr;
+    uvc_stream_handle_t* stream = nullptr;
+    uvc_stream_ctrl_t control{};
+    std::uint16_t vendor = 0, product = 0;
+
+    ~Device() {
+        if (stream) {
+            uvc_stream_stop(stream);
+            uvc_stream_close(stream);
+        }
+        if (handle) uvc_close(handle);
+        if (device) uvc_unref_device(device);
+        if (context) uvc_exit(context);
+    }
+
+    bool unplugged() const {
+        libusb_device_handle* usb = handle ? uvc_get_libusb_handle(handle) : nullptr;
+        int configuration = 0;
+        return usb && libusb_get_configuration(usb, &configuration) == LIBUSB_ERROR_NO_DEVICE;
+    }
+};
+
+void UvcOptions::check() const {
+    if (width < 0 || height < 0 || (width > 0) != (height > 0))
+        throw OptionsError("camera frame size must be WIDTHxHEIGHT, both positive");
+    if (fps < 0) throw OptionsError("frame rate must not be negative");
+    if (timeout_ms < 100) throw OptionsError("camera timeout must be at least 100 ms");
+}
+
+UvcFrameSource::UvcFrameSource(const UvcOptions& options) : device_(std::make_unique<Device>()), options_(options) {
+    options_.check();
+    Device& d = *device_;
+    const std::string wanted = options_.vendor || options_.product
+                                   ? "USB camera " + formatUsbId(options_.vendor, options_.product)
+                                   : std::string("USB video camera");
+    uvc_error_t e = uvc_init(&d.context, nullptr);
+    if (e != UVC_SUCCESS) {
+        d.context = nullptr;
+        throw DeviceError("USB is not available on this machine (libuvc: " + uvcError(e) + "), so no " + wanted +
+                          " can be opened");
+    }
+    e = uvc_find_device(d.context, &d.device, options_.vendor, options_.product,
+                        options_.serial.empty() ? nullptr : options_.serial.c_str());
+    if (e != UVC_SUCCESS) {
+        d.device = nullptr;
+        throw DeviceError("no " + wanted + " found (libuvc: " + uvcError(e) +
+                          "); `landsite devices` lists what is connected");
+    }
+    uvc_device_descriptor_t* descriptor = nullptr;
+    if (uvc_get_device_descriptor(d.device, &descriptor) == UVC_SUCCESS) {
+        d.vendor = descriptor->idVendor;
+        d.product = descriptor->idProduct;
+        description_ = std::string(descriptor->manufacturer ? descriptor->manufacturer : "") +
+                       (descriptor->product ? std::string(" ") + descriptor->product : std::string());
+        uvc_free_device_descriptor(descriptor);
+    }
+    e = uvc_open(d.device, &d.handle);
+    if (e != UVC_SUCCESS) {
+        d.handle = nullptr;
+        if (e == UVC_ERROR_ACCESS)
+            throw DeviceError("no permission to open " + formatUsbId(d.vendor, d.product) + ": " +
+                              udevRuleAdvice(d.vendor, d.product));
+        if (e == UVC_ERROR_BUSY)
+            throw DeviceError("the camera " + formatUsbId(d.vendor, d.product) +
+                              " is busy: another program (or the uvcvideo driver through /dev/video*) holds it");
+        throw DeviceError("cannot open the camera " + formatUsbId(d.vendor, d.product) + " (libuvc: " + uvcError(e) + ")");
+    }
+
+    // Negotiate: the first preferred format the camera offers at the asked size (or its default
+    // size for that format).
+    std::vector<std::pair<int, int>> sizes;
+    if (options_.width > 0) {
+        sizes.emplace_back(options_.width, options_.height);
+    } else {
+        for (const uvc_format_desc_t* f = uvc_get_format_descs(d.handle); f; f = f->next)
+            for (const uvc_frame_desc_t* fr = f->frame_descs; fr; fr = fr->next) {
+                const std::pair<int, int> size(fr->wWidth, fr->wHeight);
+                // Each format's default size first, the others after.
+                if (fr->bFrameIndex == f->bDefaultFrameIndex) sizes.insert(sizes.begin(), size);
+                else sizes.push_back(size);
+            }
+    }
+    uvc_error_t negotiated = UVC_ERROR_INVALID_MODE;
+    for (uvc_frame_format format : preferredFormats(options_.format)) {
+        for (const auto& [w, h] : sizes) {
+            negotiated = uvc_get_stream_ctrl_format_size(d.handle, &d.control, format, w, h, options_.fps);
+            if (negotiated == UVC_SUCCESS) break;
+        }
+        if (negotiated == UVC_SUCCESS) break;
+    }
+    if (negotiated != UVC_SUCCESS)
+        throw DeviceError("the camera " + formatUsbId(d.vendor, d.product) + " offers no " +
+                          (options_.width ? std::to_string(options_.width) + "x" + std::to_string(options_.height) + " "
+                                          : std::string()) +
+                          "format for the " + toString(options_.format.layout) + " layout (libuvc: " +
+                          uvcError(negotiated) + ")");
+    e = uvc_stream_open_ctrl(d.handle, &d.stream, &d.control);
+    if (e == UVC_SUCCESS) e = uvc_stream_start(d.stream, nullptr, nullptr, 0);  // polled with get_frame
+    if (e != UVC_SUCCESS) {
+        if (d.stream) uvc_stream_close(d.stream);
+        d.stream = nullptr;
+        throw DeviceError("the camera " + formatUsbId(d.vendor, d.product) + " does not start streaming (libuvc: " +
+                          uvcError(e) + ")");
+    }
+}
+
+UvcFrameSource::~UvcFrameSource() = default;
+
+std::optional<StereoFrame> UvcFrameSource::next() {
+    Device& d = *device_;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(options_.timeout_ms);
+    for (;;) {
+        uvc_frame_t* frame = nullptr;
+        const uvc_error_t e = uvc_stream_get_frame(d.stream, &frame, 100 * 1000);
+        if (e != UVC_SUCCESS && e != UVC_ERROR_TIMEOUT)
+            throw DeviceError("the camera " + formatUsbId(d.vendor, d.product) + " stopped streaming (libuvc: " +
+                              uvcError(e) + ")");
+        if (!frame) {
+            if (d.unplugged())
+                throw DeviceError("the camera " + formatUsbId(d.vendor, d.product) + " was unplugged while streaming");
+            if (std::chrono::steady_clock::now() > deadline)
+                throw DeviceError("no frame from the camera " + formatUsbId(d.vendor, d.product) + " in " +
+                                  std::to_string(options_.timeout_ms) + " ms (unplugged, or the USB link is saturated)");
+            continue;
+        }
+        const auto coding = codingOf(frame->frame_format);
+        if (!coding)
+            throw DeviceError("the camera sends a pixel format landsite cannot read (" +
+                              std::to_string(static_cast<int>(frame->frame_format)) + ")");
+        FrameFormat format = options_.format;
+        if (format.bayer == BayerPattern::None && *coding == PixelCoding::Bayer8) format.bayer = patternOf(frame->frame_format);
+        try {
+            const cv::Mat raw = decodeRawFrame(static_cast<const std::uint8_t*>(frame->data), frame->data_bytes,
+                                               static_cast<int>(frame->width), static_cast<int>(frame->height), *coding,
+                                               format.layout);
+            StereoFrame out;
+            std::tie(out.left, out.right) = splitStereoFrame(raw, format);
+            out.timestamp = frame->capture_time.tv_sec > 0 ? frame->capture_time.tv_sec
+                                                           : static_cast<std::int64_t>(std::time(nullptr));
+            out.name = "frame " + std::to_string(++frames_);
+            return out;
+        } catch (const InputError&) {
+            // A torn or short frame: wait for the next one, within the same deadline.
+            if (std::chrono::steady_clock::now() > deadline) throw;
+        }
+    }
+}
+
+std::string UvcFrameSource::describe() const {
+    const Device& d = *device_;
+    return "usb " + formatUsbId(d.vendor, d.product) + (description_.empty() ? "" : " (" + description_ + ")") + ", " +
+           toString(options_.format.layout) + " layout" +
+           (options_.format.bayer != BayerPattern::None ? std::string(", Bayer ") + toString(options_.format.bayer) : "");
+}
+
+}  // namespace landsite

@@ -1,0 +1,129 @@
+// Frames per second of the capture path: a frame from the simulated rig (rendered once, fresh
+// sensor noise each frame, so capture costs what a camera's copy would), rectification, matching,
+// reprojection and the grid analysis, at 640x480 like the Bumblebee. Run:
+//   build/tests/bench/landsite_bench_stereo --benchmark_counters_tabular=true
+#include <chrono>
+#include <filesystem>
+#include <memory>
+
+#include <benchmark/benchmark.h>
+
+#include "landsite/analysis/GridAnalysis.h"
+#include "landsite/capture/ReplayFrameSource.h"
+#include "landsite/capture/SimRigFrameSource.h"
+#include "landsite/stereo/StereoPipeline.h"
+
+namespace landsite {
+namespace {
+
+struct Variant {
+    MatcherKind kind;
+    SgbmMode mode;
+    bool lr_check;
+};
+
+StereoOptions optionsFor(const Variant& v) {
+    StereoOptions o;
+    o.matcher.kind = v.kind;
+    o.matcher.sgbm_mode = v.mode;
+    o.matcher.lr_tolerance = v.lr_check ? 1.0 : -1.0;
+    return o;
+}
+
+// Per-stage milliseconds as counters averaged over the iterations; fps as a rate.
+void addCounters(benchmark::State& state, double capture, double rectify, double match, double reproject,
+                 double analyse, double points) {
+    const double n = static_cast<double>(state.iterations());
+    state.counters["capture_ms"] = capture / n;
+    state.counters["rectify_ms"] = rectify / n;
+    state.counters["match_ms"] = match / n;
+    state.counters["reproject_ms"] = reproject / n;
+    state.counters["analyse_ms"] = analyse / n;
+    state.counters["points"] = points / n;
+    state.counters["fps"] = benchmark::Counter(n, benchmark::Counter::kIsRate);
+}
+
+double msSince(std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
+
+void captureStereoAnalysis(benchmark::State& state, Variant variant) {
+    SimRigOptions sim;
+    sim.repeat = true;
+    SimRigFrameSource source(sim);
+    (void)source.next();  // renders the scene once; every later frame only adds sensor noise
+    const StereoPipeline pipeline(*source.calibration(), optionsFor(variant));
+    const AnalysisOptions analysis;
+    double capture = 0, rectify = 0, match = 0, reproject = 0, analyse = 0, points = 0;
+    for (auto _ : state) {
+        auto t = std::chrono::steady_clock::now();
+        const auto frame = source.next();
+        capture += msSince(t);
+        const StereoResult r = pipeline.process(frame->left, frame->right, frame->timestamp);
+        t = std::chrono::steady_clock::now();
+        const GridAnalysis a = analyzeScene(r.scene, analysis);
+        analyse += msSince(t);
+        benchmark::DoNotOptimize(a.cells.data());
+        rectify += r.times.rectify_ms;
+        match += r.times.match_ms;
+        reproject += r.times.reproject_ms;
+        points += static_cast<double>(r.scene.points.size());
+    }
+    addCounters(state, capture, rectify, match, reproject, analyse, points);
+}
+
+BENCHMARK_CAPTURE(captureStereoAnalysis, bm, Variant{MatcherKind::Bm, SgbmMode::Hh, true})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(captureStereoAnalysis, bm_no_lr, Variant{MatcherKind::Bm, SgbmMode::Hh, false})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(captureStereoAnalysis, sgbm_hh, Variant{MatcherKind::Sgbm, SgbmMode::Hh, true})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(captureStereoAnalysis, sgbm_3way, Variant{MatcherKind::Sgbm, SgbmMode::ThreeWay, true})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(captureStereoAnalysis, sgbm_3way_no_lr, Variant{MatcherKind::Sgbm, SgbmMode::ThreeWay, false})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// A real outdoor pair, 1344x372 (KIT Karlsruhe), read from disk each frame as a replay would.
+void karlsruheReplay(benchmark::State& state, Variant variant) {
+    const std::filesystem::path folder = std::filesystem::path(LANDSITE_SOURCE_DIR) / ".." / "shared" / "data" / "karlsruhe";
+    if (!std::filesystem::exists(folder)) {
+        state.SkipWithError("no shared data");
+        return;
+    }
+    ReplayFrameSource source(folder, /*loop=*/true);
+    StereoOptions options = optionsFor(variant);
+    options.max_depth = 40;  // a road scene
+    options.matcher.num_disparities = 96;
+    const StereoPipeline pipeline(*source.calibration(), options);
+    const AnalysisOptions analysis;
+    double capture = 0, rectify = 0, match = 0, reproject = 0, analyse = 0, points = 0;
+    for (auto _ : state) {
+        auto t = std::chrono::steady_clock::now();
+        const auto frame = source.next();
+        capture += msSince(t);
+        const StereoResult r = pipeline.process(frame->left, frame->right, frame->timestamp);
+        t = std::chrono::steady_clock::now();
+        const GridAnalysis a = analyzeScene(r.scene, analysis);
+        analyse += msSince(t);
+        benchmark::DoNotOptimize(a.cells.data());
+        rectify += r.times.rectify_ms;
+        match += r.times.match_ms;
+        reproject += r.times.reproject_ms;
+        points += static_cast<double>(r.scene.points.size());
+    }
+    addCounters(state, capture, rectify, match, reproject, analyse, points);
+}
+
+BENCHMARK_CAPTURE(karlsruheReplay, bm, Variant{MatcherKind::Bm, SgbmMode::Hh, true})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(karlsruheReplay, sgbm_3way, Variant{MatcherKind::Sgbm, SgbmMode::ThreeWay, true})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The simulated rig's own cost: ray casting both views of a new height.
+void simRigRender(benchmark::State& state) {
+    double height = 2.44;
+    for (auto _ : state) {
+        SimRigOptions sim;
+        sim.heights = {height};
+        height += 0.001;
+        SimRigFrameSource source(sim);
+        benchmark::DoNotOptimize(source.next());
+    }
+}
+BENCHMARK(simRigRender)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+}  // namespace landsite

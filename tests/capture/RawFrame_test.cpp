@@ -1,0 +1,70 @@
+#include "landsite/capture/RawFrame.h"
+
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include "landsite/core/Error.h"
+
+namespace landsite {
+namespace {
+
+TEST(RawFrame, YuyvGreyIsGrey) {
+    // Y 128, U V 128 (no colour) for 4x2 pixels: Y0 U Y1 V.
+    std::vector<std::uint8_t> bytes(4 * 2 * 2, 128);
+    bytes[0] = 50;  // the first pixel darker
+    const cv::Mat bgr = decodeRawFrame(bytes.data(), bytes.size(), 4, 2, PixelCoding::Yuyv, FrameLayout::SideBySide);
+    ASSERT_EQ(bgr.type(), CV_8UC3);
+    EXPECT_NEAR(bgr.at<cv::Vec3b>(1, 3)[1], 128, 3);
+    EXPECT_LT(bgr.at<cv::Vec3b>(0, 0)[0], 60);
+}
+
+TEST(RawFrame, InterleavedKeepsTheBytes) {
+    std::vector<std::uint8_t> bytes{1, 2, 3, 4, 5, 6, 7, 8};
+    const cv::Mat raw = decodeRawFrame(bytes.data(), bytes.size(), 2, 2, PixelCoding::Yuyv, FrameLayout::Interleaved16);
+    ASSERT_EQ(raw.type(), CV_8UC2);
+    EXPECT_EQ(raw.at<cv::Vec2b>(1, 0), cv::Vec2b(5, 6));
+    bytes[5] = 99;  // the decoded frame is a copy: the driver may reuse its buffer
+    EXPECT_EQ(raw.at<cv::Vec2b>(1, 0)[1], 6);
+    EXPECT_THROW(decodeRawFrame(bytes.data(), bytes.size(), 2, 2, PixelCoding::Grey8, FrameLayout::Interleaved16), InputError);
+    EXPECT_THROW(decodeRawFrame(bytes.data(), bytes.size(), 2, 2, PixelCoding::Mjpeg, FrameLayout::Interleaved16), InputError);
+}
+
+TEST(RawFrame, Grey16IsLittleEndian) {
+    std::vector<std::uint8_t> bytes{0x34, 0x12, 0xff, 0x00};
+    const cv::Mat m = decodeRawFrame(bytes.data(), bytes.size(), 2, 1, PixelCoding::Grey16, FrameLayout::SideBySide);
+    ASSERT_EQ(m.type(), CV_16UC1);
+    EXPECT_EQ(m.at<std::uint16_t>(0, 0), 0x1234);
+    EXPECT_EQ(m.at<std::uint16_t>(0, 1), 0x00ff);
+}
+
+TEST(RawFrame, RgbBecomesBgrAndMjpegDecodes) {
+    std::vector<std::uint8_t> rgb{10, 20, 30, 40, 50, 60};
+    const cv::Mat bgr = decodeRawFrame(rgb.data(), rgb.size(), 2, 1, PixelCoding::Rgb24, FrameLayout::SideBySide);
+    EXPECT_EQ(bgr.at<cv::Vec3b>(0, 0), cv::Vec3b(30, 20, 10));
+
+    const cv::Mat image(16, 32, CV_8UC3, cv::Scalar(40, 90, 160));
+    std::vector<std::uint8_t> jpeg;
+    cv::imencode(".jpg", image, jpeg);
+    const cv::Mat decoded = decodeRawFrame(jpeg.data(), jpeg.size(), 32, 16, PixelCoding::Mjpeg, FrameLayout::SideBySide);
+    EXPECT_NEAR(decoded.at<cv::Vec3b>(8, 8)[2], 160, 4);
+    EXPECT_THROW(decodeRawFrame(jpeg.data(), jpeg.size(), 64, 16, PixelCoding::Mjpeg, FrameLayout::SideBySide), InputError);
+    std::vector<std::uint8_t> junk(100, 7);
+    EXPECT_THROW(decodeRawFrame(junk.data(), junk.size(), 32, 16, PixelCoding::Mjpeg, FrameLayout::SideBySide), InputError);
+}
+
+TEST(RawFrame, ShortFramesAreInputErrors) {
+    std::vector<std::uint8_t> bytes(10, 0);
+    try {
+        decodeRawFrame(bytes.data(), bytes.size(), 4, 4, PixelCoding::Yuyv, FrameLayout::SideBySide);
+        FAIL() << "no InputError";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("10 of 32"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(decodeRawFrame(nullptr, 0, 4, 4, PixelCoding::Grey8, FrameLayout::SideBySide), InputError);
+    EXPECT_THROW(decodeRawFrame(bytes.data(), bytes.size(), 0, 4, PixelCoding::Grey8, FrameLayout::SideBySide), InputError);
+}
+
+}  // namespace
+}  // namespace landsite
