@@ -5,5 +5,5 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
 mkdir -p out
-./build/landsite analyze data/model-scene.ppm --overlay out/overlay.png --json out/report.json --force
+./build/landsite analyze data/model-scene.ppm --grid 15x15 --overlay out/overlay.png --json out/report.json --force
 echo "wrote out/overlay.png and out/report.json"

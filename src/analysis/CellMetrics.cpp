@@ -77,4 +77,44 @@ CellMetrics measureCell(std::span<const Vector3d> points, const PlaneFit& plane)
     return m;
 }
 
+double windowedMaxResidual(std::span<const Vector3d> points, std::span<const std::array<int, 2>> pixels,
+                           int width, int height, const PlaneFit& plane, RoughnessScratch& s) {
+    constexpr int kMinWindowPoints = 3;
+    if (points.empty() || width <= 0 || height <= 0) return 0;
+    const std::size_t cells = static_cast<std::size_t>(width) * height;
+    s.sum.assign(cells, 0.0f);
+    s.count.assign(cells, 0);
+    for (std::size_t k = 0; k < points.size(); ++k) {
+        const auto [r, c] = pixels[k];
+        const std::size_t at = static_cast<std::size_t>(r) * width + c;
+        s.sum[at] += static_cast<float>(plane.normal.dot(points[k]) - plane.offset);
+        s.count[at] += 1;
+    }
+    // Separable box sums: along each row first, then down the columns at each point's pixel.
+    s.row_sum.assign(cells, 0.0f);
+    s.row_count.assign(cells, 0);
+    for (int r = 0; r < height; ++r) {
+        const std::size_t base = static_cast<std::size_t>(r) * width;
+        for (int c = 0; c < width; ++c) {
+            float sum = s.sum[base + c];
+            int count = s.count[base + c];
+            if (c > 0) sum += s.sum[base + c - 1], count += s.count[base + c - 1];
+            if (c + 1 < width) sum += s.sum[base + c + 1], count += s.count[base + c + 1];
+            s.row_sum[base + c] = sum;
+            s.row_count[base + c] = static_cast<std::uint8_t>(count);
+        }
+    }
+    double largest = 0;
+    for (std::size_t k = 0; k < points.size(); ++k) {
+        const auto [r, c] = pixels[k];
+        const std::size_t at = static_cast<std::size_t>(r) * width + c;
+        float sum = s.row_sum[at];
+        int count = s.row_count[at];
+        if (r > 0) sum += s.row_sum[at - width], count += s.row_count[at - width];
+        if (r + 1 < height) sum += s.row_sum[at + width], count += s.row_count[at + width];
+        if (count >= kMinWindowPoints) largest = std::max(largest, std::abs(static_cast<double>(sum) / count));
+    }
+    return largest;
+}
+
 }  // namespace landsite

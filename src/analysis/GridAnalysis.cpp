@@ -20,10 +20,16 @@ constexpr std::size_t kPointsPerThread = 20000;
 
 constexpr std::uint32_t kUnknownReasons = kTooFewPoints | kNoPlane | kNoNeighbors;
 
+struct CellScratch {
+    std::vector<Vector3d> points;
+    std::vector<std::array<int, 2>> pixels;  // (row, col) in the cell
+    RoughnessScratch roughness;
+};
+
 // The figures of one cell that depend only on its own points. `scratch` holds the gathered points
 // and is kept by the worker from cell to cell, so no cell allocates.
 void measureOwnCell(const Scene& scene, const GridBinning& binning, int r, int c, const AnalysisOptions& options,
-                    std::vector<Vector3d>& scratch, CellResult& out) {
+                    CellScratch& scratch, CellResult& out) {
     const std::span<const std::uint32_t> members = binning.cell(r, c);
     out.row = r;
     out.col = c;
@@ -31,13 +37,15 @@ void measureOwnCell(const Scene& scene, const GridBinning& binning, int r, int c
     out.pixels = binning.pixelBounds(r, c);
     if (members.empty()) return;
 
-    scratch.resize(members.size());
+    scratch.points.resize(members.size());
+    scratch.pixels.resize(members.size());
     const Point* points = scene.points.data();
     for (std::size_t k = 0; k < members.size(); ++k) {
         const Point& p = points[members[k]];
-        scratch[k] = Vector3d(p.x, p.y, p.z);
+        scratch.points[k] = Vector3d(p.x, p.y, p.z);
+        scratch.pixels[k] = {p.i - out.pixels.y0, p.j - out.pixels.x0};
     }
-    const std::span<const Vector3d> cell_points(scratch);
+    const std::span<const Vector3d> cell_points(scratch.points);
     const std::optional<PlaneFit> fit = fitPlane(cell_points, options.fit, options.up);
     if (!fit) {
         Vector3d sum = Vector3d::Zero();
@@ -54,6 +62,8 @@ void measureOwnCell(const Scene& scene, const GridBinning& binning, int r, int c
     out.kurtosis = metrics.kurtosis;
     out.rms_m = metrics.rms_m;
     out.max_residual_m = metrics.max_residual_m;
+    out.roughness_m = windowedMaxResidual(cell_points, scratch.pixels, out.pixels.x1 - out.pixels.x0,
+                                          out.pixels.y1 - out.pixels.y0, *fit, scratch.roughness);
     out.size_m = metrics.size_m;
     out.corners = metrics.corners;
 }
@@ -155,7 +165,7 @@ void judgeCells(std::vector<CellResult>& cells, const AnalysisOptions& options) 
         else if (cell.slope_deg + options.slope_confidence * cell.slope_sigma_deg > options.max_slope_deg)
             reasons |= kSlopeUncertain;
         if (*cell.neighbor_deg > options.max_neighbor_deg) reasons |= kNeighborsDiffer;
-        if (cell.max_residual_m > options.max_residual_m) reasons |= kTooRough;
+        if (cell.roughness_m > options.max_residual_m) reasons |= kTooRough;
         cell.reasons = reasons;
         cell.verdict = reasons ? Verdict::Unsafe : Verdict::Safe;
     }
@@ -175,8 +185,9 @@ void analyzeScene(const Scene& scene, AnalysisOptions options, GridAnalysis& ana
 
     std::atomic<int> next_row{0};
     auto work = [&]() {
-        std::vector<Vector3d> scratch;
-        scratch.reserve(largest);
+        CellScratch scratch;
+        scratch.points.reserve(largest);
+        scratch.pixels.reserve(largest);
         for (int r = next_row++; r < options.rows; r = next_row++)
             for (int c = 0; c < options.cols; ++c)
                 measureOwnCell(scene, binning, r, c, options, scratch,

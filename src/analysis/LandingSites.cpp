@@ -123,7 +123,7 @@ void findLandingSites(std::span<const CellResult> cells, const AnalysisOptions& 
             const CellResult& cell = cells[index(r, c)];
             const double clearance_cells = clearanceFromSquared(distance2[static_cast<std::size_t>(r + 1) * pc + (c + 1)]);
             const double clearance_m = clearance_cells * ground;
-            candidates.push_back({siteScore(clearance_m, cell.slope_deg, cell.max_residual_m, options),
+            candidates.push_back({siteScore(clearance_m, cell.slope_deg, cell.roughness_m, options),
                                   static_cast<std::uint32_t>(index(r, c)), clearance_cells, clearance_m});
         }
     // Best first; ties in row-major order, so the ranking depends on nothing else.

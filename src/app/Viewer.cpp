@@ -361,7 +361,8 @@ void ViewerWindow::updateTitle() {
 
 bool ViewerWindow::busy() const {
     return session_.loading() || session_.analysing() || !held_.empty() || drag_.active ||
-           settle_frames_ > 0 || screenshot_requested_ || options_.exit_after_frames > 0;
+           settle_frames_ > 0 || screenshot_requested_ || options_.exit_after_frames > 0 ||
+           ImGui::GetIO().WantTextInput;  // the text cursor blinks
 }
 
 void ViewerWindow::saveScreenshot(const Layout& l) {
@@ -490,6 +491,8 @@ void ViewerWindow::writeReport() const {
     report["view_rect"] = {{"x", l.view_x}, {"y", 0}, {"width", l.view_w}, {"height", l.window_h}};
     report["panel_visible"] = panel_.visible;
     report["frames"] = frames_;
+    report["frame_ms"] = frame_ms_;  // CPU time per frame, smoothed (the GPU's share is not in it)
+    report["fps"] = fps_;
     report["screenshots"] = screenshots_;
     report["saved"] = saved_;
     nlohmann::json messages = nlohmann::json::array();

@@ -218,9 +218,9 @@ void drawViewSection(ViewerSession& session, PanelRequests& requests) {
     ViewState& view = session.view();
 
     rowLabel("View");
-    if (ImGui::RadioButton("2D image  (2)", view.mode == ViewMode::View2D)) view.mode = ViewMode::View2D;
+    if (ImGui::RadioButton("2D  (2)", view.mode == ViewMode::View2D)) view.mode = ViewMode::View2D;
     ImGui::SameLine();
-    if (ImGui::RadioButton("3D cloud  (3)", view.mode == ViewMode::View3D)) view.mode = ViewMode::View3D;
+    if (ImGui::RadioButton("3D  (3)", view.mode == ViewMode::View3D)) view.mode = ViewMode::View3D;
 
     rowLabel("Colour by");
     if (ImGui::BeginCombo("##color", colorModeLabel(view.color))) {
@@ -270,6 +270,7 @@ void drawCellTable(const CellResult& cell) {
         else na("Kurtosis");
         row("Roughness (RMS)", "%.1f mm", cell.rms_m * 1000.0);
         row("Max residual", "%.1f mm", cell.max_residual_m * 1000.0);
+        row("Roughness", "%.1f mm", cell.roughness_m * 1000.0);
         row("Size", "%.2f x %.2f m", cell.size_m.x(), cell.size_m.y());
         row("Centre", "%.2f, %.2f, %.2f m", cell.centroid.x(), cell.centroid.y(), cell.centroid.z());
     } else {
@@ -377,7 +378,10 @@ void drawKeyTable(float width) {
     if (!ImGui::BeginTable("##keys", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit, ImVec2(width, 0)))
         return;
     // Table 1's rows, then a gap, then the viewer's own.
-    ImGui::TableSetupColumn("Input", ImGuiTableColumnFlags_WidthFixed);
+    float input_width = 0;
+    for (const KeyBinding& binding : keyBindings())
+        input_width = std::max(input_width, ImGui::CalcTextSize(binding.input).x);
+    ImGui::TableSetupColumn("Input", ImGuiTableColumnFlags_WidthFixed, input_width);
     ImGui::TableSetupColumn("Effect", ImGuiTableColumnFlags_WidthStretch);
     bool in_table1 = true;
     for (const KeyBinding& binding : keyBindings()) {

@@ -48,14 +48,20 @@ void ViewerSession::open(const std::filesystem::path& path) {
         Loaded loaded;
         loaded.path = path;
         loaded.options_version = version;
-        auto start = std::chrono::steady_clock::now();
-        auto scene = std::make_shared<Scene>(readDataSet(path));
-        loaded.read_ms = millisecondsSince(start);
-        analysing->store(true);
-        start = std::chrono::steady_clock::now();
-        loaded.analysis = std::make_shared<const GridAnalysis>(analyzeScene(*scene, options));
-        loaded.analyze_ms = millisecondsSince(start);
-        loaded.scene = std::move(scene);
+        try {
+            auto start = std::chrono::steady_clock::now();
+            auto scene = std::make_shared<Scene>(readDataSet(path));
+            loaded.read_ms = millisecondsSince(start);
+            analysing->store(true);
+            start = std::chrono::steady_clock::now();
+            loaded.analysis = std::make_shared<const GridAnalysis>(analyzeScene(*scene, options));
+            loaded.analyze_ms = millisecondsSince(start);
+            loaded.scene = std::move(scene);
+        } catch (const std::exception& e) {
+            // Caught here rather than by the runner so that the message names this job's file
+            // even when another open() has been queued since.
+            loaded.error = e.what();
+        }
         return loaded;
     });
 }
@@ -94,6 +100,10 @@ ViewerSession::Changes ViewerSession::poll() {
     if (auto loaded = loads_.take()) {
         if (!loaded->value) {
             say("could not open " + loading_path_.string() + ": " + loaded->error, true);
+        } else if (const std::string& why = loaded->value->error; !why.empty()) {
+            // The reader's messages begin with the file's name; say it once.
+            const std::string name = loaded->value->path.string();
+            say("could not open " + (why.rfind(name, 0) == 0 ? why : name + ": " + why), true);
         } else {
             Loaded& l = *loaded->value;
             scene_ = std::move(l.scene);

@@ -95,15 +95,24 @@ std::optional<StereoFrame> SimRigFrameSource::next() {
     frame.left = r.left.clone();
     frame.right = r.right.clone();
     if (options_.sensor_noise > 0) {
-        // Each camera's own noise, fresh each frame, as a real sensor's.
-        cv::RNG rng(options_.seed * 1000003 + frame_count_);
-        for (cv::Mat* view : {&frame.left, &frame.right}) {
-            cv::Mat noise(view->size(), CV_16SC3);
-            rng.fill(noise, cv::RNG::NORMAL, 0, options_.sensor_noise);
+        // Each camera's own noise, different every frame, drawn from a pool made once: a new
+        // Gaussian draw per frame would cost more than a real camera's capture does.
+        if (noise_pool_.empty()) {
+            cv::RNG rng(options_.seed * 1000003 + 17);
+            for (int k = 0; k < kNoisePool; ++k) {
+                cv::Mat noise(camera_.height, camera_.width, CV_16SC3);
+                rng.fill(noise, cv::RNG::NORMAL, 0, options_.sensor_noise);
+                noise_pool_.push_back(noise);
+            }
+        }
+        const std::size_t n = noise_pool_.size();
+        const cv::Mat* noises[2] = {&noise_pool_[(2 * frame_count_) % n], &noise_pool_[(2 * frame_count_ + 1) % n]};
+        cv::Mat* views[2] = {&frame.left, &frame.right};
+        for (int v = 0; v < 2; ++v) {
             cv::Mat sum;
-            view->convertTo(sum, CV_16SC3);
-            sum += noise;
-            sum.convertTo(*view, CV_8UC3);
+            views[v]->convertTo(sum, CV_16SC3);
+            sum += *noises[v];
+            sum.convertTo(*views[v], CV_8UC3);
         }
     }
     ++frame_count_;

@@ -57,7 +57,7 @@ void addAnalysisFlags(CLI::App* command, AnalysisFlags& f) {
     command->add_option("--max-slope", o.max_slope_deg, "largest safe slope, degrees")->capture_default_str();
     command->add_option("--max-neighbor", o.max_neighbor_deg, "largest mean angle to neighbouring planes, degrees")
         ->capture_default_str();
-    command->add_option("--max-residual", o.max_residual_m, "largest point-to-plane distance in a safe cell, m")
+    command->add_option("--max-residual", o.max_residual_m, "largest point-to-plane distance (3x3-pixel mean) in a safe cell, m")
         ->capture_default_str();
     command->add_option("--min-points", o.min_points, "fewer points make a cell unknown")->capture_default_str();
     command->add_option("--slope-confidence", o.slope_confidence,

@@ -36,6 +36,7 @@ struct CaptureArgs {
     bool loop = false;
     // The simulated rig.
     std::string descent, sim_size = "640x480";
+    double sim_height = 2.44;
     SimRigOptions sim;
     bool no_clutter = false;
     bool quiet = false;
@@ -75,7 +76,7 @@ FrameSourceOptions sourceOptions(const CaptureArgs& a) {
     o.loop = a.loop;
     o.sim = a.sim;
     std::tie(o.sim.width, o.sim.height) = parseGrid(a.sim_size, "--sim-size");
-    if (!a.descent.empty()) o.sim.heights = parseHeights(a.descent);
+    o.sim.heights = a.descent.empty() ? std::vector<double>{a.sim_height} : parseHeights(a.descent);
     o.sim.clutter = !a.no_clutter;
     // More frames than heights: go round the heights again, with fresh sensor noise.
     o.sim.repeat = a.frames > static_cast<int>(o.sim.heights.size());
@@ -192,7 +193,7 @@ void addCaptureCommand(CLI::App& app) {
                                          "a calib file bring their own");
     cmd->add_option("-o,--output", a->output, "folder for the scenes, named by timestamp (never overwritten)");
     cmd->add_option("--frames", a->frames, "frames to take; 0: until the source ends")->capture_default_str();
-    addStereoFlags(cmd, a->stereo, "bm");
+    addStereoFlags(cmd, a->stereo, StereoProfile::Stream);
     addAnalysisFlags(cmd, a->analysis);
     cmd->add_option("--layout", a->layout, "camera frame layout: sbs, tb or interleaved16 (the Bumblebee's)")
         ->capture_default_str();
@@ -202,7 +203,7 @@ void addCaptureCommand(CLI::App& app) {
     cmd->add_option("--fps", a->fps, "camera frame rate");
     cmd->add_flag("--loop", a->loop, "replay: start again after the last item");
     cmd->add_option("--descent", a->descent, "sim: one frame per height, metres (the thesis's: 2.44,2.11,1.42)");
-    cmd->add_option("--sim-height", a->sim.heights, "sim: camera height above the ground, metres")->capture_default_str();
+    cmd->add_option("--sim-height", a->sim_height, "sim: camera height above the ground, metres")->capture_default_str();
     cmd->add_option("--tilt", a->sim.tilt_deg, "sim: the pallet's tilt, degrees")->capture_default_str();
     cmd->add_option("--baseline", a->sim.baseline_m, "sim: stereo baseline, metres")->capture_default_str();
     cmd->add_option("--focal", a->sim.focal_px, "sim: focal length, pixels; 0: the Bumblebee2's")->capture_default_str();

@@ -203,7 +203,8 @@ void addRenderCommand(CLI::App& app) {
     cmd->add_flag("--no-planes", args->no_planes, "3D: hide the planes (key B)");
     cmd->add_flag("--no-legend", args->no_legend, "no colour bar");
     cmd->add_option("--samples", args->samples, "multisampling, 0 for none")->capture_default_str();
-    cmd->add_option("--max-points", args->max_points, "3D: draw at most this many points (an even subsample), 0 for all")
+    cmd->add_option("--max-points", args->max_points,
+                    "3D: draw at most this many points (an even subsample), 0 for all")
         ->capture_default_str();
     cmd->add_option("--bench", args->bench, "draw this many frames and print their mean and max time (ms)");
     cmd->add_flag("--force", args->force, "replace the output file if it exists");

@@ -110,7 +110,7 @@ void addStereoCommand(CLI::App& app) {
                     "calibration: OpenCV YAML/XML (landsite calibrate, stereoCalibrate) or Middlebury calib.txt")
         ->required();
     cmd->add_option("-o,--output", args->output, "data set to write (.ppm with the points)");
-    addStereoFlags(cmd, args->flags, "sgbm");
+    addStereoFlags(cmd, args->flags, StereoProfile::SinglePair);
     cmd->add_option("--disparity", args->disparity, "also write the reference view's disparity (PFM, pixels)");
     cmd->add_option("--truth", args->truth, "score against a ground-truth disparity of the left view (PFM)");
     cmd->add_option("--mask", args->mask, "with --truth: the non-occlusion mask (255 = scored)");

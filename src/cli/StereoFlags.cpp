@@ -26,9 +26,10 @@ StereoOptions StereoFlags::resolve() const {
     return o;
 }
 
-void addStereoFlags(CLI::App* command, StereoFlags& f, const std::string& default_matcher) {
-    f.matcher = default_matcher;
+void addStereoFlags(CLI::App* command, StereoFlags& f, StereoProfile profile) {
     MatcherOptions& m = f.options.matcher;
+    f.matcher = profile == StereoProfile::Stream ? "bm" : "sgbm";
+    if (profile == StereoProfile::Stream) m.lr_tolerance = -1;
     command->add_option("--matcher", f.matcher, "sgbm (semi-global) or bm (SAD block matching, eq. 14)")
         ->capture_default_str();
     command->add_option("--sgbm-mode", f.sgbm_mode, "SGBM paths: hh (8, most accurate), sgbm (5), 3way (fast), hh4")

@@ -19,7 +19,10 @@ struct StereoFlags {
     StereoOptions resolve() const;
 };
 
-// `default_matcher` is "sgbm" for one pair (accuracy first) or "bm" for a stream (speed first).
-void addStereoFlags(CLI::App* command, StereoFlags& flags, const std::string& default_matcher);
+// The defaults of a command: one pair is accuracy first (SGBM with the left-right check), a stream
+// speed first (BM, whose own disp12MaxDiff check stays, without the second matching the explicit
+// check needs: docs/performance.md).
+enum class StereoProfile { SinglePair, Stream };
+void addStereoFlags(CLI::App* command, StereoFlags& flags, StereoProfile profile);
 
 }  // namespace landsite::cli

@@ -13,6 +13,10 @@ int main(int argc, char** argv) {
     landsite::cli::addSynthCommand(app);
     landsite::cli::addViewCommand(app);
     landsite::cli::addRenderCommand(app);
+    landsite::cli::addStereoCommand(app);
+    landsite::cli::addCalibrateCommand(app);
+    landsite::cli::addCaptureCommand(app);
+    landsite::cli::addDevicesCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

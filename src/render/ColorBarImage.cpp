@@ -91,13 +91,33 @@ ColorBarImage drawColorBar(const ColorBar& bar, int scale) {
 
 int colorBarScale(int width, int height) { return height >= 700 && width >= 500 ? 2 : 1; }
 
-ColorBarPlacement placeColorBar(const ColorBarImage& bar, int width, int height) {
-    ColorBarPlacement place;
-    place.x = width - kColorBarMargin - bar.image.width;
-    place.y = kColorBarMargin;
-    place.visible = place.x >= kColorBarMargin &&
-                    bar.image.height + 2 * kColorBarMargin <= height && bar.image.width > 0;
-    return place;
+ColorBarPlacement placeColorBar(const ColorBarImage& bar, int width, int height,
+                                std::span<const WindowRect> avoid) {
+    const int w = bar.image.width, h = bar.image.height;
+    ColorBarPlacement best;
+    best.visible = w > 0 && w + 2 * kColorBarMargin <= width && h + 2 * kColorBarMargin <= height;
+    const int left = kColorBarMargin, right = width - kColorBarMargin - w;
+    const int top = kColorBarMargin, bottom = height - kColorBarMargin - h;
+    best.x = right;
+    best.y = top;
+    if (!best.visible || avoid.empty()) return best;
+    double least = -1;
+    for (const auto& [x, y] : {std::pair{right, top}, std::pair{right, bottom}, std::pair{left, top},
+                               std::pair{left, bottom}}) {
+        double covered = 0;
+        for (const WindowRect& r : avoid) {
+            const double ox = std::min<double>(r.x1, x + w) - std::max<double>(r.x0, x);
+            const double oy = std::min<double>(r.y1, y + h) - std::max<double>(r.y0, y);
+            if (ox > 0 && oy > 0) covered += ox * oy;
+        }
+        if (least < 0 || covered < least) {
+            least = covered;
+            best.x = x;
+            best.y = y;
+        }
+        if (covered == 0) break;
+    }
+    return best;
 }
 
 }  // namespace landsite

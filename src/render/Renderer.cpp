@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdlib>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -203,7 +204,8 @@ struct Renderer::Impl {
         glBindBuffer(GL_ARRAY_BUFFER, 0);
     }
 
-    // The 2D view's cells: the whole image first (for pixels outside every cell), then each cell.
+    // The 2D view: each cell's patch of the image with its tint, over the whole image when the
+    // cells leave some of it uncovered.
     void buildImageQuads(const ViewModel& model, const ViewState& view, int width, int height) {
         quads.clear();
         const ImageRect r = imageRect(width, height);
@@ -319,7 +321,8 @@ struct Renderer::Impl {
         glDisable(GL_POLYGON_OFFSET_FILL);
     }
 
-    void drawColorBar(const ViewModel& model, int width, int height) {
+    void drawColorBar(const ViewModel& model, int width, int height,
+                      std::span<const WindowRect> avoid) {
         const int scale = colorBarScale(width, height);
         std::string key = model.bar.title;
         for (double figure : {static_cast<double>(scale),
@@ -342,7 +345,7 @@ struct Renderer::Impl {
             glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
             bar_key = key;
         }
-        const ColorBarPlacement place = placeColorBar(bar_image, width, height);
+        const ColorBarPlacement place = placeColorBar(bar_image, width, height, avoid);
         if (!place.visible) return;
         const float x0 = static_cast<float>(place.x), y0 = static_cast<float>(place.y);
         const float x1 = x0 + bar_image.image.width, y1 = y0 + bar_image.image.height;
@@ -403,7 +406,19 @@ struct Renderer::Impl {
                 drawPlanes(plane, mvp);
             }
         }
-        if (view.show_color_bar) drawColorBar(model, width, height);
+        if (view.show_color_bar) {
+            // In 2D the bar keeps off the cells the operator must see.
+            std::vector<WindowRect> avoid;
+            if (view.mode == ViewMode::View2D) {
+                const ImageRect r = imageRect(width, height);
+                const float sx = r.width / scene->imageWidth(), sy = r.height / scene->imageHeight();
+                for (const CellView& cell : model.cells)
+                    if (cell.selected || (view.color == ColorMode::TopPicks && cell.pick_rank > 0))
+                        avoid.push_back({r.x + cell.pixels.x0 * sx, r.y + cell.pixels.y0 * sy,
+                                         r.x + cell.pixels.x1 * sx, r.y + cell.pixels.y1 * sy});
+            }
+            drawColorBar(model, width, height, avoid);
+        }
         glDisable(GL_DEPTH_TEST);
     }
 
@@ -503,6 +518,16 @@ void Renderer::setScene(const Scene& scene, const GridAnalysis& analysis) {
 }
 
 bool Renderer::hasScene() const { return impl_->scene != nullptr; }
+
+bool Renderer::setAnalysis(const GridAnalysis& analysis) {
+    if (!impl_->scene || analysis.rows() != impl_->analysis.rows() ||
+        analysis.cols() != impl_->analysis.cols())
+        return false;
+    impl_->analysis.options = analysis.options;
+    impl_->analysis.cells = analysis.cells;
+    impl_->analysis.sites = analysis.sites;
+    return true;
+}
 
 void Renderer::draw(const ViewState& view, int width, int height) { impl_->draw(view, width, height); }
 

@@ -88,7 +88,7 @@ ColorBar colorBarFor(ColorMode mode, const AnalysisOptions& options) {
         bar.swatches = {{"1ST", kPickColors[0]},
                         {"2ND", kPickColors[1]},
                         {"3RD", kPickColors[2]},
-                        {"OTHER", {0.22f, 0.22f, 0.22f, 1.0f}}};
+                        {"OTHER", kDimmedColor}};
     }
     return bar;
 }

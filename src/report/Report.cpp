@@ -30,12 +30,13 @@ json cellJson(const CellResult& c) {
         j["kurtosis"] = optionalNumber(c.kurtosis);
         j["rms_m"] = number(c.rms_m);
         j["max_residual_m"] = number(c.max_residual_m);
+        j["roughness_m"] = number(c.roughness_m);
         j["normal"] = vec3(c.normal);
         j["centroid"] = vec3(c.centroid);
         j["size_m"] = json::array({c.size_m.x(), c.size_m.y()});
     } else {
         for (const char* key : {"slope_deg", "slope_sigma_deg", "neighbor_deg", "kurtosis", "rms_m",
-                                "max_residual_m", "normal", "centroid", "size_m"})
+                                "max_residual_m", "roughness_m", "normal", "centroid", "size_m"})
             j[key] = nullptr;
     }
     return j;
@@ -96,7 +97,7 @@ std::string formatCellsCsv(const GridAnalysis& analysis) {
     std::ostringstream out;
     out.precision(9);
     out << "row,col,points,verdict,reasons,slope_deg,slope_sigma_deg,neighbor_deg,kurtosis,rms_m,"
-           "max_residual_m,normal_x,normal_y,normal_z,centroid_x,centroid_y,centroid_z,size_x_m,size_y_m\n";
+           "max_residual_m,roughness_m,normal_x,normal_y,normal_z,centroid_x,centroid_y,centroid_z,size_x_m,size_y_m\n";
     auto opt = [&](const std::optional<double>& v) {
         if (v && std::isfinite(*v)) out << *v;
     };
@@ -110,11 +111,11 @@ std::string formatCellsCsv(const GridAnalysis& analysis) {
             opt(c.neighbor_deg);
             out << ',';
             opt(c.kurtosis);
-            out << ',' << c.rms_m << ',' << c.max_residual_m << ',' << c.normal.x() << ',' << c.normal.y()
+            out << ',' << c.rms_m << ',' << c.max_residual_m << ',' << c.roughness_m << ',' << c.normal.x() << ',' << c.normal.y()
                 << ',' << c.normal.z() << ',' << c.centroid.x() << ',' << c.centroid.y() << ','
                 << c.centroid.z() << ',' << c.size_m.x() << ',' << c.size_m.y();
         } else {
-            out << ",,,,,,,,,,,,,";
+            out << ",,,,,,,,,,,,,,";
         }
         out << '\n';
     }
@@ -148,7 +149,7 @@ std::string formatSummary(const Scene& scene, const GridAnalysis& analysis, cons
                           "  %d. cell (%d, %d) at (%+.3f, %+.3f, %.3f), clearance %.2f m, slope %.1f deg, "
                           "roughness %.3f m\n",
                           s.rank, s.row, s.col, s.centroid.x(), s.centroid.y(), s.centroid.z(), s.clearance_m,
-                          c.slope_deg, c.max_residual_m);
+                          c.slope_deg, c.roughness_m);
             out += line;
         }
     }

@@ -1,6 +1,8 @@
 #include "landsite/analysis/CellMetrics.h"
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -103,6 +105,87 @@ TEST(CellMetrics, AxesOfAPlaneSeenEdgeOnAlongX) {
     EXPECT_NEAR(axes.x.dot(axes.y), 0.0, 1e-12);
     EXPECT_NEAR(axes.x.x(), 0.0, 1e-12);
     EXPECT_NEAR(axes.y.y(), 1.0, 1e-12);
+}
+
+// windowedMaxResidual: the roughness that the verdict judges must ignore pixel noise and keep
+// anything that covers neighbouring pixels.
+
+
+// A 21 x 16 pixel cell of level ground at z = 2.44 m, 1 cm pixels, two thirds of the pixels with
+// a point, depth noise `sigma`, and `bump(row, col)` added to z.
+struct Cell {
+    std::vector<Vector3d> points;
+    std::vector<std::array<int, 2>> pixels;
+    PlaneFit plane;
+    static constexpr int kWidth = 21, kHeight = 16;
+
+    template <class Bump>
+    Cell(double sigma, unsigned seed, Bump bump) {
+        std::mt19937 rng(seed);
+        std::normal_distribution<double> noise(0.0, sigma);
+        std::uniform_real_distribution<double> keep(0.0, 1.0);
+        for (int r = 0; r < kHeight; ++r)
+            for (int c = 0; c < kWidth; ++c) {
+                if (keep(rng) > 2.0 / 3.0) continue;
+                points.emplace_back(0.01 * c, 0.01 * r, 2.44 - bump(r, c) + noise(rng));
+                pixels.push_back({r, c});
+            }
+        plane.normal = Vector3d(0, 0, 1);
+        plane.offset = 2.44;
+        plane.centroid = Vector3d(0.1, 0.08, 2.44);
+        plane.points = static_cast<int>(points.size());
+    }
+    double roughness() const {
+        RoughnessScratch scratch;
+        return windowedMaxResidual(points, pixels, kWidth, kHeight, plane, scratch);
+    }
+    double rawMax() const {
+        double m = 0;
+        for (const auto& p : points) m = std::max(m, std::abs(p.z() - 2.44));
+        return m;
+    }
+};
+
+auto flat = [](int, int) { return 0.0; };
+
+TEST(CellRoughness, NoiseAloneStaysWellUnderTheDefaultLimit) {
+    // The thesis's depth noise at 2.44 m: the raw largest residual nears the 0.05 m limit, the
+    // windowed one does not.
+    double worst_raw = 0, worst = 0;
+    for (unsigned seed = 1; seed <= 50; ++seed) {
+        const Cell cell(0.015, seed, flat);
+        worst_raw = std::max(worst_raw, cell.rawMax());
+        worst = std::max(worst, cell.roughness());
+    }
+    EXPECT_GT(worst_raw, 0.045);
+    EXPECT_LT(worst, 0.035);
+}
+
+TEST(CellRoughness, ASingleWildPointIsNotAnObstacle) {
+    Cell cell(0.0, 3, flat);
+    cell.points[100].z() -= 0.12;
+    EXPECT_LT(cell.roughness(), 0.12 / 3 + 1e-9);
+    EXPECT_GT(cell.roughness(), 0.0);
+}
+
+TEST(CellRoughness, AnObstacleThreePixelsAcrossKeepsItsHeight) {
+    // A 6 cm tall block 3 x 3 pixels wide, under noise.
+    const Cell cell(0.015, 7, [](int r, int c) { return (r >= 6 && r < 9 && c >= 9 && c < 12) ? 0.06 : 0.0; });
+    EXPECT_GT(cell.roughness(), 0.05);
+}
+
+TEST(CellRoughness, AStepAcrossTheCellIsFound) {
+    // The right half 8 cm higher; the plane is fitted through the middle (as a fit would).
+    Cell cell(0.0, 11, [](int, int c) { return c >= 10 ? 0.08 : 0.0; });
+    cell.plane.offset = 2.40;  // halfway
+    EXPECT_NEAR(cell.roughness(), 0.04, 1e-6);
+}
+
+TEST(CellRoughness, EmptyCellHasNoRoughness) {
+    RoughnessScratch scratch;
+    PlaneFit plane;
+    plane.normal = Vector3d(0, 0, 1);
+    EXPECT_EQ(windowedMaxResidual({}, {}, 5, 5, plane, scratch), 0.0);
 }
 
 }  // namespace

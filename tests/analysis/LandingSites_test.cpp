@@ -74,7 +74,7 @@ std::vector<CellResult> levelGrid(int rows, int cols) {
             cell.points = 100;
             cell.size_m = Eigen::Vector2d(0.2, 0.1);
             cell.centroid = Eigen::Vector3d(0.15 * c, 0.15 * r, 3.0);
-            cell.max_residual_m = 0.005;
+            cell.roughness_m = 0.005;
         }
     return cells;
 }
@@ -187,7 +187,7 @@ TEST(LandingSites, FlatterAndSmootherRankHigher) {
     for (CellResult& cell : cells)
         if (cell.col > 9) {
             cell.slope_deg = 0.0;
-            cell.max_residual_m = 0.0;
+            cell.roughness_m = 0.0;
         }
     sites = findLandingSites(cells, o);
     ASSERT_GE(sites.size(), 2u);

@@ -12,8 +12,14 @@ landsite_add_test(landsite_app_tests
     ViewerSession_test.cpp
   LIBS landsite_app landsite_io opencv_core opencv_imgcodecs)
 
-# The real window under Xvfb: runs the landsite executable, so it is built first.
-landsite_add_test(landsite_app_window_tests
-  SOURCES ViewerWindow_test.cpp
-  LIBS landsite_io landsite_render nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs)
+# The real window under Xvfb: runs the landsite executable, so it is built first. Made by hand
+# rather than with landsite_add_test for two more properties: one Xvfb test at a time (xvfb-run -a
+# can hand two servers started together the same display) and a time limit.
+add_executable(landsite_app_window_tests ViewerWindow_test.cpp)
+target_link_libraries(landsite_app_window_tests PRIVATE landsite_io landsite_render nlohmann_json::nlohmann_json
+  opencv_core opencv_imgproc opencv_imgcodecs GTest::gtest GTest::gtest_main)
+target_compile_definitions(landsite_app_window_tests PRIVATE
+  LANDSITE_SOURCE_DIR="${LANDSITE_SOURCE_DIR}" LANDSITE_BINARY_DIR="${CMAKE_BINARY_DIR}")
 add_dependencies(landsite_app_window_tests landsite)
+gtest_discover_tests(landsite_app_window_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES ENVIRONMENT "LANDSITE_SHADER_DIR=${LANDSITE_SHADER_DIR}" RESOURCE_LOCK xvfb TIMEOUT 240)

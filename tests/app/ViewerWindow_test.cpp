@@ -157,6 +157,52 @@ wait $pid
     EXPECT_LT(cv::imread(shots[0].get<std::string>()).cols, 1000);
 }
 
+TEST_F(ViewerWindowTest, KeyIOpensTheTypedPathAndABadFileKeepsTheScene) {
+    if (!onPath("xvfb-run") || !onPath("xdotool") || !onPath("Xvfb"))
+        GTEST_SKIP() << "xvfb-run, Xvfb or xdotool is not installed: the real-window test cannot run";
+    const auto broken = folder / "broken.ppm";
+    std::ofstream(broken) << "P6\n#pointcount=2\n#1 2 3 4 5 6 7 8 9\n";
+    const auto state = folder / "state.json";
+    const auto script = folder / "open.sh";
+    // An empty window; I focuses the path field (the 'i' must not be typed into it), a good scene
+    // is opened, then a broken file, which must leave the good one on show. ImGui 1.86 reads keys
+    // as held or not once a frame, so the keys meant for ImGui (Return, Ctrl+A) are held a while.
+    std::ofstream(script) << R"SH(set -u
+hold() { xdotool keydown "$1"; sleep 0.15; xdotool keyup "$1"; }
+"$LANDSITE" view --grid 5x5 --size 900x600 --output-dir "$OUT" --report-state "$STATE" &
+pid=$!
+wid=$(timeout 60 xdotool search --sync --name '^landsite$' | head -n 1)
+[ -n "$wid" ] || { echo "no window" >&2; kill $pid; exit 3; }
+xdotool windowfocus "$wid"; sleep 0.5
+xdotool key i; sleep 0.4
+xdotool type --delay 5 "$SCENE"; sleep 0.2
+hold Return
+timeout 60 xdotool search --sync --name 'ramp\.ppm$' > /dev/null || { echo "the scene never loaded" >&2; kill $pid; exit 4; }
+xdotool key i; sleep 0.4
+hold ctrl+a; sleep 0.1
+xdotool type --delay 5 "$BROKEN"; sleep 0.2
+hold Return; sleep 1.5
+xdotool key Escape; sleep 0.3
+xdotool key Escape
+for i in $(seq 100); do kill -0 $pid 2>/dev/null || break; sleep 0.1; done
+wait $pid
+)SH";
+    const int status = run("cd " + quoted(folder.path()) + " && LANDSITE=" + quoted(kLandsite) + " SCENE=" +
+                           quoted(scene) + " BROKEN=" + quoted(broken) + " OUT=" + quoted(out) +
+                           " STATE=" + quoted(state) + " timeout 150 xvfb-run -a -s '-screen 0 1280x1024x24' sh " +
+                           quoted(script) + " > " + quoted(folder / "log.txt") + " 2>&1");
+    const std::string log = readText(folder / "log.txt");
+    ASSERT_EQ(status, 0) << log;
+    const nlohmann::json report = nlohmann::json::parse(readText(state));
+    EXPECT_EQ(report["scene"]["path"], scene.string());
+    EXPECT_EQ(report["title"], "landsite \xE2\x80\x94 ramp.ppm");
+    bool said_why = false;
+    for (const auto& m : report["messages"])
+        said_why |= m["error"].get<bool>() &&
+                    m["text"].get<std::string>().find("could not open " + broken.string()) != std::string::npos;
+    EXPECT_TRUE(said_why) << report["messages"].dump(2);
+}
+
 TEST_F(ViewerWindowTest, ExitAfterFramesReportsTheStartingState) {
     if (!onPath("xvfb-run") || !onPath("Xvfb"))
         GTEST_SKIP() << "xvfb-run or Xvfb is not installed: the real-window test cannot run";

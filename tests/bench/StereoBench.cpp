@@ -2,6 +2,8 @@
 // sensor noise each frame, so capture costs what a camera's copy would), rectification, matching,
 // reprojection and the grid analysis, at 640x480 like the Bumblebee. Run:
 //   build/tests/bench/landsite_bench_stereo --benchmark_counters_tabular=true
+#include <time.h>
+
 #include <chrono>
 #include <filesystem>
 #include <memory>
@@ -30,10 +32,19 @@ StereoOptions optionsFor(const Variant& v) {
     return o;
 }
 
+// CPU time of the whole process, every thread: on a machine shared with other work it says what a
+// frame costs better than the wall clock does.
+double processCpuMs() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return t.tv_sec * 1e3 + t.tv_nsec / 1e6;
+}
+
 // Per-stage milliseconds as counters averaged over the iterations; fps as a rate.
 void addCounters(benchmark::State& state, double capture, double rectify, double match, double reproject,
-                 double analyse, double points) {
+                 double analyse, double points, double cpu) {
     const double n = static_cast<double>(state.iterations());
+    state.counters["cpu_ms"] = cpu / n;
     state.counters["capture_ms"] = capture / n;
     state.counters["rectify_ms"] = rectify / n;
     state.counters["match_ms"] = match / n;
@@ -55,6 +66,7 @@ void captureStereoAnalysis(benchmark::State& state, Variant variant) {
     const StereoPipeline pipeline(*source.calibration(), optionsFor(variant));
     const AnalysisOptions analysis;
     double capture = 0, rectify = 0, match = 0, reproject = 0, analyse = 0, points = 0;
+    const double cpu_start = processCpuMs();
     for (auto _ : state) {
         auto t = std::chrono::steady_clock::now();
         const auto frame = source.next();
@@ -69,7 +81,7 @@ void captureStereoAnalysis(benchmark::State& state, Variant variant) {
         reproject += r.times.reproject_ms;
         points += static_cast<double>(r.scene.points.size());
     }
-    addCounters(state, capture, rectify, match, reproject, analyse, points);
+    addCounters(state, capture, rectify, match, reproject, analyse, points, processCpuMs() - cpu_start);
 }
 
 BENCHMARK_CAPTURE(captureStereoAnalysis, bm, Variant{MatcherKind::Bm, SgbmMode::Hh, true})->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -92,6 +104,7 @@ void karlsruheReplay(benchmark::State& state, Variant variant) {
     const StereoPipeline pipeline(*source.calibration(), options);
     const AnalysisOptions analysis;
     double capture = 0, rectify = 0, match = 0, reproject = 0, analyse = 0, points = 0;
+    const double cpu_start = processCpuMs();
     for (auto _ : state) {
         auto t = std::chrono::steady_clock::now();
         const auto frame = source.next();
@@ -106,7 +119,7 @@ void karlsruheReplay(benchmark::State& state, Variant variant) {
         reproject += r.times.reproject_ms;
         points += static_cast<double>(r.scene.points.size());
     }
-    addCounters(state, capture, rectify, match, reproject, analyse, points);
+    addCounters(state, capture, rectify, match, reproject, analyse, points, processCpuMs() - cpu_start);
 }
 
 BENCHMARK_CAPTURE(karlsruheReplay, bm, Variant{MatcherKind::Bm, SgbmMode::Hh, true})->Unit(benchmark::kMillisecond)->UseRealTime();

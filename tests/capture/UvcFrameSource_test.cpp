@@ -20,7 +20,9 @@ TEST(UvcFrameSource, AMissingCameraIsADeviceErrorThatSaysSo) {
         const bool no_usb = m.find("USB is not available") != std::string::npos;
         const bool not_found = m.find("no USB camera fffe:0001 found") != std::string::npos;
         EXPECT_TRUE(no_usb || not_found) << m;
-        if (not_found) EXPECT_NE(m.find("landsite devices"), std::string::npos) << m;
+        if (not_found) {
+            EXPECT_NE(m.find("landsite devices"), std::string::npos) << m;
+        }
     }
 }
 

@@ -155,6 +155,22 @@ TEST_F(OffscreenRender, ThresholdModeTintsSafeCellsGreenAndUnsafeCellsRed) {
     EXPECT_TRUE(near(unsafe, blend({128, 128, 128}, kUnsafeColor, view.tint_opacity), 2));
 }
 
+TEST_F(OffscreenRender, SetAnalysisRecoloursWithoutANewUploadOnTheSameGrid) {
+    const Scene scene = foldScene(false);
+    AnalysisOptions options = foldOptions();
+    renderer_->setScene(scene, analyzeScene(scene, options));
+    options.max_slope_deg = 45.0;  // now the 40 degree half is safe too
+    const GridAnalysis lenient = analyzeScene(scene, options);
+    ASSERT_EQ(lenient.cell(2, 6).verdict, Verdict::Safe);
+    EXPECT_TRUE(renderer_->setAnalysis(lenient));
+    ViewState view;
+    view.show_color_bar = false;
+    const Rgb8 c = render(view).at(cellCentreX(6), cellCentreY(2));
+    EXPECT_TRUE(near(c, blend({128, 128, 128}, kSafeColor, view.tint_opacity), 2));
+    options.rows = 3;  // another grid: the points would need sorting again
+    EXPECT_FALSE(renderer_->setAnalysis(analyzeScene(scene, options)));
+}
+
 TEST_F(OffscreenRender, SelectedCellIsBlueIn2D) {
     const Scene scene = foldScene(false);
     const GridAnalysis analysis = analyzeScene(scene, foldOptions());
@@ -228,6 +244,32 @@ TEST_F(OffscreenRender, ColorBarEndsHaveTheMapsEndColours) {
     EXPECT_TRUE(near(pic.at(x, place.y + bar.bar_y1 - 1), {bottom[0], bottom[1], bottom[2]}, 1));
     // The limit's tick is white across the gradient.
     EXPECT_TRUE(near(pic.at(x, place.y + bar.threshold_y), {255, 255, 255}, 1));
+}
+
+TEST_F(OffscreenRender, TopPicksShowAndTheColourBarKeepsOffThem) {
+    const Scene scene = foldScene(false);
+    GridAnalysis analysis = analyzeScene(scene, foldOptions());
+    // The best site in the top-right cell, where the bar would go.
+    LandingSite best;
+    best.rank = 1;
+    best.row = 0;
+    best.col = kCols - 1;
+    analysis.sites = {best};
+    renderer_->setScene(scene, analysis);
+    ViewState view;
+    view.color = ColorMode::TopPicks;
+    const int w = 3 * kW, h = 3 * kH;  // every cell 60 x 60 pixels
+    const Picture pic = render(view, w, h);
+    const float strength = std::min(1.0f, 1.5f * view.tint_opacity);
+    EXPECT_TRUE(near(pic.at(w - 30, 30), blend({128, 128, 128}, kPickColors[0], strength), 2));
+    // Another cell is dimmed.
+    EXPECT_TRUE(near(pic.at(30, 30 + 60), blend({128, 128, 128}, kDimmedColor, view.tint_opacity), 2));
+    // The bar went to the bottom-right corner instead: its panel darkens what is there.
+    const ColorBarImage bar = drawColorBar(buildViewModel(analysis, view).bar, colorBarScale(w, h));
+    const Rgb8 corner = pic.at(w - kColorBarMargin - 2, h - kColorBarMargin - 2);
+    const Rgb8 dimmed = blend({128, 128, 128}, kDimmedColor, view.tint_opacity);
+    EXPECT_LT(corner.g, dimmed.g - 20) << "no panel in the bottom-right corner";
+    EXPECT_LT(bar.image.height + 2 * kColorBarMargin, h);
 }
 
 TEST_F(OffscreenRender, ThreeDPlanesTakeTheColourModeAndHideWithB) {

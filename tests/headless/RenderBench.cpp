@@ -1,5 +1,6 @@
-// landsite_render_bench [FRAMES [SAMPLES [MOST_POINTS]]]: frame times of the renderer on llvmpipe (or whatever EGL gives)
-// for clouds of the thesis's size (214,971 points) and of 1 and 5 million points, made in memory.
+// landsite_render_bench [FRAMES [SAMPLES [MOST_POINTS]]]: frame times of the renderer on llvmpipe
+// (or whatever EGL gives) for clouds of the thesis's size (214,971 points) and of 1 and 5 million
+// points, made in memory; MOST_POINTS stops before the larger clouds.
 // Prints one line per cloud and view; docs/performance.md ("Rendering") quotes the figures.
 #include <algorithm>
 #include <chrono>

@@ -90,6 +90,29 @@ TEST(ColorBarImage, PlacementIsTopRightAndHiddenWhenItDoesNotFit) {
     EXPECT_EQ(colorBarScale(1280, 960), 2);
 }
 
+TEST(ColorBarImage, PlacementKeepsOffWhatMustBeSeen) {
+    const ColorBarImage bar = drawColorBar(slopeBar(), 1);
+    const int w = 640, h = 480;
+    const ColorBarPlacement top_right = placeColorBar(bar, w, h);
+    // A top pick under the top-right corner sends the bar to the bottom right.
+    const WindowRect pick[1] = {{600, 20, 620, 36}};
+    ColorBarPlacement place = placeColorBar(bar, w, h, pick);
+    EXPECT_EQ(place.x, top_right.x);
+    EXPECT_EQ(place.y, h - kColorBarMargin - bar.image.height);
+    // Both right corners taken: the top left.
+    const WindowRect right_column[2] = {{600, 20, 620, 36}, {600, 440, 620, 460}};
+    place = placeColorBar(bar, w, h, right_column);
+    EXPECT_EQ(place.x, kColorBarMargin);
+    EXPECT_EQ(place.y, kColorBarMargin);
+    // Every corner covered: the least covered wins, the first of equals (a full-screen rectangle
+    // covers each corner alike; a second one adds to the top left and the top right).
+    const WindowRect everywhere[2] = {{0, 0, 640, 480}, {0, 0, 640, 30}};
+    place = placeColorBar(bar, w, h, everywhere);
+    EXPECT_TRUE(place.visible);
+    EXPECT_EQ(place.x, top_right.x);
+    EXPECT_EQ(place.y, h - kColorBarMargin - bar.image.height);
+}
+
 TEST(ColorBarImage, FormatTickKeepsAtMostOneDecimal) {
     EXPECT_EQ(formatTick(25.0), "25");
     EXPECT_EQ(formatTick(2.5), "2.5");

@@ -98,7 +98,7 @@ TEST(Report, NonFiniteFiguresBecomeNull) {
     a.cells[0].kurtosis = std::numeric_limits<double>::infinity();
     const auto j = makeReport(smallScene(), a, {}, "x");
     EXPECT_TRUE(j["cells"][0]["kurtosis"].is_null());
-    EXPECT_NO_THROW((void)nlohmann::json::parse(j.dump()));
+    EXPECT_TRUE(nlohmann::json::parse(j.dump()).is_object());
 }
 
 TEST(Report, CsvHasAHeaderAndOneLinePerCell) {

@@ -87,7 +87,9 @@ TEST(StereoPipeline, RightReferenceIndexesTheRightImage) {
             bad += !(std::abs(d - t) <= 2.0f);
         }
     ASSERT_GT(checked, 200000);
-    EXPECT_LT(double(bad) / checked, 0.14);
+    // Measured 10.7 % (the left reference: 10.9 %); a map indexed by the wrong view would be off by
+    // the disparity itself almost everywhere.
+    EXPECT_LT(double(bad) / checked, 0.13);
     // Each point's colour is its right-image pixel's.
     ASSERT_FALSE(r.scene.points.empty());
     const Point& p = r.scene.points[r.scene.points.size() / 2];

@@ -22,7 +22,7 @@ struct AnalysisOptions {
     FitMethod fit = FitMethod::Disparity;
     double max_slope_deg = 25.0;     // eq. 18
     double max_neighbor_deg = 25.0;  // the thesis's "average adjacent"
-    double max_residual_m = 0.05;    // largest point-to-plane distance in a cell
+    double max_residual_m = 0.05;    // largest roughness_m (CellMetrics.h) of a safe cell
     int min_points = 20;             // fewer points: the cell is unknown, never safe
     // A safe cell needs slope + slope_confidence * slope_sigma <= max_slope: thin data must show
     // that the cell is flat, not merely fail to show that it is steep. 0 gives the thesis's test.

@@ -1,7 +1,9 @@
 #pragma once
 #include <array>
 #include <optional>
+#include <cstdint>
 #include <span>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -33,5 +35,22 @@ PlaneAxes planeAxes(const Eigen::Vector3d& normal);
 
 // Two passes over the points (which should be the ones the plane was fitted to).
 CellMetrics measureCell(std::span<const Eigen::Vector3d> points, const PlaneFit& plane);
+
+// Reused from cell to cell so that measuring roughness allocates nothing.
+struct RoughnessScratch {
+    std::vector<float> sum, row_sum;
+    std::vector<std::uint8_t> count, row_count;
+};
+
+// The roughness the verdict judges: the largest |mean point-to-plane distance| over the 3x3 pixel
+// window around each point of the cell (windows holding at least 3 points). Stereo noise is
+// independent from pixel to pixel, so the window divides its spread by about sqrt(6) (a third of
+// the pixels have no point), while a step, an edge or an obstacle two or more pixels wide keeps
+// most of its height. The raw largest distance of a 30x30 cell at 2.44 m is ~3 sigma of depth
+// noise, about 0.045 m, too close to any useful limit to tell ground from a 5 cm obstacle.
+// `pixels` are (row, col) of each point, relative to the cell's top-left pixel.
+double windowedMaxResidual(std::span<const Eigen::Vector3d> points,
+                           std::span<const std::array<int, 2>> pixels, int width, int height,
+                           const PlaneFit& plane, RoughnessScratch& scratch);
 
 }  // namespace landsite

@@ -23,7 +23,7 @@ enum CellReason : std::uint32_t {
     kTooSteep = 1u << 2,         // slope over max_slope
     kSlopeUncertain = 1u << 3,   // slope + k sigma over max_slope
     kNeighborsDiffer = 1u << 4,  // mean neighbour angle over max_neighbor
-    kTooRough = 1u << 5,         // largest residual over max_residual
+    kTooRough = 1u << 5,         // roughness_m over max_residual
     kNoNeighbors = 1u << 6,      // no neighbouring plane to compare with: unknown
 };
 // Reason names as the report spells them ("too_steep", ...), in bit order.
@@ -46,6 +46,8 @@ struct CellResult {
     std::optional<double> kurtosis;      // excess kurtosis of the residuals (eq. 19)
     double rms_m = 0;                    // RMS point-to-plane distance
     double max_residual_m = 0;           // largest point-to-plane distance
+    // largest distance after a 3x3-pixel mean (CellMetrics.h): what kTooRough judges
+    double roughness_m = 0;
     Eigen::Vector2d size_m = Eigen::Vector2d::Zero();  // extent on the plane along image x, y
     // The cell's patch of plane, for drawing: corners in the order (x0,y0) (x1,y0) (x1,y1) (x0,y1)
     // of the image directions.

@@ -15,7 +15,7 @@ namespace landsite {
 // columns and at most 0.21 cell generous on a diagonal. A blocked cell gets 0.
 std::vector<double> clearanceInCells(std::span<const std::uint8_t> blocked, int rows, int cols);
 
-// The ranking score of a site: clearance_m / ((1 + slope/max_slope) (1 + max_residual/max_residual)),
+// The ranking score of a site: clearance_m / ((1 + slope/max_slope) (1 + roughness/max_residual)),
 // metres of clearance discounted by up to 4x for a slope and roughness at their limits.
 double siteScore(double clearance_m, double slope_deg, double max_residual_m, const AnalysisOptions& options);
 

@@ -95,6 +95,7 @@ private:
         std::filesystem::path path;
         double read_ms = 0, analyze_ms = 0;
         std::uint64_t options_version = 0;
+        std::string error;  // why it failed; scene and analysis are empty then
     };
     struct Analysed {
         std::shared_ptr<const Scene> scene;  // what it was run on

@@ -22,7 +22,7 @@ struct SimRigOptions {
     int width = 640, height = 480;
     bool clutter = true;      // the half barrels and the debris
     std::uint64_t seed = 1;
-    double sensor_noise = 1.0;  // grey levels (sigma) added to each view, fresh every frame
+    double sensor_noise = 1.0;  // grey levels (sigma) added to each view, different every frame
     int supersample = 2;        // rays per pixel side
     bool repeat = false;        // cycle through the heights instead of ending after the last
     void check() const;         // throws OptionsError
@@ -56,6 +56,8 @@ private:
     SimRigOptions options_;
     StereoCamera camera_;
     std::vector<std::unique_ptr<Rendered>> rendered_;  // per height, made on first use
+    static constexpr int kNoisePool = 7;  // odd, so the two views' draws pair differently each round
+    std::vector<cv::Mat> noise_pool_;
     std::size_t position_ = 0;
     std::uint64_t frame_count_ = 0;
     SimRigTruth truth_;

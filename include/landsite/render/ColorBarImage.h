@@ -1,6 +1,7 @@
 #pragma once
 // The colour bar drawn on the CPU: a dark translucent panel with the title, then either a vertical
 // gradient (top = scale max) with labelled ends and a tick at the threshold, or a list of swatches.
+#include <span>
 #include <string>
 
 #include "landsite/render/BitmapFont.h"
@@ -23,13 +24,20 @@ ColorBarImage drawColorBar(const ColorBar& bar, int scale);
 int colorBarScale(int width, int height);
 
 // Where the renderer puts a drawn bar: its top-left corner in window pixels (origin top left),
-// kColorBarMargin from the top-right corner; visible false when the viewport cannot hold it.
+// kColorBarMargin in from a corner of the viewport. The corner is the first of top right, bottom
+// right, top left and bottom left whose panel overlaps none of `avoid` (what the operator must
+// see: selected cells, the top picks), else the one overlapping them least. visible is false
+// when the viewport cannot hold the bar.
 inline constexpr int kColorBarMargin = 8;
+struct WindowRect {
+    float x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // window pixels, [x0, x1) x [y0, y1)
+};
 struct ColorBarPlacement {
     int x = 0, y = 0;
     bool visible = false;
 };
-ColorBarPlacement placeColorBar(const ColorBarImage& bar, int width, int height);
+ColorBarPlacement placeColorBar(const ColorBarImage& bar, int width, int height,
+                                std::span<const WindowRect> avoid = {});
 
 // Text for a figure on the bar: "25", "2.5", "-1.5" (at most one decimal, no trailing zero).
 std::string formatTick(double value);

@@ -26,7 +26,8 @@ inline constexpr Rgba kSelectedColor{0.10f, 0.30f, 1.0f, 1.0f};
 // a silver would be on concrete); the rest dimmed.
 inline constexpr Rgba kPickColors[3] = {
     {0.94f, 0.89f, 0.26f, 1.0f}, {0.34f, 0.71f, 0.91f, 1.0f}, {0.80f, 0.47f, 0.65f, 1.0f}};
-inline constexpr Rgba kDimmedColor{0.0f, 0.0f, 0.0f, 1.0f};
+// Dark grey rather than black, so that a dimmed plane still shows against the 3D background.
+inline constexpr Rgba kDimmedColor{0.20f, 0.20f, 0.20f, 1.0f};
 inline constexpr int kTopPickCount = 3;  // the thesis's TopPickCount
 
 }  // namespace landsite

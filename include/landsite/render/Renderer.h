@@ -29,6 +29,11 @@ public:
     // its own copy of what it needs, so both arguments may die after the call.
     void setScene(const Scene& scene, const GridAnalysis& analysis);
     bool hasScene() const;
+    // Replaces only the analysis (verdicts, colours, planes, sites) and keeps the uploaded image
+    // and points, which is cheap: for a change of limits on the same grid. Returns false, changing
+    // nothing, when there is no scene or the grid's rows x cols differ (the points are sorted by
+    // cell: call setScene then).
+    bool setAnalysis(const GridAnalysis& analysis);
 
     // Draws `view` into the framebuffer bound now, over the viewport (0, 0, width, height).
     // Without a scene it clears to the background colour.

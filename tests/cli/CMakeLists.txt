@@ -1,0 +1,4 @@
+landsite_add_test(landsite_cli_tests
+  SOURCES AnalyzeCommand_test.cpp
+  LIBS landsite_io nlohmann_json::nlohmann_json)
+add_dependencies(landsite_cli_tests landsite)
