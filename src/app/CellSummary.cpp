@@ -27,7 +27,7 @@ std::string describeCell(const CellResult& cell) {
     line += "slope " + orNa(plane(cell.slope_deg), "%.1f\xC2\xB0");
     line += ", neighbour " + orNa(cell.has_plane ? cell.neighbor_deg : std::nullopt, "%.1f\xC2\xB0");
     line += ", kurtosis " + orNa(cell.has_plane ? cell.kurtosis : std::nullopt, "%.2f");
-    line += ", roughness " + orNa(plane(cell.rms_m * 1000.0), "%.1f mm");
+    line += ", roughness " + orNa(plane(cell.roughness_m * 1000.0), "%.1f mm");
     line += ", " + std::to_string(cell.points) + (cell.points == 1 ? " point" : " points");
     line += ", ";
     line += toString(cell.verdict);

@@ -170,11 +170,12 @@ void drawAnalysisSection(ViewerSession& session, PanelState& panel) {
                                    &neighbor_max, "%.1f\xC2\xB0", ImGuiSliderFlags_AlwaysClamp);
     helpMarker("Largest mean angle between a cell's plane and its neighbours' (the thesis's "
                "\"average adjacent\", 25\xC2\xB0).");
-    rowLabel("Max residual");
+    rowLabel("Max roughness");
     changed |= ImGui::SliderScalar("##residual", ImGuiDataType_Double, &o.max_residual_m, &residual_min,
                                    &residual_max, "%.3f m",
                                    ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
-    helpMarker("Largest point-to-plane distance in a safe cell: bumps taller than this are unsafe.");
+    helpMarker("Largest roughness of a safe cell (--max-residual): how far the cell's 3x3-pixel "
+               "means stray from its plane. Bumps taller than this are unsafe.");
     rowLabel("Min points");
     changed |= ImGui::SliderInt("##minpoints", &o.min_points, 4, 500, "%d",
                                 ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
@@ -268,7 +269,8 @@ void drawCellTable(const CellResult& cell) {
         else na("Neighbour angle");
         if (cell.kurtosis) row("Kurtosis", "%.2f", *cell.kurtosis);
         else na("Kurtosis");
-        row("Roughness (RMS)", "%.1f mm", cell.rms_m * 1000.0);
+        row("Roughness", "%.1f mm", cell.roughness_m * 1000.0);
+        row("RMS residual", "%.1f mm", cell.rms_m * 1000.0);
         row("Max residual", "%.1f mm", cell.max_residual_m * 1000.0);
         row("Roughness", "%.1f mm", cell.roughness_m * 1000.0);
         row("Size", "%.2f x %.2f m", cell.size_m.x(), cell.size_m.y());

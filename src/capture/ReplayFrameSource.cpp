@@ -187,6 +187,10 @@ std::optional<StereoFrame> ReplayFrameSource::next() {
         frame.name = item.dataset.filename().string();
         return frame;
     }
+    // Named by the left image as the folder holds it: "left07.jpg", "Piano/im0.png".
+    std::error_code ec;
+    const fs::path relative = fs::relative(item.left, folder_, ec);
+    frame.name = ec || relative.empty() ? item.left.filename().string() : relative.string();
     frame.left = readImageFile(item.left);
     frame.right = readImageFile(item.right);
     frame.timestamp = modificationTime(item.left);

@@ -18,7 +18,8 @@ CellResult flatCell() {
     c.slope_deg = 3.24;
     c.neighbor_deg = 4.06;
     c.kurtosis = 0.354;
-    c.rms_m = 0.0123;
+    c.rms_m = 0.004;  // not what the title shows: roughness is
+    c.roughness_m = 0.0123;
     return c;
 }
 

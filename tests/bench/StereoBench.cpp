@@ -1,4 +1,4 @@
-// Frames per second of the capture path: a frame from the simulated rig (rendered once, fresh
+// Frames per second of the capture path: a frame from the simulated rig (rendered once, different
 // sensor noise each frame, so capture costs what a camera's copy would), rectification, matching,
 // reprojection and the grid analysis, at 640x480 like the Bumblebee. Run:
 //   build/tests/bench/landsite_bench_stereo --benchmark_counters_tabular=true

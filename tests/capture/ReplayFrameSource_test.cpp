@@ -83,6 +83,7 @@ TEST(ReplayFrameSource, KitMiddleburyAndSuffixNamings) {
     EXPECT_EQ(first->left.at<uchar>(0, 0), 7);
     EXPECT_EQ(first->right.at<uchar>(0, 0), 8);
     EXPECT_EQ(fs::path(first->calibration_file).filename(), "calib.txt");
+    EXPECT_EQ(first->name, "Adirondack/im0.png");
     auto second = m.next();
     EXPECT_EQ(second->left.at<uchar>(0, 0), 5);
     EXPECT_TRUE(second->calibration_file.empty());

@@ -134,7 +134,7 @@ TEST(SimRigFrameSource, FramesDifferOnlyBySensorNoise) {
     ASSERT_TRUE(a && b);
     cv::Mat diff;
     cv::absdiff(a->left, b->left, diff);
-    EXPECT_GT(cv::norm(diff, cv::NORM_INF), 0.0);        // fresh noise each frame
+    EXPECT_GT(cv::norm(diff, cv::NORM_INF), 0.0);        // different noise each frame
     EXPECT_LT(cv::mean(diff)[0], 4.0);                    // ... and nothing else
     EXPECT_THROW(SimRigFrameSource(SimRigOptions{{}}), OptionsError);
     SimRigOptions bad;

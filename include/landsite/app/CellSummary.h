@@ -1,6 +1,7 @@
 #pragma once
 // The words the viewer shows for a cell: the thesis put "Slope: ..., max adjacent: ..., kurtosis:
-// ..." in the title bar; we add roughness, the point count and the verdict with its reasons.
+// ..." in the title bar; we add roughness (what the verdict judges, CellResult::roughness_m), the
+// point count and the verdict with its reasons.
 #include <string>
 
 #include "landsite/render/ViewState.h"
