@@ -52,6 +52,8 @@ if(LANDSITE_BUILD_TESTS)
     cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
     add_executable(${name} ${T_SOURCES})
     target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+    # Shared test helpers are included as "common/....h".
+    target_include_directories(${name} PRIVATE ${LANDSITE_SOURCE_DIR}/tests)
     target_compile_definitions(${name} PRIVATE
       LANDSITE_SOURCE_DIR="${LANDSITE_SOURCE_DIR}"
       LANDSITE_BINARY_DIR="${CMAKE_BINARY_DIR}")

@@ -79,40 +79,38 @@ CellMetrics measureCell(std::span<const Vector3d> points, const PlaneFit& plane)
 
 double windowedMaxResidual(std::span<const Vector3d> points, std::span<const std::array<int, 2>> pixels,
                            int width, int height, const PlaneFit& plane, RoughnessScratch& s) {
-    constexpr int kMinWindowPoints = 3;
+    constexpr float kMinWindowPoints = 3;
     if (points.empty() || width <= 0 || height <= 0) return 0;
-    const std::size_t cells = static_cast<std::size_t>(width) * height;
-    s.sum.assign(cells, 0.0f);
-    s.count.assign(cells, 0);
+    // The cell's pixels with a border of one empty pixel all round, so that no window needs a
+    // bounds check and the row pass below vectorises.
+    const int stride = width + 2;
+    const std::size_t padded = static_cast<std::size_t>(stride) * (height + 2);
+    s.sum.assign(padded, 0.0f);
+    s.count.assign(padded, 0.0f);
+    const auto at = [stride](const std::array<int, 2>& px) {
+        return static_cast<std::size_t>(px[0] + 1) * stride + (px[1] + 1);
+    };
+    const Eigen::Vector3f n = plane.normal.cast<float>();
+    const float h = static_cast<float>(plane.offset);
     for (std::size_t k = 0; k < points.size(); ++k) {
-        const auto [r, c] = pixels[k];
-        const std::size_t at = static_cast<std::size_t>(r) * width + c;
-        s.sum[at] += static_cast<float>(plane.normal.dot(points[k]) - plane.offset);
-        s.count[at] += 1;
+        const std::size_t i = at(pixels[k]);
+        s.sum[i] += n.dot(points[k].cast<float>()) - h;
+        s.count[i] += 1.0f;
     }
-    // Separable box sums: along each row first, then down the columns at each point's pixel.
-    s.row_sum.assign(cells, 0.0f);
-    s.row_count.assign(cells, 0);
-    for (int r = 0; r < height; ++r) {
-        const std::size_t base = static_cast<std::size_t>(r) * width;
-        for (int c = 0; c < width; ++c) {
-            float sum = s.sum[base + c];
-            int count = s.count[base + c];
-            if (c > 0) sum += s.sum[base + c - 1], count += s.count[base + c - 1];
-            if (c + 1 < width) sum += s.sum[base + c + 1], count += s.count[base + c + 1];
-            s.row_sum[base + c] = sum;
-            s.row_count[base + c] = static_cast<std::uint8_t>(count);
-        }
+    // Box sums along each row; every entry a window reads is written, so nothing needs clearing.
+    s.row_sum.resize(padded);
+    s.row_count.resize(padded);
+    for (std::size_t i = 1; i + 1 < padded; ++i) {
+        s.row_sum[i] = s.sum[i - 1] + s.sum[i] + s.sum[i + 1];
+        s.row_count[i] = s.count[i - 1] + s.count[i] + s.count[i + 1];
     }
-    double largest = 0;
-    for (std::size_t k = 0; k < points.size(); ++k) {
-        const auto [r, c] = pixels[k];
-        const std::size_t at = static_cast<std::size_t>(r) * width + c;
-        float sum = s.row_sum[at];
-        int count = s.row_count[at];
-        if (r > 0) sum += s.row_sum[at - width], count += s.row_count[at - width];
-        if (r + 1 < height) sum += s.row_sum[at + width], count += s.row_count[at + width];
-        if (count >= kMinWindowPoints) largest = std::max(largest, std::abs(static_cast<double>(sum) / count));
+    float largest = 0;
+    for (const auto& px : pixels) {
+        const std::size_t i = at(px);
+        const float count = s.row_count[i - stride] + s.row_count[i] + s.row_count[i + stride];
+        if (count < kMinWindowPoints) continue;
+        const float sum = s.row_sum[i - stride] + s.row_sum[i] + s.row_sum[i + stride];
+        largest = std::max(largest, std::abs(sum) / count);
     }
     return largest;
 }

@@ -72,6 +72,7 @@ const char* toString(ViewAction action) {
         case ViewAction::Open: return "open";
         case ViewAction::Save: return "save";
         case ViewAction::Capture: return "capture";
+        case ViewAction::ToggleLive: return "toggle live";
         case ViewAction::TogglePanel: return "toggle_panel";
         case ViewAction::Quit: return "quit";
     }
@@ -113,6 +114,7 @@ ViewAction actionForKey(int key, int mods) {
         case GLFW_KEY_I: return ViewAction::Open;
         case GLFW_KEY_O: return ViewAction::Save;
         case GLFW_KEY_C: return ViewAction::Capture;
+        case GLFW_KEY_L: return ViewAction::ToggleLive;
         case GLFW_KEY_TAB: return ViewAction::TogglePanel;
         case GLFW_KEY_ESCAPE: return ViewAction::Quit;
         default: return ViewAction::None;
@@ -174,6 +176,7 @@ AppCommand applyAction(ViewState& view, ViewAction action, const NavigationSteps
         case ViewAction::Open: return AppCommand::Open;
         case ViewAction::Save: return AppCommand::Save;
         case ViewAction::Capture: return AppCommand::Capture;
+        case ViewAction::ToggleLive: return AppCommand::ToggleLive;
         case ViewAction::TogglePanel: return AppCommand::TogglePanel;
         case ViewAction::Quit: return AppCommand::Quit;
         default: break;
@@ -232,6 +235,7 @@ std::span<const KeyBinding> keyBindings() {
         {"Right drag", "Move along x and y", true},
         {"Shift + right drag", "Move along x and z", true},
         {"Wheel", "Move along z (zoom)", true},
+        {"L", "Live mode: capture from the source continuously, showing the newest frame", false},
         {"Click", "Select a cell (its figures go in the title bar and the panel)", false},
         {"F5", "Colour the best three landing sites gold, silver, bronze", false},
         {"P", "Perspective / orthographic projection", false},

@@ -115,6 +115,7 @@ private:
     void onFocus(bool focused);
 
     void runCommand(AppCommand command);
+    void applyPointBudget(const ViewerOptions& options);
     void click(double x, double y);
     void applyHeldKeys(double seconds);
     void drawFrame();
@@ -195,6 +196,8 @@ ViewerWindow::ViewerWindow(const ViewerOptions& options)
     panel_.editing = session_.options();
 
     renderer_ = std::make_unique<Renderer>(options.shader_dir);
+    applyPointBudget(options);
+    if (options.capture) session_.setCaptureSource(*options.capture);
 
     if (!options.scene.empty()) {
         panel_.path = options.scene.string();
@@ -202,6 +205,20 @@ ViewerWindow::ViewerWindow(const ViewerOptions& options)
         session_.open(options.scene);
     }
     updateTitle();
+}
+
+void ViewerWindow::applyPointBudget(const ViewerOptions& options) {
+    if (options.max_points) {
+        session_.view().max_points = *options.max_points;
+        return;
+    }
+    const auto* name = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    const std::string renderer = name ? name : "";
+    if (renderer.find("llvmpipe") == std::string::npos && renderer.find("softpipe") == std::string::npos) return;
+    session_.view().max_points = kSoftwareGlPointBudget;
+    panel_.point_budget_note = "software GL (" + renderer.substr(0, renderer.find(' ')) + "): 3D view limited to " +
+                               std::to_string(kSoftwareGlPointBudget) + " points; --max-points 0 for all";
+    session_.say(panel_.point_budget_note);
 }
 
 ViewerWindow::~ViewerWindow() {
@@ -267,6 +284,7 @@ void ViewerWindow::runCommand(AppCommand command) {
             if (auto path = session_.save()) saved_.push_back(path->string());
             break;
         case AppCommand::Capture: session_.capture(); break;
+        case AppCommand::ToggleLive: session_.setLive(!session_.live()); break;
         case AppCommand::Screenshot: screenshot_requested_ = true; break;
         case AppCommand::TogglePanel: panel_.visible = !panel_.visible; break;
         case AppCommand::Quit: glfwSetWindowShouldClose(window_.get(), GLFW_TRUE); break;
@@ -360,8 +378,8 @@ void ViewerWindow::updateTitle() {
 }
 
 bool ViewerWindow::busy() const {
-    return session_.loading() || session_.analysing() || !held_.empty() || drag_.active ||
-           settle_frames_ > 0 || screenshot_requested_ || options_.exit_after_frames > 0 ||
+    return session_.loading() || session_.analysing() || session_.capturing() || session_.live() ||
+           !held_.empty() || drag_.active || settle_frames_ > 0 || screenshot_requested_ || options_.exit_after_frames > 0 ||
            ImGui::GetIO().WantTextInput;  // the text cursor blinks
 }
 
@@ -490,6 +508,12 @@ void ViewerWindow::writeReport() const {
     report["window"] = {{"width", l.window_w}, {"height", l.window_h}};
     report["view_rect"] = {{"x", l.view_x}, {"y", 0}, {"width", l.view_w}, {"height", l.window_h}};
     report["panel_visible"] = panel_.visible;
+    report["max_points"] = session_.view().max_points;
+    report["capture_source"] = session_.hasCaptureSource();
+    report["captured_frames"] = session_.capturedFrames();
+    const CaptureTimes& t = session_.captureTimes();
+    report["capture_ms"] = {{"capture", t.capture_ms}, {"rectify", t.rectify_ms}, {"match", t.match_ms},
+                            {"reproject", t.reproject_ms}, {"analyse", t.analyse_ms}};
     report["frames"] = frames_;
     report["frame_ms"] = frame_ms_;  // CPU time per frame, smoothed (the GPU's share is not in it)
     report["fps"] = fps_;

@@ -20,6 +20,8 @@ void ViewerOptions::check() const {
     if (!report_state.empty() && fs::exists(report_state))
         throw OptionsError("--report-state: " + report_state.string() +
                            " exists; name a new file (the viewer never overwrites one)");
+    if (max_points && *max_points < 0)
+        throw OptionsError("--max-points: must be 0 (every point) or more");
     AnalysisOptions analysis_checked = analysis;  // check() normalises, so on a copy
     analysis_checked.check();
 }

@@ -120,6 +120,16 @@ void drawFileSection(ViewerSession& session, PanelState& panel, PanelRequests& r
     if (ImGui::Button("Save as <timestamp>.ppm  (O)")) session.save();
     ImGui::SameLine();
     if (ImGui::Button("Capture  (C)")) requests.capture = true;
+    ImGui::SameLine();
+    bool live = session.live();
+    if (ImGui::Checkbox("Live  (L)", &live)) session.setLive(live);
+    if (session.live()) {
+        const CaptureTimes& t = session.captureTimes();
+        ImGui::PushStyleColor(ImGuiCol_Text, kMutedText);
+        ImGui::TextWrapped("live %.1f frames/s; last frame: capture %.0f, stereo %.0f, analyse %.0f ms (Timing)",
+                           session.liveFps(), t.capture_ms, t.rectify_ms + t.match_ms + t.reproject_ms, t.analyse_ms);
+        ImGui::PopStyleColor();
+    }
     if (ImGui::Button("Screenshot  (F12)")) requests.screenshot = true;
 }
 
@@ -214,7 +224,7 @@ const char* colorModeLabel(ColorMode mode) {
     return "";
 }
 
-void drawViewSection(ViewerSession& session, PanelRequests& requests) {
+void drawViewSection(ViewerSession& session, const PanelState& panel, PanelRequests& requests) {
     if (!ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) return;
     ViewState& view = session.view();
 
@@ -233,6 +243,11 @@ void drawViewSection(ViewerSession& session, PanelRequests& requests) {
     rowLabel("Point size");
     ImGui::SliderFloat("##pointsize", &view.point_size, 1.0f, 16.0f, "%.0f px  (+/-)",
                        ImGuiSliderFlags_AlwaysClamp);
+    rowLabel("Max points");
+    ImGui::SliderInt("##maxpoints", &view.max_points, 0, 500000, view.max_points == 0 ? "all" : "%d",
+                     ImGuiSliderFlags_AlwaysClamp);
+    helpMarker("A budget for the 3D view: at most this many points are drawn, evenly thinned (0: all).");
+    if (!panel.point_budget_note.empty()) ImGui::TextColored(kMutedText, "%s", panel.point_budget_note.c_str());
     rowLabel("Tint");
     ImGui::SliderFloat("##tint", &view.tint_opacity, 0.0f, 1.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp);
     helpMarker("How strongly the colour mode tints the image in the 2D view (0: the bare image).");
@@ -374,6 +389,15 @@ void drawTimingSection(const ViewerSession& session, const FrameStats& stats) {
     ImGui::Text("Read       %8.1f ms", session.loadMs());
     ImGui::Text("Analysis   %8.1f ms", session.analysisMs());
     ImGui::Text("Frame      %8.2f ms  (%.0f fps)", stats.frame_ms, stats.fps);
+    if (session.capturedFrames() == 0) return;
+    const CaptureTimes& t = session.captureTimes();
+    ImGui::Text("Last captured frame%s", session.live() ? "  (live)" : "");
+    if (session.live()) ImGui::Text("Live rate  %8.1f frames/s", session.liveFps());
+    ImGui::Text("Capture    %8.1f ms", t.capture_ms);
+    ImGui::Text("Rectify    %8.1f ms", t.rectify_ms);
+    ImGui::Text("Match      %8.1f ms", t.match_ms);
+    ImGui::Text("Reproject  %8.1f ms", t.reproject_ms);
+    ImGui::Text("Analyse    %8.1f ms", t.analyse_ms);
 }
 
 void drawKeyTable(float width) {
@@ -496,7 +520,7 @@ PanelRequests drawPanel(ViewerSession& session, PanelState& panel, const FrameSt
         sectionGap();
         drawAnalysisSection(session, panel);
         sectionGap();
-        drawViewSection(session, requests);
+        drawViewSection(session, panel, requests);
         sectionGap();
         drawSelectionSection(session);
         sectionGap();

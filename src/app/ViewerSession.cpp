@@ -106,17 +106,10 @@ ViewerSession::Changes ViewerSession::poll() {
             say("could not open " + (why.rfind(name, 0) == 0 ? why : name + ": " + why), true);
         } else {
             Loaded& l = *loaded->value;
-            scene_ = std::move(l.scene);
             scene_path_ = l.path;
             load_ms_ = l.read_ms;
             analysis_ms_ = l.analyze_ms;
-            view_.selection.clear();
-            view_.has_last_selected = false;
-            acceptAnalysis(std::move(l.analysis));
-            const CameraPose fitted = fitCameraToScene(*scene_, aspect_, view_.home.fov_deg);
-            view_.home = fitted;
-            view_.home.perspective = view_.camera.perspective;
-            view_.camera = view_.home;
+            showScene(std::move(l.scene), std::move(l.analysis), true);
             changes.scene = changes.analysis = true;
             char line[160];
             std::snprintf(line, sizeof line, "opened %s: %zu points, %dx%d image (read %.0f ms, analysis %.0f ms)",
@@ -127,6 +120,9 @@ ViewerSession::Changes ViewerSession::poll() {
             if (l.options_version != options_version_) submitAnalysis();
         }
     }
+    if (auto captured = captures_.take()) acceptCapture(*captured, changes);
+    // Live: the next frame as soon as the last is in.
+    if (live_ && rig_ && !captures_.busy()) submitCapture();
     if (auto analysed = analyses_.take()) {
         if (!analysed->value) {
             say("analysis failed: " + analysed->error, true);
@@ -168,11 +164,131 @@ std::optional<std::filesystem::path> ViewerSession::save() {
     }
 }
 
-void ViewerSession::capture() { say("no capture source configured (use --source)", true); }
+void ViewerSession::showScene(std::shared_ptr<const Scene> scene, std::shared_ptr<const GridAnalysis> analysis,
+                              bool fit_camera) {
+    scene_ = std::move(scene);
+    view_.selection.clear();
+    view_.has_last_selected = false;
+    acceptAnalysis(std::move(analysis));
+    if (!fit_camera) return;
+    const CameraPose fitted = fitCameraToScene(*scene_, aspect_, view_.home.fov_deg);
+    view_.home = fitted;
+    view_.home.perspective = view_.camera.perspective;
+    view_.camera = view_.home;
+}
+
+bool ViewerSession::setCaptureSource(const CaptureSetup& setup) {
+    setLive(false);
+    captures_.waitIdle();  // a job on the old rig finishes before the rig is replaced
+    rig_.reset();
+    captured_frames_ = 0;
+    capture_times_ = {};
+    try {
+        setup.stereo.check();
+        auto rig = std::make_shared<CaptureRig>(
+            CaptureRig{openFrameSource(parseSourceSpec(setup.source), setup.source_options),
+                       FrameToScene(setup.stereo, setup.calibration)});
+        say("capture source: " + rig->source->describe() + " (C: one frame, L: live)");
+        rig_ = std::move(rig);
+        return true;
+    } catch (const std::exception& e) {
+        capture_unavailable_ = std::string("capture source ") + setup.source + " is not available: " + e.what();
+        say(capture_unavailable_, true);
+        return false;
+    }
+}
+
+void ViewerSession::submitCapture() {
+    auto rig = rig_;
+    const AnalysisOptions options = options_;
+    const std::uint64_t version = options_version_;
+    captures_.submit([rig, options, version] {
+        Captured captured;
+        captured.options_version = version;
+        auto start = std::chrono::steady_clock::now();
+        std::optional<StereoFrame> frame = rig->source->next();
+        captured.times.capture_ms = millisecondsSince(start);
+        if (!frame) return captured;  // the source has ended
+        captured.name = frame->name;
+        FrameToScene::Result r = rig->to_scene.convert(*frame, *rig->source);
+        captured.times.rectify_ms = r.times.rectify_ms;
+        captured.times.match_ms = r.times.match_ms;
+        captured.times.reproject_ms = r.times.reproject_ms;
+        auto scene = std::make_shared<const Scene>(std::move(r.scene));
+        start = std::chrono::steady_clock::now();
+        captured.analysis = std::make_shared<const GridAnalysis>(analyzeScene(*scene, options));
+        captured.times.analyse_ms = millisecondsSince(start);
+        captured.scene = std::move(scene);
+        return captured;
+    });
+}
+
+void ViewerSession::acceptCapture(LatestJobRunner<Captured>::Finished& finished, Changes& changes) {
+    std::string why = finished.error;
+    if (finished.value && !finished.value->scene) why = rig_ ? rig_->source->describe() + " has no more frames" : "ended";
+    if (!why.empty()) {
+        say("capture failed: " + why + (live_ ? " (live mode off)" : ""), true);
+        live_ = false;
+        return;
+    }
+    Captured& c = *finished.value;
+    const bool fit = !live_ || !live_fitted_ || !scene_;
+    if (live_) {
+        const auto now = std::chrono::steady_clock::now();
+        if (live_fitted_) {
+            const double ms = std::chrono::duration<double, std::milli>(now - last_live_frame_).count();
+            // Smoothed a little so that the panel's figure can be read while it updates.
+            if (ms > 0) live_fps_ = live_fps_ > 0 ? 0.7 * live_fps_ + 0.3 * (1000.0 / ms) : 1000.0 / ms;
+        }
+        last_live_frame_ = now;
+        live_fitted_ = true;
+    }
+    scene_path_ = c.name;
+    load_ms_ = c.times.capture_ms + c.times.rectify_ms + c.times.match_ms + c.times.reproject_ms;
+    analysis_ms_ = c.times.analyse_ms;
+    capture_times_ = c.times;
+    ++captured_frames_;
+    showScene(std::move(c.scene), std::move(c.analysis), fit);
+    changes.scene = changes.analysis = true;
+    if (!live_) {
+        char line[200];
+        std::snprintf(line, sizeof line, "captured %s: %zu points (capture %.0f, stereo %.0f, analysis %.0f ms)",
+                      c.name.c_str(), scene_->points.size(), c.times.capture_ms,
+                      c.times.rectify_ms + c.times.match_ms + c.times.reproject_ms, c.times.analyse_ms);
+        say(line);
+    }
+    if (c.options_version != options_version_) submitAnalysis();
+}
+
+void ViewerSession::capture() {
+    if (!rig_) {
+        say(capture_unavailable_, true);
+        return;
+    }
+    submitCapture();
+}
+
+void ViewerSession::setLive(bool on) {
+    if (on == live_) return;
+    if (on && !rig_) {
+        say(capture_unavailable_, true);
+        return;
+    }
+    live_ = on;
+    live_fitted_ = false;
+    live_fps_ = 0;
+    if (live_) {
+        say("live capture on (L to stop)");
+        if (!captures_.busy()) submitCapture();
+    } else if (rig_) {
+        say("live capture off");
+    }
+}
 
 void ViewerSession::waitIdle() {
     // A load may queue an analysis when it is taken; poll() is the caller's to do.
     loads_.waitIdle();
+    captures_.waitIdle();
     analyses_.waitIdle();
 }
 

@@ -6,6 +6,7 @@ pkg_check_modules(LIBUSB REQUIRED IMPORTED_TARGET libusb-1.0)
 add_library(landsite_capture STATIC
   FrameLayout.cpp
   FrameSources.cpp
+  FrameToScene.cpp
   RawFrame.cpp
   ReplayFrameSource.cpp
   SimRigFrameSource.cpp

@@ -13,6 +13,7 @@
 #include "landsite/analysis/GridAnalysis.h"
 #include "landsite/capture/DeviceError.h"
 #include "landsite/capture/FrameSources.h"
+#include "landsite/capture/FrameToScene.h"
 #include "landsite/core/Error.h"
 #include "landsite/io/DataSet.h"
 
@@ -84,27 +85,6 @@ FrameSourceOptions sourceOptions(const CaptureArgs& a) {
     return o;
 }
 
-// The calibration for a frame: --calib wins, then the frame's own file, then the source's.
-const StereoPipeline& pipelineFor(const StereoFrame& frame, const FrameSource& source, const CaptureArgs& a,
-                                  const StereoOptions& options, std::unique_ptr<StereoPipeline>& pipeline,
-                                  std::string& pipeline_key) {
-    std::string key = !a.calib.empty() ? a.calib : !frame.calibration_file.empty() ? frame.calibration_file : "(source)";
-    if (pipeline && key == pipeline_key) return *pipeline;
-    StereoCalibration calibration;
-    if (!a.calib.empty()) {
-        calibration = readStereoCalibration(a.calib);
-    } else if (!frame.calibration_file.empty()) {
-        calibration = readStereoCalibration(frame.calibration_file);
-    } else if (auto c = source.calibration()) {
-        calibration = *c;
-    } else {
-        throw OptionsError("--calib FILE is needed: " + source.describe() + " has no calibration of its own");
-    }
-    pipeline = std::make_unique<StereoPipeline>(calibration, options);
-    pipeline_key = key;
-    return *pipeline;
-}
-
 void runCapture(const CaptureArgs& a) {
     // Every flag is checked before a camera is touched.
     const SourceSpec spec = parseSourceSpec(a.source);
@@ -120,8 +100,7 @@ void runCapture(const CaptureArgs& a) {
 
     std::unique_ptr<FrameSource> source = openFrameSource(spec, options);
     if (!a.quiet) std::printf("source: %s\n", source->describe().c_str());
-    std::unique_ptr<StereoPipeline> pipeline;
-    std::string pipeline_key;
+    FrameToScene to_scene(stereo_options, a.calib);
     int done = 0, skipped = 0;
     const auto started = Clock::now();
     for (int k = 0; a.frames == 0 || k < a.frames; ++k) {
@@ -143,14 +122,9 @@ void runCapture(const CaptureArgs& a) {
         Scene scene;
         StereoTimes times;
         try {
-            if (frame->scene) {
-                scene = *frame->scene;
-            } else {
-                const StereoPipeline& p = pipelineFor(*frame, *source, a, stereo_options, pipeline, pipeline_key);
-                StereoResult r = p.process(frame->left, frame->right, frame->timestamp);
-                scene = std::move(r.scene);
-                times = r.times;
-            }
+            FrameToScene::Result r = to_scene.convert(*frame, *source);
+            scene = std::move(r.scene);
+            times = r.times;
         } catch (const InputError& e) {
             std::fprintf(stderr, "landsite: skipping %s: %s\n", frame->name.c_str(), e.what());
             ++skipped;

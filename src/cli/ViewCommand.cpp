@@ -5,7 +5,9 @@
 
 #include "AnalysisFlags.h"
 #include "Commands.h"
+#include "StereoFlags.h"
 #include "landsite/app/Viewer.h"
+#include "landsite/capture/FrameSources.h"
 #include "landsite/core/Error.h"
 #include "landsite/render/Renderer.h"
 
@@ -20,6 +22,10 @@ struct ViewArgs {
     std::string report_state;
     int exit_after_frames = 0;
     bool no_vsync = false;
+    std::string source, calib;
+    bool loop = false;
+    StereoFlags stereo;
+    int max_points = -1;  // -1: not given (every point, or a budget on a software GL driver)
 };
 
 // "1400x860" -> (1400, 860); the range is ViewerOptions::check's.
@@ -40,6 +46,20 @@ void runView(const ViewArgs& a) {
     options.report_state = a.report_state;
     options.exit_after_frames = a.exit_after_frames;
     options.vsync = !a.no_vsync;
+    if (a.max_points != -1) options.max_points = a.max_points;
+    if (!a.source.empty()) {
+        // Checked here, before the window opens; whether the source opens is the viewer's to say.
+        app::CaptureSetup capture;
+        capture.source = a.source;
+        parseSourceSpec(a.source);
+        capture.stereo = a.stereo.resolve();
+        capture.calibration = a.calib;
+        capture.source_options.sim.repeat = true;  // the sim rig keeps giving frames, as a camera does
+        capture.source_options.loop = a.loop;
+        options.capture = capture;
+    } else if (!a.calib.empty()) {
+        throw OptionsError("--calib needs --source");
+    }
     options.shader_dir = findShaderDir(LANDSITE_SHADER_DIR);
     app::runViewer(options);
 }
@@ -60,6 +80,14 @@ void addViewCommand(CLI::App& app) {
     cmd->add_option("--exit-after-frames", args->exit_after_frames,
                     "close after this many frames once the scene has loaded (for scripts and tests)");
     cmd->add_flag("--no-vsync", args->no_vsync, "draw without waiting for the display's refresh");
+    cmd->add_option("--source", args->source,
+                    "capture source for C (one frame) and L (live): sim, usb[:VID:PID], v4l2:/dev/videoN or replay:DIR");
+    cmd->add_option("--calib", args->calib, "calibration for the source's pairs (sim and folders with a calib file "
+                                            "bring their own)");
+    cmd->add_flag("--loop", args->loop, "replay source: start again after the last item");
+    addStereoFlags(cmd, args->stereo, StereoProfile::Stream);
+    cmd->add_option("--max-points", args->max_points,
+                    "draw at most N points in the 3D view (0: all; default all, 150000 on a software GL driver)");
     cmd->callback([args] { runView(*args); });
 }
 

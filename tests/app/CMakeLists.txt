@@ -18,6 +18,7 @@ landsite_add_test(landsite_app_tests
 add_executable(landsite_app_window_tests ViewerWindow_test.cpp)
 target_link_libraries(landsite_app_window_tests PRIVATE landsite_io landsite_render nlohmann_json::nlohmann_json
   opencv_core opencv_imgproc opencv_imgcodecs GTest::gtest GTest::gtest_main)
+target_include_directories(landsite_app_window_tests PRIVATE ${LANDSITE_SOURCE_DIR}/tests)
 target_compile_definitions(landsite_app_window_tests PRIVATE
   LANDSITE_SOURCE_DIR="${LANDSITE_SOURCE_DIR}" LANDSITE_BINARY_DIR="${CMAKE_BINARY_DIR}")
 add_dependencies(landsite_app_window_tests landsite)

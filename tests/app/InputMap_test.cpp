@@ -199,6 +199,7 @@ TEST(InputMap, KeysForTheWindowComeBackAsCommands) {
     EXPECT_EQ(press(GLFW_KEY_I).command, AppCommand::Open);
     EXPECT_EQ(press(GLFW_KEY_O).command, AppCommand::Save);
     EXPECT_EQ(press(GLFW_KEY_C).command, AppCommand::Capture);
+    EXPECT_EQ(press(GLFW_KEY_L).command, AppCommand::ToggleLive);
     EXPECT_EQ(press(GLFW_KEY_TAB).command, AppCommand::TogglePanel);
     EXPECT_EQ(press(GLFW_KEY_ESCAPE).command, AppCommand::Quit);
     EXPECT_EQ(press(GLFW_KEY_3).command, AppCommand::None);

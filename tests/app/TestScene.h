@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "common/TempFolder.h"
 #include "landsite/core/Scene.h"
 
 namespace landsite::test {
@@ -53,28 +54,5 @@ inline Scene makeRampScene(int width = 200, int height = 150, std::int64_t times
     return scene;
 }
 
-// A fresh folder under the system's temporary directory, removed with its contents at the end.
-class TempFolder {
-public:
-    TempFolder() {
-        std::random_device seed;
-        const auto base = std::filesystem::temp_directory_path();
-        for (;;) {
-            path_ = base / ("landsite-app-test-" + std::to_string(::getpid()) + "-" + std::to_string(seed()));
-            if (std::filesystem::create_directory(path_)) break;
-        }
-    }
-    TempFolder(const TempFolder&) = delete;
-    TempFolder& operator=(const TempFolder&) = delete;
-    ~TempFolder() {
-        std::error_code ignored;
-        std::filesystem::remove_all(path_, ignored);
-    }
-    const std::filesystem::path& path() const { return path_; }
-    std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
-
-private:
-    std::filesystem::path path_;
-};
 
 }  // namespace landsite::test

@@ -34,6 +34,11 @@ TEST(ViewerOptions, EachBadValueIsNamed) {
     ViewerOptions no_dir;
     no_dir.output_dir = folder / "none";
     EXPECT_TRUE(fails_with(no_dir, "--output-dir"));
+    ViewerOptions budget;
+    budget.max_points = -5;
+    EXPECT_TRUE(fails_with(budget, "--max-points"));
+    budget.max_points = 0;  // every point
+    EXPECT_NO_THROW(budget.check());
     ViewerOptions frames;
     frames.exit_after_frames = -1;
     EXPECT_TRUE(fails_with(frames, "--exit-after-frames"));

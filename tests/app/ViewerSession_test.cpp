@@ -3,6 +3,7 @@
 #include "landsite/app/ViewerSession.h"
 
 #include <fstream>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -192,6 +193,124 @@ TEST_F(ViewerSessionTest, CaptureSaysThereIsNoSource) {
     ASSERT_FALSE(session.messages().empty());
     EXPECT_EQ(session.messages().back().text, "no capture source configured (use --source)");
     EXPECT_TRUE(session.messages().back().error);
+}
+
+// The simulated rig, small and without supersampling so that a frame takes milliseconds.
+CaptureSetup smallSim() {
+    CaptureSetup setup;
+    setup.source = "sim";
+    setup.source_options.sim.width = 160;
+    setup.source_options.sim.height = 120;
+    setup.source_options.sim.supersample = 1;
+    setup.source_options.sim.repeat = true;
+    return setup;
+}
+
+TEST_F(ViewerSessionTest, CaptureWithTheSimRigReplacesTheSceneAndAnalysesIt) {
+    ViewerSession session(fiveByFive(), folder.path());
+    session.open(scene_path);
+    settle(session);
+    const Scene* ramp = session.scene();
+    ASSERT_NE(ramp, nullptr);
+    ASSERT_TRUE(session.setCaptureSource(smallSim()));
+    EXPECT_TRUE(session.hasCaptureSource());
+    session.capture();
+    const auto changes = settle(session);
+    EXPECT_TRUE(changes.scene);
+    ASSERT_NE(session.scene(), nullptr);
+    ASSERT_NE(session.analysis(), nullptr);
+    EXPECT_NE(session.scene(), ramp);
+    EXPECT_EQ(session.scene()->width(), 160);
+    EXPECT_EQ(session.scene()->height(), 120);
+    EXPECT_GT(session.scene()->points.size(), 1000u);  // the stereo pipeline gave a cloud
+    EXPECT_EQ(session.analysis()->rows(), 5);
+    EXPECT_GT(session.analysis()->count(Verdict::Safe) + session.analysis()->count(Verdict::Unsafe), 0);
+    EXPECT_EQ(session.capturedFrames(), 1u);
+    EXPECT_GT(session.captureTimes().match_ms, 0.0);
+    EXPECT_GT(session.captureTimes().analyse_ms, 0.0);
+    ASSERT_FALSE(session.messages().empty());
+    EXPECT_FALSE(session.messages().back().error) << session.messages().back().text;
+    EXPECT_EQ(session.messages().back().text.rfind("captured ", 0), 0u) << session.messages().back().text;
+}
+
+TEST_F(ViewerSessionTest, AReplayedDataSetIsShownThenTheEndOfTheReplayLeavesIt) {
+    const auto replay = folder.path() / "replay";
+    std::filesystem::create_directory(replay);
+    Scene other = test::makeRampScene();
+    other.points.resize(other.points.size() / 2);
+    writeDataSet(other, replay / "half.ppm");
+
+    ViewerSession session(fiveByFive(), folder.path());
+    CaptureSetup setup;
+    setup.source = "replay:" + replay.string();
+    ASSERT_TRUE(session.setCaptureSource(setup));
+    session.capture();
+    settle(session);
+    ASSERT_NE(session.scene(), nullptr);
+    EXPECT_EQ(session.scene()->points.size(), other.points.size());
+    EXPECT_DOUBLE_EQ(session.captureTimes().match_ms, 0.0);  // no stereo stage for a data set
+    const Scene* shown = session.scene();
+
+    session.capture();  // the folder held one item
+    settle(session);
+    EXPECT_EQ(session.scene(), shown);
+    ASSERT_FALSE(session.messages().empty());
+    EXPECT_TRUE(session.messages().back().error);
+    EXPECT_NE(session.messages().back().text.find("no more frames"), std::string::npos)
+        << session.messages().back().text;
+}
+
+TEST_F(ViewerSessionTest, AnUnavailableSourceKeepsTheSceneAndCaptureRepeatsWhy) {
+    ViewerSession session(fiveByFive(), folder.path());
+    session.open(scene_path);
+    settle(session);
+    const Scene* ramp = session.scene();
+    CaptureSetup setup;
+    setup.source = "replay:" + (folder.path() / "missing").string();
+    EXPECT_FALSE(session.setCaptureSource(setup));
+    EXPECT_FALSE(session.hasCaptureSource());
+    ASSERT_FALSE(session.messages().empty());
+    const StatusMessage why = session.messages().back();
+    EXPECT_TRUE(why.error);
+    EXPECT_NE(why.text.find("missing"), std::string::npos) << why.text;
+
+    session.capture();
+    settle(session);
+    EXPECT_EQ(session.scene(), ramp);
+    EXPECT_EQ(session.messages().back().text, why.text);
+    session.setLive(true);
+    EXPECT_FALSE(session.live());
+    EXPECT_EQ(session.messages().back().text, why.text);
+}
+
+TEST_F(ViewerSessionTest, LiveModeDeliversSuccessiveFramesWithStageTimes) {
+    ViewerSession session(fiveByFive(), folder.path());
+    ASSERT_TRUE(session.setCaptureSource(smallSim()));
+    EXPECT_FALSE(session.live());  // off until asked for
+    session.setLive(true);
+    EXPECT_TRUE(session.live());
+    std::vector<const Scene*> seen;
+    const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (session.capturedFrames() < 3 && std::chrono::steady_clock::now() < give_up) {
+        if (session.poll().scene) seen.push_back(session.scene());
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    ASSERT_EQ(session.capturedFrames(), 3u);
+    ASSERT_EQ(seen.size(), 3u);
+    EXPECT_NE(seen[0], seen[1]);
+    EXPECT_NE(seen[1], seen[2]);
+    EXPECT_GT(session.liveFps(), 0.0);
+    EXPECT_GT(session.captureTimes().capture_ms, 0.0);
+    EXPECT_GT(session.captureTimes().rectify_ms + session.captureTimes().match_ms, 0.0);
+    EXPECT_GT(session.captureTimes().reproject_ms, 0.0);
+    EXPECT_GT(session.captureTimes().analyse_ms, 0.0);
+
+    session.setLive(false);
+    EXPECT_FALSE(session.live());
+    settle(session);  // the frame in flight may still arrive; no more are asked for
+    const std::uint64_t frames = session.capturedFrames();
+    settle(session);
+    EXPECT_EQ(session.capturedFrames(), frames);
 }
 
 TEST(ViewerSession, BadStartingLimitsThrow) {

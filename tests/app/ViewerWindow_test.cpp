@@ -208,7 +208,7 @@ TEST_F(ViewerWindowTest, ExitAfterFramesReportsTheStartingState) {
         GTEST_SKIP() << "xvfb-run or Xvfb is not installed: the real-window test cannot run";
     const auto state = folder / "start.json";
     const int status = run("timeout 90 xvfb-run -a -s '-screen 0 1280x1024x24' " + quoted(kLandsite) + " view " +
-                           quoted(scene) + " --grid 5x5 --max-slope 30 --size 900x600 --exit-after-frames 3" +
+                           quoted(scene) + " --grid 5x5 --max-slope 30 --size 900x600 --max-points 1234 --exit-after-frames 3" +
                            " --report-state " + quoted(state) + " > " + quoted(folder / "log.txt") + " 2>&1");
     const std::string log = readText(folder / "log.txt");
     ASSERT_EQ(status, 0) << log;
@@ -225,11 +225,39 @@ TEST_F(ViewerWindowTest, ExitAfterFramesReportsTheStartingState) {
     EXPECT_GT(report["analysis"]["unsafe"].get<int>(), 0);
     EXPECT_GE(report["frames"].get<int>(), 3);
     EXPECT_EQ(report["window"]["width"], 900);
+    EXPECT_EQ(report["max_points"], 1234);  // the flag wins over the software-GL budget
     // The home pose frames the cloud: pivot at its middle (about 5 m down), the camera there.
     EXPECT_GT(report["view"]["home"]["z"].get<double>(), 0.0);
     EXPECT_NEAR(report["view"]["home"]["pivot"][2].get<double>(), 4.5, 0.6);
     EXPECT_EQ(report["view"]["camera"], report["view"]["home"]);
     EXPECT_EQ(report["title"], "landsite \xE2\x80\x94 ramp.ppm");
+}
+
+TEST_F(ViewerWindowTest, AMissingSourceIsReportedAndSoftwareGlGetsAPointBudget) {
+    if (!onPath("xvfb-run") || !onPath("Xvfb"))
+        GTEST_SKIP() << "xvfb-run or Xvfb is not installed: the real-window test cannot run";
+    const auto state = folder / "source.json";
+    const auto missing = folder / "no-such-folder";
+    const int status = run("timeout 90 xvfb-run -a -s '-screen 0 1280x1024x24' " + quoted(kLandsite) + " view " +
+                           quoted(scene) + " --source replay:" + quoted(missing) + " --size 900x600" +
+                           " --exit-after-frames 3 --report-state " + quoted(state) + " > " +
+                           quoted(folder / "log.txt") + " 2>&1");
+    const std::string log = readText(folder / "log.txt");
+    ASSERT_EQ(status, 0) << log;  // a source that cannot be opened is not fatal
+    const nlohmann::json report = nlohmann::json::parse(readText(state));
+    EXPECT_EQ(report["capture_source"], false);
+    EXPECT_EQ(report["scene"]["points"], test::makeRampScene().points.size());
+    bool said_why = false, said_budget = false;
+    for (const auto& m : report["messages"]) {
+        const std::string text = m["text"].get<std::string>();
+        said_why |= m["error"].get<bool>() && text.find("not available") != std::string::npos &&
+                    text.find("no-such-folder") != std::string::npos;
+        said_budget |= text.find("software GL") != std::string::npos;
+    }
+    EXPECT_TRUE(said_why) << report["messages"].dump(2);
+    // Xvfb's GL is Mesa's llvmpipe (or softpipe): the budget applies since --max-points is not given.
+    EXPECT_TRUE(said_budget) << report["messages"].dump(2);
+    EXPECT_EQ(report["max_points"], 150000);
 }
 
 TEST_F(ViewerWindowTest, WithoutADisplayItFailsWithOneLine) {

@@ -2,6 +2,7 @@ landsite_add_test(landsite_capture_tests
   SOURCES
     FrameLayout_test.cpp
     FrameSources_test.cpp
+    FrameToScene_test.cpp
     RawFrame_test.cpp
     ReplayFrameSource_test.cpp
     SimRigFrameSource_test.cpp

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/TempFolder.h"
 #include "landsite/io/DataSet.h"
 
 namespace fs = std::filesystem;
@@ -38,14 +39,8 @@ const std::string kScene = std::string(LANDSITE_SOURCE_DIR) + "/data/model-scene
 
 class AnalyzeCommand : public ::testing::Test {
 protected:
-    void SetUp() override {
-        dir_ = fs::temp_directory_path() / ("landsite-cli-" + std::to_string(::getpid()) + "-" +
-                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-    fs::path dir_;
+    landsite::test::TempFolder folder_;
+    const fs::path& dir_ = folder_.path();
 };
 
 TEST_F(AnalyzeCommand, SummaryOfTheBundledScene) {

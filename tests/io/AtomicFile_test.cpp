@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "TempFolder.h"
+#include "common/TempFolder.h"
 #include "landsite/core/Error.h"
 
 namespace landsite {

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "TempFolder.h"
+#include "common/TempFolder.h"
 #include "landsite/core/Error.h"
 
 namespace landsite {

@@ -38,8 +38,7 @@ CellMetrics measureCell(std::span<const Eigen::Vector3d> points, const PlaneFit&
 
 // Reused from cell to cell so that measuring roughness allocates nothing.
 struct RoughnessScratch {
-    std::vector<float> sum, row_sum;
-    std::vector<std::uint8_t> count, row_count;
+    std::vector<float> sum, count, row_sum, row_count;
 };
 
 // The roughness the verdict judges: the largest |mean point-to-plane distance| over the 3x3 pixel

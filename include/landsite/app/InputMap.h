@@ -49,6 +49,7 @@ enum class ViewAction {
     Open,            // I
     Save,            // O
     Capture,         // C
+    ToggleLive,      // L: continuous capture
     TogglePanel,     // Tab
     Quit,            // Esc
 };
@@ -64,7 +65,7 @@ ViewAction actionForKey(int glfw_key, int glfw_mods);
 bool isNavigation(ViewAction action);
 
 // What the window must do after an action; the ViewState part is already done.
-enum class AppCommand { None, Open, Save, Capture, Screenshot, TogglePanel, Quit };
+enum class AppCommand { None, Open, Save, Capture, ToggleLive, Screenshot, TogglePanel, Quit };
 
 // How far one step of each kind of motion goes. The defaults are the thesis's (0.3 per key frame,
 // 3 degrees, 1/500 per pixel of right drag, 1/2 degree per pixel of left drag, 120/150 per wheel

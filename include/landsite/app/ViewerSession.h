@@ -14,10 +14,25 @@
 
 #include "landsite/analysis/GridAnalysis.h"
 #include "landsite/app/LatestJobRunner.h"
+#include "landsite/capture/FrameSources.h"
+#include "landsite/capture/FrameToScene.h"
 #include "landsite/core/Scene.h"
 #include "landsite/render/ViewState.h"
 
 namespace landsite::app {
+
+// Where key C and live mode take frames from: `landsite view --source SPEC [--calib FILE]`.
+struct CaptureSetup {
+    std::string source = "sim";          // sim, usb[:VID:PID], v4l2:/dev/videoN, replay:DIR
+    FrameSourceOptions source_options;
+    StereoOptions stereo;
+    std::filesystem::path calibration;   // --calib; empty: the frame's or the source's own
+};
+
+// How long each stage of the last captured frame took, milliseconds.
+struct CaptureTimes {
+    double capture_ms = 0, rectify_ms = 0, match_ms = 0, reproject_ms = 0, analyse_ms = 0;
+};
 
 struct StatusMessage {
     std::string text;
@@ -57,8 +72,25 @@ public:
     // Returns the path written, or nothing (with an error message) when there is no scene or the
     // write failed.
     std::optional<std::filesystem::path> save();
-    // Key C: there is no capture source in the viewer yet; says so.
+    // Opens the capture source (on the calling thread: opening is quick, frames are not). If it
+    // cannot be opened a message says why, the viewer goes on without it and C repeats the reason.
+    // Returns whether it opened.
+    bool setCaptureSource(const CaptureSetup& setup);
+    bool hasCaptureSource() const { return rig_ != nullptr; }
+    // Key C: takes one frame on a worker, turns it into a scene and analyses it with the current
+    // limits; poll() then shows it in place of the scene on show. A failed capture (no source,
+    // camera gone, replay ended) leaves the scene and says why.
     void capture();
+    // Key L: capture one frame after another, always showing the newest. A failed capture turns
+    // it off. Turning it on without a source says why and stays off.
+    void setLive(bool on);
+    bool live() const { return live_; }
+    bool capturing() const { return captures_.busy(); }
+    // Frames shown since the source was set, the stage times of the last one, and the rate of
+    // live frames (0 until two have arrived).
+    std::uint64_t capturedFrames() const { return captured_frames_; }
+    const CaptureTimes& captureTimes() const { return capture_times_; }
+    double liveFps() const { return live_fps_; }
 
     // Adds a line to the message log (shown in the panel, the newest also over the view).
     void say(std::string text, bool error = false);
@@ -101,6 +133,21 @@ private:
         std::shared_ptr<const Scene> scene;  // what it was run on
         std::shared_ptr<const GridAnalysis> analysis;
     };
+    struct CaptureRig {  // the source and its pipeline: used by one capture job at a time
+        std::unique_ptr<FrameSource> source;
+        FrameToScene to_scene;
+    };
+    struct Captured {
+        std::shared_ptr<const Scene> scene;  // empty when the source has ended
+        std::shared_ptr<const GridAnalysis> analysis;
+        std::string name;
+        CaptureTimes times;
+        std::uint64_t options_version = 0;
+    };
+    void submitCapture();
+    void acceptCapture(LatestJobRunner<Captured>::Finished& finished, Changes& changes);
+    void showScene(std::shared_ptr<const Scene> scene, std::shared_ptr<const GridAnalysis> analysis,
+                   bool fit_camera);
     void submitAnalysis();
     void acceptAnalysis(std::shared_ptr<const GridAnalysis> analysis);
 
@@ -122,9 +169,20 @@ private:
     std::chrono::steady_clock::time_point loading_since_;
     std::shared_ptr<std::atomic<bool>> loading_analysing_ = std::make_shared<std::atomic<bool>>(false);
 
+    // Capture: the rig is shared with the job running on it, so it outlives the session's end.
+    std::shared_ptr<CaptureRig> rig_;
+    std::string capture_unavailable_ = "no capture source configured (use --source)";
+    bool live_ = false;
+    bool live_fitted_ = false;  // the first live frame fits the camera, later ones keep the user's view
+    std::uint64_t captured_frames_ = 0;
+    CaptureTimes capture_times_;
+    double live_fps_ = 0;
+    std::chrono::steady_clock::time_point last_live_frame_;
+
     // Last: their threads stop (joined) before the members above go.
     LatestJobRunner<Loaded> loads_;
     LatestJobRunner<Analysed> analyses_;
+    LatestJobRunner<Captured> captures_;
 };
 
 }  // namespace landsite::app

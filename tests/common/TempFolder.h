@@ -17,7 +17,7 @@ public:
         std::random_device seed;
         const auto base = std::filesystem::temp_directory_path();
         for (;;) {
-            path_ = base / ("landsite-io-test-" + std::to_string(::getpid()) + "-" +
+            path_ = base / ("landsite-test-" + std::to_string(::getpid()) + "-" +
                             std::to_string(seed()));
             if (std::filesystem::create_directory(path_)) break;
         }
