@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 
+#include "common/TempFolder.h"
 #include "landsite/core/Error.h"
 #include "landsite/io/DataSet.h"
 
@@ -16,14 +17,8 @@ namespace {
 namespace fs = std::filesystem;
 
 struct TempDir {
-    fs::path path;
-    TempDir() {
-        path = fs::temp_directory_path() / ("landsite-replay-" + std::to_string(::getpid()) + "-" +
-                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(path);
-        fs::create_directories(path);
-    }
-    ~TempDir() { fs::remove_all(path); }
+    test::TempFolder folder;
+    const fs::path& path = folder.path();
     // An image whose every pixel is `value`, so a test can tell frames apart.
     void image(const fs::path& name, int value, cv::Size size = {16, 8}) const {
         fs::create_directories((path / name).parent_path());

@@ -9,6 +9,7 @@
 #include <opencv2/calib3d.hpp>
 
 #include "StereoTestData.h"
+#include "common/TempFolder.h"
 #include "landsite/core/Error.h"
 
 namespace landsite {
@@ -17,14 +18,8 @@ namespace {
 namespace fs = std::filesystem;
 
 struct TempDir {
-    fs::path path;
-    TempDir() {
-        path = fs::temp_directory_path() / ("landsite-calib-" + std::to_string(::getpid()) + "-" +
-                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(path);
-        fs::create_directories(path);
-    }
-    ~TempDir() { fs::remove_all(path); }
+    test::TempFolder folder;
+    const fs::path& path = folder.path();
     fs::path write(const std::string& name, const std::string& text) const {
         std::ofstream(path / name, std::ios::binary) << text;
         return path / name;
