@@ -58,12 +58,8 @@ double msSince(std::chrono::steady_clock::time_point t) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
 }
 
-void captureStereoAnalysis(benchmark::State& state, Variant variant) {
-    SimRigOptions sim;
-    sim.repeat = true;
-    SimRigFrameSource source(sim);
-    (void)source.next();  // renders the scene once; every later frame only adds sensor noise
-    const StereoPipeline pipeline(*source.calibration(), optionsFor(variant));
+// Capture, stereo and analysis of one frame per iteration, with each stage's time as counters.
+void timeFrames(benchmark::State& state, FrameSource& source, const StereoPipeline& pipeline) {
     const AnalysisOptions analysis;
     double capture = 0, rectify = 0, match = 0, reproject = 0, analyse = 0, points = 0;
     const double cpu_start = processCpuMs();
@@ -84,6 +80,15 @@ void captureStereoAnalysis(benchmark::State& state, Variant variant) {
     addCounters(state, capture, rectify, match, reproject, analyse, points, processCpuMs() - cpu_start);
 }
 
+void captureStereoAnalysis(benchmark::State& state, Variant variant) {
+    SimRigOptions sim;
+    sim.repeat = true;
+    SimRigFrameSource source(sim);
+    (void)source.next();  // renders the scene once; every later frame only adds sensor noise
+    const StereoPipeline pipeline(*source.calibration(), optionsFor(variant));
+    timeFrames(state, source, pipeline);
+}
+
 BENCHMARK_CAPTURE(captureStereoAnalysis, bm, Variant{MatcherKind::Bm, SgbmMode::Hh, true})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(captureStereoAnalysis, bm_no_lr, Variant{MatcherKind::Bm, SgbmMode::Hh, false})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(captureStereoAnalysis, sgbm_hh, Variant{MatcherKind::Sgbm, SgbmMode::Hh, true})->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -102,24 +107,7 @@ void karlsruheReplay(benchmark::State& state, Variant variant) {
     options.max_depth = 40;  // a road scene
     options.matcher.num_disparities = 96;
     const StereoPipeline pipeline(*source.calibration(), options);
-    const AnalysisOptions analysis;
-    double capture = 0, rectify = 0, match = 0, reproject = 0, analyse = 0, points = 0;
-    const double cpu_start = processCpuMs();
-    for (auto _ : state) {
-        auto t = std::chrono::steady_clock::now();
-        const auto frame = source.next();
-        capture += msSince(t);
-        const StereoResult r = pipeline.process(frame->left, frame->right, frame->timestamp);
-        t = std::chrono::steady_clock::now();
-        const GridAnalysis a = analyzeScene(r.scene, analysis);
-        analyse += msSince(t);
-        benchmark::DoNotOptimize(a.cells.data());
-        rectify += r.times.rectify_ms;
-        match += r.times.match_ms;
-        reproject += r.times.reproject_ms;
-        points += static_cast<double>(r.scene.points.size());
-    }
-    addCounters(state, capture, rectify, match, reproject, analyse, points, processCpuMs() - cpu_start);
+    timeFrames(state, source, pipeline);
 }
 
 BENCHMARK_CAPTURE(karlsruheReplay, bm, Variant{MatcherKind::Bm, SgbmMode::Hh, true})->Unit(benchmark::kMillisecond)->UseRealTime();
