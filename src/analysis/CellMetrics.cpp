@@ -32,9 +32,11 @@ PlaneAxes planeAxes(const Vector3d& normal) {
     return axes;
 }
 
-CellMetrics measureCell(std::span<const Vector3d> points, const PlaneFit& plane) {
+CellMetrics measureCell(std::span<const Vector3d> points, const PlaneFit& plane, std::vector<float>* distances) {
     CellMetrics m;
     if (points.empty()) return m;
+    if (distances) distances->resize(points.size());
+    float* distance_out = distances ? distances->data() : nullptr;
     const Vector3d& n = plane.normal;
     const double h = plane.offset;
     const PlaneAxes axes = planeAxes(n);
@@ -47,6 +49,7 @@ CellMetrics measureCell(std::span<const Vector3d> points, const PlaneFit& plane)
     double x_lo = std::numeric_limits<double>::infinity(), x_hi = -x_lo, y_lo = x_lo, y_hi = -x_lo;
     for (const Vector3d& p : points) {
         const double d = n.dot(p) - h;
+        if (distance_out) *distance_out++ = static_cast<float>(d);
         const double d2 = d * d;
         sum += d;
         sum2 += d2;
@@ -79,23 +82,28 @@ CellMetrics measureCell(std::span<const Vector3d> points, const PlaneFit& plane)
 
 double windowedMaxResidual(std::span<const Vector3d> points, std::span<const std::array<int, 2>> pixels,
                            int width, int height, const PlaneFit& plane, RoughnessScratch& s) {
+    std::vector<float> distances(points.size());
+    std::vector<std::uint32_t> padded(points.size());
+    for (std::size_t k = 0; k < points.size(); ++k) {
+        distances[k] = static_cast<float>(plane.normal.dot(points[k]) - plane.offset);
+        padded[k] = static_cast<std::uint32_t>((pixels[k][0] + 1) * (width + 2) + pixels[k][1] + 1);
+    }
+    return windowedMaxResidual(distances, padded, width, height, s);
+}
+
+double windowedMaxResidual(std::span<const float> distances, std::span<const std::uint32_t> padded_pixels,
+                           int width, int height, RoughnessScratch& s) {
     constexpr float kMinWindowPoints = 3;
-    if (points.empty() || width <= 0 || height <= 0) return 0;
+    if (distances.empty() || width <= 0 || height <= 0) return 0;
     // The cell's pixels with a border of one empty pixel all round, so that no window needs a
     // bounds check and the row pass below vectorises.
-    const int stride = width + 2;
-    const std::size_t padded = static_cast<std::size_t>(stride) * (height + 2);
+    const std::size_t stride = static_cast<std::size_t>(width) + 2;
+    const std::size_t padded = stride * (static_cast<std::size_t>(height) + 2);
     s.sum.assign(padded, 0.0f);
     s.count.assign(padded, 0.0f);
-    const auto at = [stride](const std::array<int, 2>& px) {
-        return static_cast<std::size_t>(px[0] + 1) * stride + (px[1] + 1);
-    };
-    const Eigen::Vector3f n = plane.normal.cast<float>();
-    const float h = static_cast<float>(plane.offset);
-    for (std::size_t k = 0; k < points.size(); ++k) {
-        const std::size_t i = at(pixels[k]);
-        s.sum[i] += n.dot(points[k].cast<float>()) - h;
-        s.count[i] += 1.0f;
+    for (std::size_t k = 0; k < distances.size(); ++k) {
+        s.sum[padded_pixels[k]] += distances[k];
+        s.count[padded_pixels[k]] += 1.0f;
     }
     // Box sums along each row; every entry a window reads is written, so nothing needs clearing.
     s.row_sum.resize(padded);
@@ -105,8 +113,7 @@ double windowedMaxResidual(std::span<const Vector3d> points, std::span<const std
         s.row_count[i] = s.count[i - 1] + s.count[i] + s.count[i + 1];
     }
     float largest = 0;
-    for (const auto& px : pixels) {
-        const std::size_t i = at(px);
+    for (const std::uint32_t i : padded_pixels) {
         const float count = s.row_count[i - stride] + s.row_count[i] + s.row_count[i + stride];
         if (count < kMinWindowPoints) continue;
         const float sum = s.row_sum[i - stride] + s.row_sum[i] + s.row_sum[i + stride];

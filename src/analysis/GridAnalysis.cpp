@@ -22,7 +22,8 @@ constexpr std::uint32_t kUnknownReasons = kTooFewPoints | kNoPlane | kNoNeighbor
 
 struct CellScratch {
     std::vector<Vector3d> points;
-    std::vector<std::array<int, 2>> pixels;  // (row, col) in the cell
+    std::vector<std::uint32_t> pixels;  // index in the cell's padded pixel grid (CellMetrics.h)
+    std::vector<float> distances;
     RoughnessScratch roughness;
 };
 
@@ -40,10 +41,14 @@ void measureOwnCell(const Scene& scene, const GridBinning& binning, int r, int c
     scratch.points.resize(members.size());
     scratch.pixels.resize(members.size());
     const Point* points = scene.points.data();
+    const int width = out.pixels.x1 - out.pixels.x0, height = out.pixels.y1 - out.pixels.y0;
+    const int stride = width + 2;
+    // Offsets the pixel to the padded grid's coordinates: (i - y0 + 1) * stride + (j - x0 + 1).
+    const int origin = (1 - out.pixels.y0) * stride + 1 - out.pixels.x0;
     for (std::size_t k = 0; k < members.size(); ++k) {
         const Point& p = points[members[k]];
         scratch.points[k] = Vector3d(p.x, p.y, p.z);
-        scratch.pixels[k] = {p.i - out.pixels.y0, p.j - out.pixels.x0};
+        scratch.pixels[k] = static_cast<std::uint32_t>(p.i * stride + p.j + origin);
     }
     const std::span<const Vector3d> cell_points(scratch.points);
     const std::optional<PlaneFit> fit = fitPlane(cell_points, options.fit, options.up);
@@ -58,12 +63,11 @@ void measureOwnCell(const Scene& scene, const GridBinning& binning, int r, int c
     out.centroid = fit->centroid;
     out.slope_deg = slopeDegrees(fit->normal, options.up);
     out.slope_sigma_deg = slopeSigmaDegrees(*fit, options.up);
-    const CellMetrics metrics = measureCell(cell_points, *fit);
+    const CellMetrics metrics = measureCell(cell_points, *fit, &scratch.distances);
     out.kurtosis = metrics.kurtosis;
     out.rms_m = metrics.rms_m;
     out.max_residual_m = metrics.max_residual_m;
-    out.roughness_m = windowedMaxResidual(cell_points, scratch.pixels, out.pixels.x1 - out.pixels.x0,
-                                          out.pixels.y1 - out.pixels.y0, *fit, scratch.roughness);
+    out.roughness_m = windowedMaxResidual(scratch.distances, scratch.pixels, width, height, scratch.roughness);
     out.size_m = metrics.size_m;
     out.corners = metrics.corners;
 }

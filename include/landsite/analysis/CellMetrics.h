@@ -34,7 +34,9 @@ struct PlaneAxes {
 PlaneAxes planeAxes(const Eigen::Vector3d& normal);
 
 // Two passes over the points (which should be the ones the plane was fitted to).
-CellMetrics measureCell(std::span<const Eigen::Vector3d> points, const PlaneFit& plane);
+// `distances`, when given, receives each point's signed distance to the plane.
+CellMetrics measureCell(std::span<const Eigen::Vector3d> points, const PlaneFit& plane,
+                        std::vector<float>* distances = nullptr);
 
 // Reused from cell to cell so that measuring roughness allocates nothing.
 struct RoughnessScratch {
@@ -51,5 +53,10 @@ struct RoughnessScratch {
 double windowedMaxResidual(std::span<const Eigen::Vector3d> points,
                            std::span<const std::array<int, 2>> pixels, int width, int height,
                            const PlaneFit& plane, RoughnessScratch& scratch);
+
+// The same from each point's signed distance and its pixel's index in the cell's grid padded by
+// one pixel all round (index = (row + 1) * (width + 2) + col + 1), as the analysis has them.
+double windowedMaxResidual(std::span<const float> distances, std::span<const std::uint32_t> padded_pixels,
+                           int width, int height, RoughnessScratch& scratch);
 
 }  // namespace landsite
