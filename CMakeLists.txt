@@ -34,7 +34,7 @@ set(LANDSITE_SHADER_DIR "${CMAKE_CURRENT_SOURCE_DIR}/shaders")
 set(LANDSITE_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
 # One static library per layer of docs/architecture.md; each layer's folder says what it links.
-set(LANDSITE_LAYERS core io analysis synth report stereo capture render headless app)
+set(LANDSITE_LAYERS core io analysis synth report stereo capture evaluation render headless app)
 foreach(layer IN LISTS LANDSITE_LAYERS)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/${layer}/CMakeLists.txt")
     add_subdirectory(src/${layer})
@@ -60,7 +60,7 @@ if(LANDSITE_BUILD_TESTS)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
       PROPERTIES ENVIRONMENT "LANDSITE_SHADER_DIR=${LANDSITE_SHADER_DIR}")
   endfunction()
-  foreach(layer IN ITEMS core io analysis synth report stereo capture render headless app cli)
+  foreach(layer IN ITEMS core io analysis synth report stereo capture evaluation render headless app cli)
     if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/tests/${layer}/CMakeLists.txt")
       add_subdirectory(tests/${layer})
     endif()

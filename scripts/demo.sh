@@ -5,5 +5,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
 mkdir -p out
-./build/landsite analyze data/model-scene.ppm --grid 15x15 --overlay out/overlay.png --json out/report.json --force
+# The bundled scene is the thesis's model landing site: its clear ground fits a small vehicle's
+# disc (0.25 m radius), not the default 0.5 m one (which gets "no landing site").
+./build/landsite analyze data/model-scene.ppm --grid 15x15 --vehicle-radius 0.25 --margin 0.1 \
+    --overlay out/overlay.png --json out/report.json --force
 echo "wrote out/overlay.png and out/report.json"

@@ -35,6 +35,20 @@ FitMethod parseFitMethod(const std::string& text) {
     throw OptionsError("--fit must be tls, ols or disparity, got '" + text + "'");
 }
 
+const char* toString(Criteria criteria) {
+    switch (criteria) {
+        case Criteria::Landsite: return "landsite";
+        case Criteria::Thesis: return "thesis";
+    }
+    return "unknown";
+}
+
+Criteria parseCriteria(const std::string& text) {
+    if (text == "landsite") return Criteria::Landsite;
+    if (text == "thesis") return Criteria::Thesis;
+    throw OptionsError("--criteria must be landsite or thesis, got '" + text + "'");
+}
+
 void AnalysisOptions::check() {
     if (rows < 1 || rows > kMaxGridSide || cols < 1 || cols > kMaxGridSide) {
         throw OptionsError("--grid must have rows and columns in 1..1000, got " + std::to_string(rows) +
@@ -51,6 +65,14 @@ void AnalysisOptions::check() {
         fail("--slope-confidence", "a finite number >= 0", slope_confidence);
     if (threads < 0) fail("--threads", ">= 0 (0: all cores)", threads);
     if (max_sites < 0) fail("--max-sites", ">= 0", max_sites);
+    if (!(max_step_m > 0 && std::isfinite(max_step_m))) fail("--max-step", "a positive height in metres", max_step_m);
+    if (!std::isnan(max_kurtosis) && !std::isfinite(max_kurtosis))
+        fail("--max-kurtosis", "a finite number (or off)", max_kurtosis);
+    if (!(vehicle_radius_m > 0 && std::isfinite(vehicle_radius_m)))
+        fail("--vehicle-radius", "a positive distance in metres", vehicle_radius_m);
+    if (!(margin_m >= 0 && std::isfinite(margin_m))) fail("--margin", "a distance >= 0 in metres", margin_m);
+    if (!(max_obstacle_m > 0 && std::isfinite(max_obstacle_m)))
+        fail("--max-obstacle", "a positive height in metres", max_obstacle_m);
     const double length = up.norm();
     if (!(length > 0 && std::isfinite(length))) {
         std::ostringstream message;

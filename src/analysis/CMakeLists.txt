@@ -3,7 +3,11 @@ add_library(landsite_analysis STATIC
   GridBinning.cpp
   PlaneFit.cpp
   CellMetrics.cpp
+  PinholeModel.cpp
+  GroundFrame.cpp
+  GroundMap.cpp
   LandingSites.cpp
-  GridAnalysis.cpp)
+  GridAnalysis.cpp
+  GroundMemory.cpp)
 target_include_directories(landsite_analysis PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(landsite_analysis PUBLIC landsite_core Eigen3::Eigen Threads::Threads)

@@ -80,6 +80,29 @@ int threadsFor(const AnalysisOptions& options, std::size_t points) {
                                                    static_cast<std::size_t>(options.rows), worth}));
 }
 
+// The figures of every cell that depend only on its own points, on `threads` threads.
+void measureCells(const Scene& scene, const GridBinning& binning, const AnalysisOptions& options, int threads,
+                  std::vector<CellResult>& cells) {
+    cells.assign(static_cast<std::size_t>(options.rows) * options.cols, CellResult{});
+    std::size_t largest = 0;
+    for (int r = 0; r < options.rows; ++r)
+        for (int c = 0; c < options.cols; ++c) largest = std::max(largest, binning.cellSize(r, c));
+
+    std::atomic<int> next_row{0};
+    auto work = [&]() {
+        CellScratch scratch;
+        scratch.points.reserve(largest);
+        scratch.pixels.reserve(largest);
+        for (int r = next_row++; r < options.rows; r = next_row++)
+            for (int c = 0; c < options.cols; ++c)
+                measureOwnCell(scene, binning, r, c, options, scratch,
+                               cells[static_cast<std::size_t>(r) * options.cols + c]);
+    };
+    std::vector<std::jthread> helpers;
+    for (int t = 1; t < threads; ++t) helpers.emplace_back(work);
+    work();
+}
+
 }  // namespace
 
 const char* toString(Verdict verdict) {
@@ -92,8 +115,9 @@ const char* toString(Verdict verdict) {
 }
 
 std::vector<std::string> reasonNames(std::uint32_t reasons) {
-    static constexpr const char* kNames[] = {"too_few_points", "no_plane",  "too_steep",   "slope_uncertain",
-                                             "neighbors_differ", "too_rough", "no_neighbors"};
+    static constexpr const char* kNames[] = {"too_few_points", "no_plane",    "too_steep", "slope_uncertain",
+                                             "neighbors_differ", "too_rough", "no_neighbors", "step",
+                                             "kurtosis"};
     std::vector<std::string> names;
     for (std::uint32_t bit = 0; bit < std::size(kNames); ++bit)
         if (reasons & (1u << bit)) names.emplace_back(kNames[bit]);
@@ -153,6 +177,9 @@ void judgeCells(std::vector<CellResult>& cells, const AnalysisOptions& options) 
         }
     }
 
+    const bool thesis = options.criteria == Criteria::Thesis;
+    const double confidence = thesis ? 0.0 : options.slope_confidence;
+    const bool kurtosis_test = !thesis && !std::isnan(options.max_kurtosis);
     for (CellResult& cell : cells) {
         std::uint32_t reasons = 0;
         // min_points >= 4, so a cell too small to fit is always "too few points", never "no plane".
@@ -166,12 +193,75 @@ void judgeCells(std::vector<CellResult>& cells, const AnalysisOptions& options) 
         }
         if (cell.slope_deg > options.max_slope_deg)
             reasons |= kTooSteep;
-        else if (cell.slope_deg + options.slope_confidence * cell.slope_sigma_deg > options.max_slope_deg)
+        else if (cell.slope_deg + confidence * cell.slope_sigma_deg > options.max_slope_deg)
             reasons |= kSlopeUncertain;
         if (*cell.neighbor_deg > options.max_neighbor_deg) reasons |= kNeighborsDiffer;
-        if (cell.roughness_m > options.max_residual_m) reasons |= kTooRough;
+        if (!thesis) {
+            if (cell.roughness_m > options.max_residual_m) reasons |= kTooRough;
+            if (cell.step_m > options.max_step_m) reasons |= kStep;
+            if (kurtosis_test && cell.kurtosis && *cell.kurtosis > options.max_kurtosis) reasons |= kKurtosis;
+        }
         cell.reasons = reasons;
         cell.verdict = reasons ? Verdict::Unsafe : Verdict::Safe;
+    }
+}
+
+void measureSteps(std::vector<CellResult>& cells, const AnalysisOptions& options, const Eigen::Vector3d& up) {
+    const int rows = options.rows, cols = options.cols;
+    auto at = [&](int r, int c) -> CellResult& { return cells[static_cast<std::size_t>(r) * cols + c]; };
+    // Planes steeper than this have no meaningful height at a point (a wall's is anywhere on it).
+    constexpr double kMinUpComponent = 0.2;
+    std::vector<double> step_up(cells.size(), 0.0);
+    for (CellResult& cell : cells) {
+        cell.step_m = 0;
+        cell.obstacle_height_m = 0;
+        cell.obstruction = false;
+    }
+    // Only planes that describe their cells are compared: one fitted across a ramp's foot or a
+    // box's edge is a compromise whose height at the edge means nothing (the cell itself is rough
+    // or steep, and judged so).
+    auto describes = [&](const CellResult& c) {
+        return c.has_plane && c.roughness_m <= options.max_residual_m && c.slope_deg <= options.max_slope_deg;
+    };
+    auto compare = [&](int r, int c, int nr, int nc) {
+        CellResult& a = at(r, c);
+        CellResult& b = at(nr, nc);
+        if (!describes(a) || !describes(b)) return;
+        const double ua = a.normal.dot(up), ub = b.normal.dot(up);
+        if (std::abs(ua) < kMinUpComponent || std::abs(ub) < kMinUpComponent) return;
+        const Vector3d middle = 0.5 * (a.centroid + b.centroid);
+        // Each plane's height above `middle` along the vertical through it.
+        const double ha = a.normal.dot(a.centroid - middle) / ua;
+        const double hb = b.normal.dot(b.centroid - middle) / ub;
+        const double step = std::abs(ha - hb);
+        a.step_m = std::max(a.step_m, step);
+        b.step_m = std::max(b.step_m, step);
+        const std::size_t ka = static_cast<std::size_t>(r) * cols + c, kb = static_cast<std::size_t>(nr) * cols + nc;
+        if (ha > hb)
+            step_up[ka] = std::max(step_up[ka], ha - hb);
+        else
+            step_up[kb] = std::max(step_up[kb], hb - ha);
+    };
+    for (int r = 0; r < rows; ++r)
+        for (int c = 0; c < cols; ++c) {
+            if (c + 1 < cols) compare(r, c, r, c + 1);
+            if (r + 1 < rows) compare(r, c, r + 1, c);
+        }
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+        CellResult& cell = cells[k];
+        if (!cell.has_plane) continue;
+        double height = std::max(cell.roughness_m, step_up[k]);
+        // A steep patch (a wall, a box's side) stands as high as it rises.
+        if (cell.slope_deg > options.max_slope_deg) {
+            double lo = up.dot(cell.corners[0]), hi = lo;
+            for (const Vector3d& corner : cell.corners) {
+                lo = std::min(lo, up.dot(corner));
+                hi = std::max(hi, up.dot(corner));
+            }
+            height = std::max(height, hi - lo);
+        }
+        cell.obstacle_height_m = height;
+        cell.obstruction = height > options.max_obstacle_m;
     }
 }
 
@@ -181,29 +271,28 @@ void analyzeScene(const Scene& scene, AnalysisOptions options, GridAnalysis& ana
     const int threads = threadsFor(options, scene.points.size());
     analysis.binning.assign(scene, options.rows, options.cols, threads);
     const GridBinning& binning = analysis.binning;
-    analysis.cells.assign(static_cast<std::size_t>(options.rows) * options.cols, CellResult{});
+    measureCells(scene, binning, options, threads, analysis.cells);
 
-    std::size_t largest = 0;
-    for (int r = 0; r < options.rows; ++r)
-        for (int c = 0; c < options.cols; ++c) largest = std::max(largest, binning.cellSize(r, c));
-
-    std::atomic<int> next_row{0};
-    auto work = [&]() {
-        CellScratch scratch;
-        scratch.points.reserve(largest);
-        scratch.pixels.reserve(largest);
-        for (int r = next_row++; r < options.rows; r = next_row++)
-            for (int c = 0; c < options.cols; ++c)
-                measureOwnCell(scene, binning, r, c, options, scratch,
-                               analysis.cells[static_cast<std::size_t>(r) * options.cols + c]);
-    };
-    std::vector<std::jthread> helpers;
-    for (int t = 1; t < threads; ++t) helpers.emplace_back(work);
-    work();
-    helpers.clear();  // joins
-
+    // The scene's own ground, and with --up auto a second pass judged against its vertical: the
+    // Ols fit regresses along the vertical and every slope is measured from it.
+    analysis.estimated_ground = estimateGroundFrame(analysis.cells, std::nullopt);
+    if (options.up_auto && analysis.estimated_ground.valid) {
+        options.up = analysis.estimated_ground.up;
+        analysis.options.up = options.up;
+        measureCells(scene, binning, options, threads, analysis.cells);
+        analysis.ground = analysis.estimated_ground;
+    } else {
+        analysis.ground = estimateGroundFrame(analysis.cells, options.up);
+    }
+    const Vector3d up = analysis.ground.valid ? analysis.ground.up : upTowardCamera(analysis.cells, options.up);
+    measureSteps(analysis.cells, options, up);
     judgeCells(analysis.cells, options);
-    findLandingSites(analysis.cells, options, analysis.sites);
+
+    analysis.camera = estimatePinhole(scene);
+    analysis.map = rasterizeGround(analysis.cells, binning, scene.width(), scene.height(), analysis.ground,
+                                   analysis.camera);
+    findLandingSites(analysis.map, options, analysis.sites);
+    placeSites(analysis.sites, analysis.cells, analysis.ground);
 }
 
 GridAnalysis analyzeScene(const Scene& scene, AnalysisOptions options) {

@@ -65,97 +65,187 @@ void squaredDistancesInPlace(std::vector<double>& padded, int padded_rows, int p
 
 double clearanceFromSquared(double d2) { return d2 > 0 ? std::sqrt(d2) - 0.5 : 0.0; }
 
+// Sliding maximum over windows of 2 half + 1 along a line of n values read with `stride`
+// (van Herk / Gil-Werman): block-wise prefix and suffix maxima, three comparisons per value
+// whatever the window. `prefix` and `suffix` are scratch of n entries.
+void slidingMax(const float* in, std::ptrdiff_t stride, int n, int half, float* out, std::vector<float>& prefix,
+                std::vector<float>& suffix) {
+    const int w = 2 * half + 1;
+    for (int x = 0; x < n; ++x) {
+        const float v = in[x * stride];
+        prefix[static_cast<std::size_t>(x)] = (x % w == 0) ? v : std::max(prefix[static_cast<std::size_t>(x - 1)], v);
+    }
+    for (int x = n - 1; x >= 0; --x) {
+        const float v = in[x * stride];
+        suffix[static_cast<std::size_t>(x)] =
+            (x == n - 1 || (x + 1) % w == 0) ? v : std::max(suffix[static_cast<std::size_t>(x + 1)], v);
+    }
+    for (int x = 0; x < n; ++x) {
+        const int lo = std::max(0, x - half), hi = std::min(n - 1, x + half);
+        // [lo, hi] spans at most two blocks: the suffix of lo's and the prefix of hi's.
+        const float m = (lo / w == hi / w) ? [&] {
+            float b = in[lo * stride];
+            for (int k = lo + 1; k <= hi; ++k) b = std::max(b, in[k * stride]);
+            return b;
+        }()
+                                           : std::max(suffix[static_cast<std::size_t>(lo)], prefix[static_cast<std::size_t>(hi)]);
+        out[x * stride] = m;
+    }
+}
+
+// The largest of `values` over the safe pixels in the (2 half + 1)-pixel square about each pixel:
+// the worst slope or roughness the vehicle's disc can stand on. Separable, rows then columns.
+std::vector<float> safeSquareMax(const GroundMap& map, const std::vector<float>& values, int half) {
+    const int w = map.width, h = map.height;
+    std::vector<float> safe(map.size(), 0.0f), across(map.size(), 0.0f), out(map.size(), 0.0f);
+    for (std::size_t k = 0; k < map.size(); ++k)
+        if (map.state[k] == GroundState::Safe) safe[k] = values[k];
+    std::vector<float> prefix(static_cast<std::size_t>(std::max(w, h))), suffix(prefix.size());
+    for (int y = 0; y < h; ++y)
+        slidingMax(safe.data() + map.index(0, y), 1, w, half, across.data() + map.index(0, y), prefix, suffix);
+    for (int x = 0; x < w; ++x)
+        slidingMax(across.data() + x, w, h, half, out.data() + x, prefix, suffix);
+    return out;
+}
+
 }  // namespace
 
-std::vector<double> clearanceInCells(std::span<const std::uint8_t> blocked, int rows, int cols) {
-    // A ring of blocked cells around the grid stands for the image edge.
+std::vector<double> squaredDistancesToBlocked(std::span<const std::uint8_t> blocked, int rows, int cols,
+                                              bool edge_blocks) {
+    // A ring around the grid stands for the edge: blocked, or as far as anything can be.
     const int pr = rows + 2, pc = cols + 2;
-    std::vector<double> grid(static_cast<std::size_t>(pr) * pc, 0.0);
+    std::vector<double> grid(static_cast<std::size_t>(pr) * pc, edge_blocks ? 0.0 : kFar);
     for (int r = 0; r < rows; ++r)
         for (int c = 0; c < cols; ++c)
             grid[static_cast<std::size_t>(r + 1) * pc + (c + 1)] =
                 blocked[static_cast<std::size_t>(r) * cols + c] ? 0.0 : kFar;
     squaredDistancesInPlace(grid, pr, pc);
-    std::vector<double> clearance(static_cast<std::size_t>(rows) * cols, 0.0);
+    std::vector<double> out(static_cast<std::size_t>(rows) * cols);
     for (int r = 0; r < rows; ++r)
         for (int c = 0; c < cols; ++c)
-            clearance[static_cast<std::size_t>(r) * cols + c] =
-                clearanceFromSquared(grid[static_cast<std::size_t>(r + 1) * pc + (c + 1)]);
+            out[static_cast<std::size_t>(r) * cols + c] = grid[static_cast<std::size_t>(r + 1) * pc + (c + 1)];
+    return out;
+}
+
+std::vector<double> clearanceInCells(std::span<const std::uint8_t> blocked, int rows, int cols) {
+    std::vector<double> clearance = squaredDistancesToBlocked(blocked, rows, cols, true);
+    for (double& d : clearance) d = clearanceFromSquared(d);
     return clearance;
 }
 
-double siteScore(double clearance_m, double slope_deg, double max_residual_m, const AnalysisOptions& options) {
-    return clearance_m /
-           ((1.0 + slope_deg / options.max_slope_deg) * (1.0 + max_residual_m / options.max_residual_m));
+double siteScore(double clearance_m, double slope_deg, double roughness_m, double distance_m, double resolution_m,
+                 const AnalysisOptions& options) {
+    const double radius = options.criteria == Criteria::Thesis ? resolution_m : options.vehicle_radius_m;
+    const double room = std::min(clearance_m, 3.0 * radius);
+    return room / ((1.0 + slope_deg / options.max_slope_deg) * (1.0 + roughness_m / options.max_residual_m) *
+                   (1.0 + distance_m / (4.0 * radius)));
 }
 
-void findLandingSites(std::span<const CellResult> cells, const AnalysisOptions& options,
-                      std::vector<LandingSite>& sites) {
+void findLandingSites(const GroundMap& map, const AnalysisOptions& options, std::vector<LandingSite>& sites) {
     sites.clear();
-    const int rows = options.rows, cols = options.cols;
-    auto index = [cols](int r, int c) { return static_cast<std::size_t>(r) * cols + c; };
-    auto safe = [&](int r, int c) { return cells[index(r, c)].verdict == Verdict::Safe; };
-
-    const int pr = rows + 2, pc = cols + 2;
-    std::vector<double> distance2(static_cast<std::size_t>(pr) * pc, 0.0);
-    for (int r = 0; r < rows; ++r)
-        for (int c = 0; c < cols; ++c)
-            distance2[static_cast<std::size_t>(r + 1) * pc + (c + 1)] = safe(r, c) ? kFar : 0.0;
-    squaredDistancesInPlace(distance2, pr, pc);
+    if (map.size() == 0 || options.max_sites == 0) return;
+    const bool thesis = options.criteria == Criteria::Thesis;
+    const double radius = thesis ? 0.0 : options.vehicle_radius_m;
+    const double keep_away = thesis ? 0.0 : options.vehicle_radius_m + options.margin_m;
+    const int half = std::max(0, static_cast<int>(std::floor(radius / map.resolution_m)));
+    const std::vector<float> slope = safeSquareMax(map, map.slope_deg, half);
+    const std::vector<float> roughness = safeSquareMax(map, map.roughness_m, half);
 
     struct Candidate {
         double score;
-        std::uint32_t cell;
-        double clearance_cells, clearance_m;
+        std::uint32_t pixel;
     };
     std::vector<Candidate> candidates;
-    for (int r = 1; r + 1 < rows; ++r)
-        for (int c = 1; c + 1 < cols; ++c) {
-            bool all_safe = true;
-            double ground = 0;  // mean ground size of a cell over the 3 x 3 block
-            for (int dr = -1; dr <= 1 && all_safe; ++dr)
-                for (int dc = -1; dc <= 1 && all_safe; ++dc) {
-                    all_safe = safe(r + dr, c + dc);
-                    const Eigen::Vector2d& size = cells[index(r + dr, c + dc)].size_m;
-                    ground += 0.5 * (size.x() + size.y()) / 9.0;
-                }
-            if (!all_safe) continue;
-            const CellResult& cell = cells[index(r, c)];
-            const double clearance_cells = clearanceFromSquared(distance2[static_cast<std::size_t>(r + 1) * pc + (c + 1)]);
-            const double clearance_m = clearance_cells * ground;
-            candidates.push_back({siteScore(clearance_m, cell.slope_deg, cell.roughness_m, options),
-                                  static_cast<std::uint32_t>(index(r, c)), clearance_cells, clearance_m});
+    for (int y = 0; y < map.height; ++y)
+        for (int x = 0; x < map.width; ++x) {
+            const std::size_t k = map.index(x, y);
+            if (map.state[k] != GroundState::Safe || map.clearance_m[k] < radius ||
+                map.obstacle_distance_m[k] < keep_away)
+                continue;
+            const double distance = map.centre(x, y).norm();
+            candidates.push_back({siteScore(map.clearance_m[k], slope[k], roughness[k], distance, map.resolution_m, options),
+                                  static_cast<std::uint32_t>(k)});
         }
-    // Best first; ties in row-major order, so the ranking depends on nothing else.
+    // Best first; ties in raster order, so the ranking depends on nothing else.
     std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
         if (a.score != b.score) return a.score > b.score;
-        return a.cell < b.cell;
+        return a.pixel < b.pixel;
     });
 
-    // Cells within 2 (Chebyshev) of a kept site.
-    std::vector<std::uint8_t> suppressed(cells.size(), 0);
+    // Distinct places: two sites are at least two vehicle radii apart (under the thesis's
+    // criteria, which have no vehicle, six pixels: two cells).
+    const double apart = thesis ? 6.0 * map.resolution_m : 2.0 * radius;
     for (const Candidate& candidate : candidates) {
         if (static_cast<int>(sites.size()) >= options.max_sites) break;
-        if (suppressed[candidate.cell]) continue;
-        const int r = static_cast<int>(candidate.cell) / cols, c = static_cast<int>(candidate.cell) % cols;
-        for (int sr = std::max(0, r - 2); sr <= std::min(rows - 1, r + 2); ++sr)
-            for (int sc = std::max(0, c - 2); sc <= std::min(cols - 1, c + 2); ++sc) suppressed[index(sr, sc)] = 1;
+        const int x = static_cast<int>(candidate.pixel % static_cast<std::uint32_t>(map.width));
+        const int y = static_cast<int>(candidate.pixel / static_cast<std::uint32_t>(map.width));
+        const Eigen::Vector2d centre = map.centre(x, y);
+        const bool near_better = std::any_of(sites.begin(), sites.end(), [&](const LandingSite& s) {
+            return (s.ground - centre).norm() < apart;
+        });
+        if (near_better) continue;
+        const std::size_t k = candidate.pixel;
         LandingSite site;
         site.rank = static_cast<int>(sites.size()) + 1;
-        site.row = r;
-        site.col = c;
-        site.centroid = cells[candidate.cell].centroid;
-        site.clearance_cells = candidate.clearance_cells;
-        site.clearance_m = candidate.clearance_m;
+        const std::int32_t cell = map.cell[k];
+        site.ground = centre;
+        site.radius_m = map.clearance_m[k];
+        site.clearance_m = map.clearance_m[k];
+        site.obstacle_distance_m = map.obstacle_distance_m[k];
+        site.distance_m = centre.norm();
+        site.slope_deg = slope[k];
+        site.roughness_m = roughness[k];
         site.score = candidate.score;
-        sites.push_back(site);
+        site.row = site.col = -1;  // ground no cell of the newest frame covers (a memory's)
+        if (cell >= 0 && map.grid_cols > 0) {
+            site.row = cell / map.grid_cols;
+            site.col = cell % map.grid_cols;
+        }
+        if (thesis) {
+            site.reasons.emplace_back("safe_cell");
+        } else {
+            site.reasons.emplace_back("clear_disc");
+            site.reasons.emplace_back("obstacle_free_margin");
+        }
+        if (site.slope_deg <= 0.5 * options.max_slope_deg) site.reasons.emplace_back("level");
+        if (site.roughness_m <= 0.5 * options.max_residual_m) site.reasons.emplace_back("smooth");
+        if (site.distance_m <= std::max(radius, map.resolution_m)) site.reasons.emplace_back("below_vehicle");
+        sites.push_back(std::move(site));
     }
 }
 
-std::vector<LandingSite> findLandingSites(std::span<const CellResult> cells, const AnalysisOptions& options) {
+std::vector<LandingSite> findLandingSites(const GroundMap& map, const AnalysisOptions& options) {
     std::vector<LandingSite> sites;
-    findLandingSites(cells, options, sites);
+    findLandingSites(map, options, sites);
     return sites;
+}
+
+void placeSites(std::span<LandingSite> sites, std::span<const CellResult> cells, const GroundFrame& frame) {
+    for (LandingSite& site : sites) {
+        const Eigen::Vector3d foot = frame.fromGround(site.ground);
+        site.centroid = foot;
+        if (cells.empty()) continue;
+        const std::size_t k = static_cast<std::size_t>(site.row) * (cells.back().col + 1) + site.col;
+        if (site.row < 0 || site.col < 0 || k >= cells.size()) continue;
+        const CellResult& cell = cells[k];
+        const double along = cell.normal.dot(frame.up);
+        // A plane within 25 degrees or so of the vertical cannot be under a site anyway.
+        if (!cell.has_plane || std::abs(along) < 0.2) continue;
+        site.centroid = foot + (cell.normal.dot(cell.centroid - foot) / along) * frame.up;
+    }
+}
+
+std::vector<Eigen::Vector3d> siteRing(const LandingSite& site, double radius_m, const GroundFrame& frame,
+                                      int segments) {
+    std::vector<Eigen::Vector3d> ring;
+    ring.reserve(static_cast<std::size_t>(std::max(segments, 0)));
+    const double height = frame.heightOf(site.centroid);
+    constexpr double kTwoPi = 6.283185307179586;
+    for (int k = 0; k < segments; ++k) {
+        const double a = kTwoPi * k / segments;
+        ring.push_back(frame.fromGround(site.ground + radius_m * Eigen::Vector2d(std::cos(a), std::sin(a)), height));
+    }
+    return ring;
 }
 
 }  // namespace landsite

@@ -1,5 +1,6 @@
 #include "landsite/app/CellSummary.h"
 
+#include <cmath>
 #include <cstdio>
 #include <optional>
 
@@ -36,6 +37,27 @@ std::string describeCell(const CellResult& cell) {
         line += ":";
         for (std::size_t k = 0; k < reasons.size(); ++k) line += (k ? ", " : " ") + reasons[k];
     }
+    return line;
+}
+
+SiteColumns siteColumns(const LandingSite& site) {
+    char ground[64];
+    std::snprintf(ground, sizeof ground, "(%+.2f, %+.2f) m", site.ground.x(), site.ground.y());
+    return {ground, format("%.2f m", site.radius_m), format("%.2f m", site.distance_m), format("%.3f", site.score)};
+}
+
+std::string describeSite(const LandingSite& site) {
+    const SiteColumns columns = siteColumns(site);
+    std::string line = "site " + std::to_string(site.rank) + ": ground " + columns.ground + ", clear radius " +
+                       columns.clear_radius;
+    if (std::isfinite(site.obstacle_distance_m))
+        line += ", obstruction " + format("%.2f m", site.obstacle_distance_m) + " away";
+    line += ", " + columns.distance + " away";
+    line += ", slope " + format("%.1f\xC2\xB0", site.slope_deg);
+    line += ", roughness " + format("%.1f mm", site.roughness_m * 1000.0);
+    line += ", score " + columns.score;
+    for (std::size_t k = 0; k < site.reasons.size(); ++k) line += (k ? ", " : " (") + site.reasons[k];
+    if (!site.reasons.empty()) line += ")";
     return line;
 }
 

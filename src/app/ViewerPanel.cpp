@@ -344,10 +344,11 @@ void drawSelectionSection(ViewerSession& session) {
     }
 
     if (analysis && !analysis->sites.empty() && ImGui::TreeNode("Landing sites")) {
-        if (ImGui::BeginTable("##sites", 4, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) {
+        if (ImGui::BeginTable("##sites", 5, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) {
             ImGui::TableSetupColumn("#");
-            ImGui::TableSetupColumn("Cell");
-            ImGui::TableSetupColumn("Clearance");
+            ImGui::TableSetupColumn("Ground (u, v)");
+            ImGui::TableSetupColumn("Clear r");
+            ImGui::TableSetupColumn("Away");
             ImGui::TableSetupColumn("Score");
             ImGui::TableHeadersRow();
             for (const LandingSite& site : analysis->sites) {
@@ -358,8 +359,8 @@ void drawSelectionSection(ViewerSession& session) {
                 ImGui::PushID(site.rank);
                 const bool chosen = view.has_last_selected && view.last_selected == CellId{site.row, site.col};
                 if (ImGui::Selectable(label, chosen, ImGuiSelectableFlags_SpanAllColumns)) {
-                    // Clicking a site selects its cell as a click on the view would, but never
-                    // deselects it: the row is a way to find the cell, not a toggle.
+                    // Clicking a site selects the cell under its centre as a click on the view
+                    // would, but never deselects it: the row is a way to find the place, not a toggle.
                     const CellId id{site.row, site.col};
                     if (view.selection.count(id)) {
                         view.has_last_selected = true;
@@ -368,16 +369,17 @@ void drawSelectionSection(ViewerSession& session) {
                         clickCell(view, id);
                     }
                 }
+                if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", describeSite(site).c_str());
                 ImGui::PopID();
-                ImGui::TableNextColumn();
-                ImGui::Text("(%d, %d)", site.row, site.col);
-                ImGui::TableNextColumn();
-                ImGui::Text("%.2f m", site.clearance_m);
-                ImGui::TableNextColumn();
-                ImGui::Text("%.2f", site.score);
+                const SiteColumns columns = siteColumns(site);
+                for (const std::string* text : {&columns.ground, &columns.clear_radius, &columns.distance, &columns.score}) {
+                    ImGui::TableNextColumn();
+                    ImGui::TextUnformatted(text->c_str());
+                }
             }
             ImGui::EndTable();
         }
+        ImGui::TextColored(kMutedText, "(u, v) in metres from below the camera");
         ImGui::TreePop();
     }
 }

@@ -20,6 +20,16 @@ double millisecondsSince(std::chrono::steady_clock::time_point start) {
 // Keeps the log from growing without end over a long session.
 constexpr std::size_t kMaxMessages = 200;
 
+// A live frame's analysis with the memory's sites in place of its own: those the frame sees (the
+// view draws and selects sites by their cells), ranked afresh.
+std::shared_ptr<const GridAnalysis> withRememberedSites(const GridAnalysis& frame, const GroundMemory& memory) {
+    auto analysis = std::make_shared<GridAnalysis>(frame);
+    analysis->sites = rememberedSites(memory, frame.cells, frame.ground, Eigen::Vector2d::Zero(), frame.options);
+    std::erase_if(analysis->sites, [](const LandingSite& site) { return site.row < 0; });
+    for (std::size_t k = 0; k < analysis->sites.size(); ++k) analysis->sites[k].rank = static_cast<int>(k) + 1;
+    return analysis;
+}
+
 }  // namespace
 
 ViewerSession::ViewerSession(AnalysisOptions options, std::filesystem::path output_dir)
@@ -76,6 +86,7 @@ void ViewerSession::setOptions(const AnalysisOptions& options) {
     }
     options_ = checked;
     ++options_version_;
+    memory_.clear();  // what it remembers was judged by the old limits
     if (scene_) submitAnalysis();
 }
 
@@ -243,6 +254,10 @@ void ViewerSession::acceptCapture(LatestJobRunner<Captured>::Finished& finished,
         last_live_frame_ = now;
         live_fitted_ = true;
     }
+    if (live_ && c.options_version == options_version_) {
+        memory_.add(c.analysis->map);
+        c.analysis = withRememberedSites(*c.analysis, memory_);
+    }
     scene_path_ = c.name;
     load_ms_ = c.times.capture_ms + c.times.rectify_ms + c.times.match_ms + c.times.reproject_ms;
     analysis_ms_ = c.times.analyse_ms;
@@ -277,6 +292,7 @@ void ViewerSession::setLive(bool on) {
     live_ = on;
     live_fitted_ = false;
     live_fps_ = 0;
+    if (live_) memory_.clear();
     if (live_) {
         say("live capture on (L to stop)");
         if (!captures_.busy()) submitCapture();

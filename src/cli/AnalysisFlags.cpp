@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cstdio>
+#include <limits>
 #include <vector>
 
 #include "landsite/core/Error.h"
@@ -43,8 +44,19 @@ AnalysisOptions AnalysisFlags::resolve() const {
     AnalysisOptions o = options;
     std::tie(o.rows, o.cols) = parseGrid(grid);
     if (!fit.empty()) o.fit = parseFitMethod(fit);
-    const auto u = parseNumbers(up, "--up", 3);
-    o.up = Eigen::Vector3d(u[0], u[1], u[2]);
+    if (up == "auto") {
+        o.up_auto = true;
+    } else {
+        const auto u = parseNumbers(up, "--up", 3);
+        o.up = Eigen::Vector3d(u[0], u[1], u[2]);
+        o.up_auto = false;
+    }
+    if (!criteria.empty()) o.criteria = parseCriteria(criteria);
+    if (max_kurtosis == "off") {
+        o.max_kurtosis = std::numeric_limits<double>::quiet_NaN();
+    } else {
+        o.max_kurtosis = parseNumbers(max_kurtosis, "--max-kurtosis", 1)[0];
+    }
     o.check();
     return o;
 }
@@ -63,7 +75,20 @@ void addAnalysisFlags(CLI::App* command, AnalysisFlags& f) {
     command->add_option("--slope-confidence", o.slope_confidence,
                         "a safe cell needs slope + k * slope_sigma <= max-slope; 0 is the thesis's test")
         ->capture_default_str();
-    command->add_option("--up", f.up, "the vertical in the camera frame, x,y,z")->capture_default_str();
+    command->add_option("--up", f.up, "the vertical in the camera frame, x,y,z, or auto: the normal of the ground plane found in the scene")
+        ->capture_default_str();
+    command->add_option("--criteria", f.criteria, "landsite (every test and the vehicle's disc) or thesis (slope and neighbours only)")
+        ->default_str(toString(o.criteria));
+    command->add_option("--max-step", o.max_step_m, "largest height difference between neighbouring planes at their edge, m")
+        ->capture_default_str();
+    command->add_option("--max-kurtosis", f.max_kurtosis, "largest residual excess kurtosis (eq. 19) of a safe cell, or off")
+        ->capture_default_str();
+    command->add_option("--vehicle-radius", o.vehicle_radius_m, "radius of the disc a landing site must hold, m")
+        ->capture_default_str();
+    command->add_option("--margin", o.margin_m, "clearance beyond the vehicle's disc that must hold no obstruction, m")
+        ->capture_default_str();
+    command->add_option("--max-obstacle", o.max_obstacle_m, "an obstruction stands higher than this above its surroundings, m")
+        ->capture_default_str();
     command->add_option("--max-sites", o.max_sites, "ranked landing sites to report")->capture_default_str();
     command->add_option("--threads", o.threads, "worker threads, 0 for all cores")->capture_default_str();
 }

@@ -11,7 +11,9 @@ namespace landsite::cli {
 struct AnalysisFlags {
     std::string grid = "30x30";
     std::string fit;  // empty: the library's default
-    std::string up = "0,0,1";
+    std::string up = "0,0,1";  // or "auto"
+    std::string criteria;      // empty: the library's default
+    std::string max_kurtosis = "off";
     AnalysisOptions options;
 
     // Turns the text flags into options and checks them (OptionsError names the flag).

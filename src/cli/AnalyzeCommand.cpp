@@ -1,24 +1,38 @@
 // landsite analyze SCENE: the chapter IV analysis of one data set, as a summary, JSON, CSV and the
-// overlay picture of the thesis's Figure 25.
+// overlay picture of the thesis's Figure 25. landsite analyze --sequence DIR: a descent, each
+// frame's sites without and with the memory of the frames before (docs/descent.md).
+#include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <memory>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "AnalysisFlags.h"
 #include "Commands.h"
 #include "landsite/analysis/GridAnalysis.h"
+#include "landsite/analysis/GroundMemory.h"
+#include "landsite/core/Error.h"
 #include "landsite/io/AtomicFile.h"
 #include "landsite/io/DataSet.h"
 #include "landsite/report/Overlay.h"
 #include "landsite/report/Report.h"
+#include "landsite/report/SequenceReport.h"
 
 namespace landsite::cli {
 namespace {
 
+namespace fs = std::filesystem;
+
 struct AnalyzeArgs {
     std::string scene;
+    std::string sequence, poses;
     AnalysisFlags flags;
+    MemoryOptions memory;
     std::string json, csv, overlay, overlay_ppm;
     bool force = false;
     bool quiet = false;
@@ -37,7 +51,136 @@ void writeText(const std::string& path, const std::string& text, bool force) {
     writeFileAtomically(path, text, force);
 }
 
+// Natural order of file stems: capture names frames "<seconds>.ppm", "<seconds>-2.ppm", ...,
+// "<seconds>-10.ppm", "<seconds+1>.ppm", which is their order once digit runs compare as numbers
+// and a stem sorts before its own "-n" variants.
+bool naturalLess(const std::string& a, const std::string& b) {
+    std::size_t i = 0, j = 0;
+    while (i < a.size() && j < b.size()) {
+        if (std::isdigit(static_cast<unsigned char>(a[i])) && std::isdigit(static_cast<unsigned char>(b[j]))) {
+            std::size_t ie = i, je = j;
+            while (ie < a.size() && std::isdigit(static_cast<unsigned char>(a[ie]))) ++ie;
+            while (je < b.size() && std::isdigit(static_cast<unsigned char>(b[je]))) ++je;
+            std::string da = a.substr(i, ie - i), db = b.substr(j, je - j);
+            da.erase(0, std::min(da.find_first_not_of('0'), da.size()));
+            db.erase(0, std::min(db.find_first_not_of('0'), db.size()));
+            if (da.size() != db.size()) return da.size() < db.size();
+            if (da != db) return da < db;
+            i = ie;
+            j = je;
+        } else {
+            if (a[i] != b[j]) return a[i] < b[j];
+            ++i;
+            ++j;
+        }
+    }
+    return a.size() - i < b.size() - j;
+}
+
+bool isDataSetName(const fs::path& path) {
+    std::string ext = path.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    return ext == ".ppm";
+}
+
+// The data sets of a descent, in frame order.
+std::vector<fs::path> listSequence(const std::string& dir) {
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) throw InputError(dir + ": not a folder");
+    std::vector<fs::path> files;
+    for (const auto& entry : fs::directory_iterator(dir, ec))
+        if (entry.is_regular_file() && isDataSetName(entry.path())) files.push_back(entry.path());
+    if (ec) throw InputError(dir + ": cannot list this folder: " + ec.message());
+    if (files.empty()) throw InputError(dir + ": no data sets (*.ppm) in this folder");
+    std::sort(files.begin(), files.end(), [](const fs::path& x, const fs::path& y) {
+        return naturalLess(x.stem().string(), y.stem().string());
+    });
+    return files;
+}
+
+// --poses FILE: one line per frame, in frame order, "u v" (or "u,v"): where that frame's ground
+// origin lies in the first frame's ground coordinates, metres. '#' starts a comment.
+std::vector<Eigen::Vector2d> readPoses(const std::string& path, std::size_t frames) {
+    std::ifstream in(path);
+    if (!in) throw InputError(path + ": cannot read the poses file");
+    std::vector<Eigen::Vector2d> offsets;
+    std::string line;
+    for (int number = 1; std::getline(in, line); ++number) {
+        line = line.substr(0, line.find('#'));
+        std::replace(line.begin(), line.end(), ',', ' ');
+        std::istringstream fields(line);
+        double u = 0, v = 0;
+        std::string rest;
+        if (!(fields >> u)) {
+            if (line.find_first_not_of(" \t\r") == std::string::npos) continue;  // blank
+            throw InputError(path + ":" + std::to_string(number) + ": expected 'u v' in metres");
+        }
+        if (!(fields >> v) || (fields >> rest))
+            throw InputError(path + ":" + std::to_string(number) + ": expected 'u v' in metres");
+        offsets.emplace_back(u, v);
+    }
+    if (offsets.size() != frames)
+        throw InputError(path + ": " + std::to_string(offsets.size()) + " poses for " + std::to_string(frames) +
+                         " data sets");
+    return offsets;
+}
+
+std::vector<LandingSite> bestOf(const std::vector<LandingSite>& sites, int keep) {
+    return {sites.begin(), sites.begin() + std::min<std::ptrdiff_t>(keep, static_cast<std::ptrdiff_t>(sites.size()))};
+}
+
+void runSequence(const AnalyzeArgs& a) {
+    const AnalysisOptions options = a.flags.resolve();
+    if (!a.csv.empty() || !a.overlay.empty() || !a.overlay_ppm.empty())
+        throw OptionsError("--csv and --overlay are for one scene; with --sequence only --json is written");
+    GroundMemory memory(a.memory);  // checks the memory flags
+    const std::vector<fs::path> files = listSequence(a.sequence);
+    const std::vector<Eigen::Vector2d> offsets =
+        a.poses.empty() ? std::vector<Eigen::Vector2d>(files.size(), Eigen::Vector2d::Zero())
+                        : readPoses(a.poses, files.size());
+
+    SequenceSettings settings;
+    settings.directory = a.sequence;
+    settings.poses = a.poses;
+    settings.analysis = options;
+    settings.memory = a.memory;
+    const bool print = !a.quiet && a.json != "-";
+
+    std::vector<SequenceFrame> frames;
+    GridAnalysis analysis;
+    for (std::size_t k = 0; k < files.size(); ++k) {
+        const Scene scene = readDataSet(files[k]);
+        analyzeScene(scene, options, analysis);
+        memory.add(analysis.map, offsets[k]);
+        SequenceFrame frame;
+        frame.file = files[k].filename().string();
+        frame.offset = offsets[k];
+        frame.ground = analysis.ground;
+        frame.sites_without = bestOf(analysis.sites, settings.sites_per_frame);
+        frame.sites_with = bestOf(rememberedSites(memory, analysis.cells, analysis.ground, offsets[k], options),
+                                  settings.sites_per_frame);
+        frames.push_back(std::move(frame));
+        if (print) {
+            const std::string line = formatSequenceFrame(frames, k);
+            std::fwrite(line.data(), 1, line.size(), stdout);
+            std::fflush(stdout);
+        }
+    }
+    if (!a.json.empty()) writeText(a.json, makeSequenceReport(frames, settings).dump(2) + "\n", a.force);
+    if (print) {
+        const std::string summary = formatSequenceSummary(frames, settings);
+        std::fwrite(summary.data(), 1, summary.size(), stdout);
+    }
+}
+
 void runAnalyze(const AnalyzeArgs& a) {
+    if (!a.sequence.empty()) {
+        if (!a.scene.empty()) throw OptionsError("give a scene or --sequence DIR, not both");
+        runSequence(a);
+        return;
+    }
+    if (a.scene.empty()) throw OptionsError("analyze needs a scene (a .ppm data set) or --sequence DIR");
+    if (!a.poses.empty()) throw OptionsError("--poses needs --sequence DIR");
     const AnalysisOptions options = a.flags.resolve();  // bad flags fail before any work
 
     auto start = std::chrono::steady_clock::now();
@@ -68,9 +211,20 @@ void runAnalyze(const AnalyzeArgs& a) {
 void addAnalyzeCommand(CLI::App& app) {
     auto args = std::make_shared<AnalyzeArgs>();
     CLI::App* cmd = app.add_subcommand("analyze", "judge every grid cell of a data set and rank landing sites");
-    cmd->add_option("scene", args->scene, "data set (.ppm with embedded points)")->required();
+    cmd->add_option("scene", args->scene, "data set (.ppm with embedded points)");
+    cmd->add_option("--sequence", args->sequence,
+                    "a descent: every data set in this folder, in file-name order, without and with the memory");
+    cmd->add_option("--poses", args->poses,
+                    "with --sequence: one 'u v' line per frame, its ground origin in the first frame's ground "
+                    "coordinates (m); default: straight down, all zero");
+    cmd->add_option("--memory-decay", args->memory.decay, "with --sequence: weight of the memory against a new frame")
+        ->capture_default_str();
+    cmd->add_option("--memory-threshold", args->memory.safe_belief,
+                    "with --sequence: belief at which remembered ground is safe")
+        ->capture_default_str();
     addAnalysisFlags(cmd, args->flags);
-    cmd->add_option("--json", args->json, "write the landsite.report/1 JSON here (- for stdout)");
+    cmd->add_option("--json", args->json,
+                    "write the landsite.report/1 JSON here, landsite.sequence/1 with --sequence (- for stdout)");
     cmd->add_option("--csv", args->csv, "write one line per cell here (- for stdout)");
     cmd->add_option("--overlay", args->overlay, "write the image with safe cells boxed and top sites marked (PNG)");
     cmd->add_option("--overlay-ppm", args->overlay_ppm, "the same picture as the thesis's Overlay.ppm");

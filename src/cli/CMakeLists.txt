@@ -1,7 +1,7 @@
 file(GLOB LANDSITE_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(landsite ${LANDSITE_CLI_SOURCES})
 target_link_libraries(landsite PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
-foreach(layer IN ITEMS core io analysis synth report stereo capture render headless app)
+foreach(layer IN ITEMS core io analysis synth report stereo capture evaluation render headless app)
   if(TARGET landsite_${layer})
     target_link_libraries(landsite PRIVATE landsite_${layer})
   endif()

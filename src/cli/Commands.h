@@ -12,5 +12,6 @@ void addStereoCommand(CLI::App& app);
 void addCalibrateCommand(CLI::App& app);
 void addCaptureCommand(CLI::App& app);
 void addDevicesCommand(CLI::App& app);
+void addEvaluateCommand(CLI::App& app);
 
 }  // namespace landsite::cli

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
     landsite::cli::addCalibrateCommand(app);
     landsite::cli::addCaptureCommand(app);
     landsite::cli::addDevicesCommand(app);
+    landsite::cli::addEvaluateCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

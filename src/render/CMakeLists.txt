@@ -8,6 +8,7 @@ add_library(landsite_render STATIC
   Camera.cpp
   ColorBarImage.cpp
   ColorMap.cpp
+  RankLabel.cpp
   Renderer.cpp
   SceneBuffers.cpp
   ShaderProgram.cpp

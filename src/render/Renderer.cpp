@@ -19,6 +19,7 @@
 #include "landsite/core/Error.h"
 #include "landsite/render/Camera.h"
 #include "landsite/render/ColorBarImage.h"
+#include "landsite/render/RankLabel.h"
 #include "landsite/render/ViewModel.h"
 
 namespace landsite {
@@ -38,6 +39,20 @@ struct UiVertex {
     float position[2];
     float uv[2];
 };
+
+// One corner of a ring's ribbon segment; see shaders/ring.vert.
+struct RingVertex {
+    float from[3];
+    float to[3];
+    float corner[2];
+    float color[4];
+};
+
+// The rings' dark edge: it keeps a ring readable on ground of its own colour, and on its cells'
+// tint or planes, which are its colour too.
+constexpr Rgba kRingOutline{0.0f, 0.0f, 0.0f, 0.85f};
+// How much of a ring's colour shows where the cloud hides it in 3D: enough to find it.
+constexpr float kHiddenRingAlpha = 0.3f;
 
 constexpr float kSelectedStrength = 0.6f;  // the selection shows even with the tint turned off
 constexpr int kPickRadius3D = 3;           // pixels a click may miss a point or plane by
@@ -68,6 +83,38 @@ void appendQuad(std::vector<QuadVertex>& out, const std::array<glm::vec3, 4>& co
 
 glm::vec3 toGlm(const Eigen::Vector3d& v) {
     return {static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z())};
+}
+
+// Appends the ribbon of the closed loop `loop` (the last point joins the first): two triangles a
+// segment, each corner carrying both ends of its segment.
+void appendRibbon(std::vector<RingVertex>& out, std::span<const glm::vec3> loop, const Rgba& color) {
+    static constexpr float corner[6][2] = {{0, -1}, {1, -1}, {1, 1}, {0, -1}, {1, 1}, {0, 1}};
+    const std::size_t n = loop.size();
+    if (n < 2) return;
+    for (std::size_t k = 0; k < n; ++k) {
+        const glm::vec3& a = loop[k];
+        const glm::vec3& b = loop[(k + 1) % n];
+        for (const auto& c : corner)
+            out.push_back({{a.x, a.y, a.z}, {b.x, b.y, b.z}, {c[0], c[1]}, {color.r, color.g, color.b, color.a}});
+    }
+}
+
+// Half the width of a ring's colour band, in pixels: 3 pixels wide up to a 480-row view, wider in
+// larger ones.
+float ringHalfWidth(int width, int height) {
+    return std::max(1.5f, static_cast<float>(std::min(width, height)) / 320.0f);
+}
+
+// The box around window points, for the colour bar to keep off.
+WindowRect boundsOf(std::span<const WindowPoint> points, float margin) {
+    WindowRect r{points.front().x, points.front().y, points.front().x, points.front().y};
+    for (const WindowPoint& p : points) {
+        r.x0 = std::min(r.x0, p.x);
+        r.y0 = std::min(r.y0, p.y);
+        r.x1 = std::max(r.x1, p.x);
+        r.y1 = std::max(r.y1, p.y);
+    }
+    return {r.x0 - margin, r.y0 - margin, r.x1 + margin, r.y1 + margin};
 }
 
 // Restores the framebuffer bindings, viewport and scissor that pick() found.
@@ -102,17 +149,26 @@ std::filesystem::path findShaderDir(const std::filesystem::path& built_in) {
 }
 
 struct Renderer::Impl {
-    ShaderProgram cell2d, plane, cell_id, points, points_id, ui;
-    GLuint quad_vao = 0, quad_vbo = 0, ui_vao = 0, ui_vbo = 0;
+    ShaderProgram cell2d, plane, cell_id, points, points_id, ui, ring;
+    GLuint quad_vao = 0, quad_vbo = 0, ui_vao = 0, ui_vbo = 0, ring_vao = 0, ring_vbo = 0;
     GLuint bar_texture = 0;
     std::string bar_key;  // what bar_texture shows
     ColorBarImage bar_image;
+    // The rank labels side by side in one texture, each label_size wide, at label_scale.
+    GLuint label_texture = 0;
+    int label_scale = 0, label_width = 0, label_height = 0;
     GLuint pick_fbo = 0, pick_ids = 0, pick_depth = 0;
     int pick_width = 0, pick_height = 0;
 
     std::unique_ptr<SceneBuffers> scene;
-    GridAnalysis analysis;  // options, cells and sites (the binning is not kept)
+    // What the view shows of the analysis: options, cells, sites, the ground frame and camera
+    // model, and of the ground map its geometry, states and cells (what the picks' discs cover);
+    // not the binning nor the map's other layers.
+    GridAnalysis analysis;
     std::vector<QuadVertex> quads;  // scratch, rebuilt each frame
+    std::vector<RingVertex> ring_vertices;  // scratch
+    // Each ring in window pixels as last drawn, for the labels and the colour bar.
+    std::vector<std::vector<WindowPoint>> ring_windows;
 
     Impl(const std::filesystem::path& dir) {
         GLint major = 0, minor = 0;
@@ -127,6 +183,7 @@ struct Renderer::Impl {
         points = ShaderProgram(dir / "points.vert", dir / "points.frag");
         points_id = ShaderProgram(dir / "points.vert", dir / "id.frag");
         ui = ShaderProgram(dir / "ui.vert", dir / "ui.frag");
+        ring = ShaderProgram(dir / "ring.vert", dir / "ring.frag");
 
         glGenVertexArrays(1, &quad_vao);
         glGenBuffers(1, &quad_vbo);
@@ -157,6 +214,20 @@ struct Renderer::Impl {
         glEnableVertexAttribArray(1);
         glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, sizeof(UiVertex),
                               reinterpret_cast<void*>(offsetof(UiVertex, uv)));
+
+        glGenVertexArrays(1, &ring_vao);
+        glGenBuffers(1, &ring_vbo);
+        glBindVertexArray(ring_vao);
+        glBindBuffer(GL_ARRAY_BUFFER, ring_vbo);
+        const auto ring_stride = static_cast<GLsizei>(sizeof(RingVertex));
+        auto ring_attrib = [&](GLuint index, GLint size, std::size_t offset) {
+            glEnableVertexAttribArray(index);
+            glVertexAttribPointer(index, size, GL_FLOAT, GL_FALSE, ring_stride, reinterpret_cast<void*>(offset));
+        };
+        ring_attrib(0, 3, offsetof(RingVertex, from));
+        ring_attrib(1, 3, offsetof(RingVertex, to));
+        ring_attrib(2, 2, offsetof(RingVertex, corner));
+        ring_attrib(3, 4, offsetof(RingVertex, color));
         glBindVertexArray(0);
         glBindBuffer(GL_ARRAY_BUFFER, 0);
     }
@@ -167,7 +238,10 @@ struct Renderer::Impl {
         glDeleteVertexArrays(1, &quad_vao);
         glDeleteBuffers(1, &ui_vbo);
         glDeleteVertexArrays(1, &ui_vao);
+        glDeleteBuffers(1, &ring_vbo);
+        glDeleteVertexArrays(1, &ring_vao);
         glDeleteTextures(1, &bar_texture);
+        glDeleteTextures(1, &label_texture);
         glDeleteRenderbuffers(1, &pick_ids);
         glDeleteRenderbuffers(1, &pick_depth);
         glDeleteFramebuffers(1, &pick_fbo);
@@ -260,8 +334,7 @@ struct Renderer::Impl {
             std::array<glm::vec3, 4> corner = {toGlm(result.corners[0]), toGlm(result.corners[1]),
                                                toGlm(result.corners[2]), toGlm(result.corners[3])};
             const glm::vec3 n = toGlm(result.normal);
-            const float rms = static_cast<float>(result.rms_m);
-            const float lift = std::isfinite(rms) ? std::min(3.0f * rms, 0.1f) : 0.0f;
+            const float lift = static_cast<float>(planeLiftM(result));
             if (lift > 0.0f && glm::dot(n, n) > 0.5f) {
                 const glm::vec3 to_eye = pose.perspective ? eye - toGlm(result.centroid) : backwards;
                 const glm::vec3 shift = (glm::dot(n, to_eye) >= 0.0f ? lift : -lift) * n;
@@ -347,26 +420,157 @@ struct Renderer::Impl {
         }
         const ColorBarPlacement place = placeColorBar(bar_image, width, height, avoid);
         if (!place.visible) return;
-        const float x0 = static_cast<float>(place.x), y0 = static_cast<float>(place.y);
-        const float x1 = x0 + bar_image.image.width, y1 = y0 + bar_image.image.height;
-        const UiVertex v[6] = {{{x0, y0}, {0, 0}}, {{x1, y0}, {1, 0}}, {{x1, y1}, {1, 1}},
-                               {{x0, y0}, {0, 0}}, {{x1, y1}, {1, 1}}, {{x0, y1}, {0, 1}}};
+        std::vector<UiVertex> v;
+        appendWindowRect(v, static_cast<float>(place.x), static_cast<float>(place.y),
+                         static_cast<float>(bar_image.image.width), static_cast<float>(bar_image.image.height), 0.0f,
+                         1.0f);
+        drawWindowTexture(bar_texture, v, width, height);
+    }
+
+    // A w x h rectangle with its top-left corner at window pixel (x, y), showing the texture's
+    // columns u0..u1.
+    static void appendWindowRect(std::vector<UiVertex>& out, float x, float y, float w, float h, float u0,
+                                 float u1) {
+        const float x1 = x + w, y1 = y + h;
+        for (const UiVertex& v : {UiVertex{{x, y}, {u0, 0}}, UiVertex{{x1, y}, {u1, 0}}, UiVertex{{x1, y1}, {u1, 1}},
+                                  UiVertex{{x, y}, {u0, 0}}, UiVertex{{x1, y1}, {u1, 1}}, UiVertex{{x, y1}, {u0, 1}}})
+            out.push_back(v);
+    }
+
+    // Textured rectangles in window pixels over whatever is drawn, blended by the texture's alpha.
+    void drawWindowTexture(GLuint texture, const std::vector<UiVertex>& vertices, int width, int height) {
+        if (vertices.empty()) return;
         glBindBuffer(GL_ARRAY_BUFFER, ui_vbo);
-        glBufferData(GL_ARRAY_BUFFER, sizeof v, v, GL_STREAM_DRAW);
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(UiVertex)), vertices.data(),
+                     GL_STREAM_DRAW);
         glBindBuffer(GL_ARRAY_BUFFER, 0);
         glDisable(GL_DEPTH_TEST);
         glEnable(GL_BLEND);
         glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
         ui.use();
-        glUniformMatrix4fv(ui.uniform("u_mvp"), 1, GL_FALSE,
-                           glm::value_ptr(windowProjection(width, height)));
+        glUniformMatrix4fv(ui.uniform("u_mvp"), 1, GL_FALSE, glm::value_ptr(windowProjection(width, height)));
         glUniform1i(ui.uniform("u_texture"), 0);
         glActiveTexture(GL_TEXTURE0);
-        glBindTexture(GL_TEXTURE_2D, bar_texture);
+        glBindTexture(GL_TEXTURE_2D, texture);
         glBindVertexArray(ui_vao);
-        glDrawArrays(GL_TRIANGLES, 0, 6);
+        glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices.size()));
         glBindVertexArray(0);
         glDisable(GL_BLEND);
+    }
+
+    // One pass over the rings' loops (in the space `mvp` expects): ribbons half_width pixels
+    // either side of the line, in `outline` when given, else each ring's colour at `alpha`.
+    // Blending and the depth state are the caller's.
+    void drawRingPass(const ViewModel& model, const std::vector<std::vector<glm::vec3>>& loops, const glm::mat4& mvp,
+                      int width, int height, float half_width, const Rgba* outline, float alpha) {
+        ring_vertices.clear();
+        for (std::size_t k = 0; k < loops.size() && k < model.rings.size(); ++k) {
+            Rgba color = outline ? *outline : model.rings[k].color;
+            if (!outline) color.a = alpha;
+            appendRibbon(ring_vertices, loops[k], color);
+        }
+        if (ring_vertices.empty()) return;
+        glBindBuffer(GL_ARRAY_BUFFER, ring_vbo);
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(ring_vertices.size() * sizeof(RingVertex)),
+                     ring_vertices.data(), GL_STREAM_DRAW);
+        glBindBuffer(GL_ARRAY_BUFFER, 0);
+        ring.use();
+        glUniformMatrix4fv(ring.uniform("u_mvp"), 1, GL_FALSE, glm::value_ptr(mvp));
+        glUniform2f(ring.uniform("u_viewport"), static_cast<float>(width), static_cast<float>(height));
+        glUniform1f(ring.uniform("u_half_width"), half_width);
+        glBindVertexArray(ring_vao);
+        glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(ring_vertices.size()));
+        glBindVertexArray(0);
+    }
+
+    // The picks' rings over the 2D view: their pixels on the image as it is shown (pixel (i, j)'s
+    // centre at window (x + (j + 0.5) sx, y + (i + 0.5) sy)), a dark edge under each colour band.
+    void drawRings2D(const ViewModel& model, int width, int height) {
+        ring_windows.assign(model.rings.size(), {});
+        if (model.rings.empty()) return;
+        const ImageRect r = imageRect(width, height);
+        const float sx = r.width / scene->imageWidth(), sy = r.height / scene->imageHeight();
+        std::vector<std::vector<glm::vec3>> loops(model.rings.size());
+        for (std::size_t k = 0; k < model.rings.size(); ++k)
+            for (const Eigen::Vector2d& p : model.rings[k].pixels) {
+                const WindowPoint w{r.x + (static_cast<float>(p.x()) + 0.5f) * sx,
+                                    r.y + (static_cast<float>(p.y()) + 0.5f) * sy};
+                ring_windows[k].push_back(w);
+                loops[k].emplace_back(w.x, w.y, 0.0f);
+            }
+        const float half = ringHalfWidth(width, height);
+        glDisable(GL_DEPTH_TEST);
+        glEnable(GL_BLEND);
+        glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+        const glm::mat4 mvp = windowProjection(width, height);
+        drawRingPass(model, loops, mvp, width, height, half + std::max(1.0f, 0.6f * half), &kRingOutline, 1.0f);
+        drawRingPass(model, loops, mvp, width, height, half, nullptr, 1.0f);
+        glDisable(GL_BLEND);
+    }
+
+    // The picks' rings in 3D, already lifted over the ground (ViewModel): depth tested against
+    // the cloud and planes, with a faint pass first so that a ring the cloud hides can be found.
+    void drawRings3D(const ViewModel& model, const glm::mat4& mvp, int width, int height) {
+        ring_windows.assign(model.rings.size(), {});
+        if (model.rings.empty()) return;
+        std::vector<std::vector<glm::vec3>> loops(model.rings.size());
+        for (std::size_t k = 0; k < model.rings.size(); ++k)
+            for (const Eigen::Vector3d& p : model.rings[k].points) {
+                loops[k].push_back(toGlm(p));
+                const glm::vec4 c = mvp * glm::vec4(loops[k].back(), 1.0f);
+                if (c.w > 0.0f)
+                    ring_windows[k].push_back({(c.x / c.w * 0.5f + 0.5f) * width, (0.5f - c.y / c.w * 0.5f) * height});
+            }
+        const float half = ringHalfWidth(width, height);
+        glEnable(GL_BLEND);
+        glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+        glDepthMask(GL_FALSE);  // the outline and the band lie at one depth: neither may hide the other
+        glDisable(GL_DEPTH_TEST);
+        drawRingPass(model, loops, mvp, width, height, half, nullptr, kHiddenRingAlpha);
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_LEQUAL);
+        drawRingPass(model, loops, mvp, width, height, half + std::max(1.0f, 0.6f * half), &kRingOutline, 1.0f);
+        drawRingPass(model, loops, mvp, width, height, half, nullptr, 1.0f);
+        glDepthMask(GL_TRUE);
+        glDisable(GL_BLEND);
+    }
+
+    // Each ring's rank beside it, from one texture holding the labels of ranks 1..kTopPickCount.
+    void drawRankLabels(const ViewModel& model, int width, int height) {
+        if (model.rings.empty()) return;
+        const int scale = rankLabelScale(width, height);
+        if (!label_texture || scale != label_scale) {
+            std::vector<RgbaImage> labels;
+            for (int k = 0; k < kTopPickCount; ++k) labels.push_back(drawRankLabel(k + 1, kPickColors[k], scale));
+            label_width = labels[0].width;
+            label_height = labels[0].height;
+            RgbaImage atlas(label_width * kTopPickCount, label_height);
+            for (int k = 0; k < kTopPickCount; ++k)
+                for (int y = 0; y < label_height; ++y)
+                    std::copy(labels[k].at(0, y), labels[k].at(0, y) + 4 * label_width, atlas.at(k * label_width, y));
+            if (!label_texture) glGenTextures(1, &label_texture);
+            glBindTexture(GL_TEXTURE_2D, label_texture);
+            glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+            glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, atlas.width, atlas.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                         atlas.rgba.data());
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+            label_scale = scale;
+        }
+        std::vector<UiVertex> v;
+        for (std::size_t k = 0; k < model.rings.size() && k < ring_windows.size(); ++k) {
+            const int rank = model.rings[k].rank;
+            if (ring_windows[k].empty() || rank < 1 || rank > kTopPickCount) continue;
+            const std::optional<WindowPoint> at =
+                placeRankLabel(ring_windows[k], label_width, label_height, width, height);
+            if (!at) continue;
+            appendWindowRect(v, std::round(at->x), std::round(at->y), static_cast<float>(label_width),
+                             static_cast<float>(label_height), static_cast<float>(rank - 1) / kTopPickCount,
+                             static_cast<float>(rank) / kTopPickCount);
+        }
+        drawWindowTexture(label_texture, v, width, height);
     }
 
     void draw(const ViewState& view, int width, int height) {
@@ -396,6 +600,7 @@ struct Renderer::Impl {
                 buildPlaneQuads(model, model.overlay_cells, false, view.camera);
                 drawPlanes(plane, mvp);
             }
+            drawRings2D(model, width, height);
         } else {
             glEnable(GL_DEPTH_TEST);
             glDepthFunc(GL_LEQUAL);
@@ -405,10 +610,16 @@ struct Renderer::Impl {
                 buildPlaneQuads(model, model.plane_cells, true, view.camera);
                 drawPlanes(plane, mvp);
             }
+            drawRings3D(model, mvp, width, height);
         }
+        drawRankLabels(model, width, height);
         if (view.show_color_bar) {
-            // In 2D the bar keeps off the cells the operator must see.
+            // The bar keeps off what the operator must see: the rings with their labels and, in
+            // 2D, the selected and picked cells.
             std::vector<WindowRect> avoid;
+            for (const std::vector<WindowPoint>& ring_window : ring_windows)
+                if (!ring_window.empty())
+                    avoid.push_back(boundsOf(ring_window, static_cast<float>(label_height + label_width)));
             if (view.mode == ViewMode::View2D) {
                 const ImageRect r = imageRect(width, height);
                 const float sx = r.width / scene->imageWidth(), sy = r.height / scene->imageHeight();
@@ -505,16 +716,35 @@ struct Renderer::Impl {
     }
 };
 
+namespace {
+
+// What the view needs of an analysis (see Impl::analysis), into `kept`, reusing its storage.
+void keepForView(const GridAnalysis& from, GridAnalysis& kept) {
+    kept.options = from.options;
+    kept.cells = from.cells;
+    kept.sites = from.sites;
+    kept.ground = from.ground;
+    kept.camera = from.camera;
+    kept.binning = GridBinning();
+    GroundMap& map = kept.map;
+    map.resolution_m = from.map.resolution_m;
+    map.origin = from.map.origin;
+    map.width = from.map.width;
+    map.height = from.map.height;
+    map.grid_cols = from.map.grid_cols;
+    map.state = from.map.state;
+    map.cell = from.map.cell;
+}
+
+}  // namespace
+
 Renderer::Renderer(std::filesystem::path shader_dir) : impl_(std::make_unique<Impl>(shader_dir)) {}
 Renderer::~Renderer() = default;
 
 void Renderer::setScene(const Scene& scene, const GridAnalysis& analysis) {
     auto buffers = std::make_unique<SceneBuffers>(scene, analysis.rows(), analysis.cols());
     impl_->scene = std::move(buffers);
-    impl_->analysis.options = analysis.options;
-    impl_->analysis.cells = analysis.cells;
-    impl_->analysis.sites = analysis.sites;
-    impl_->analysis.binning = GridBinning();
+    keepForView(analysis, impl_->analysis);
 }
 
 bool Renderer::hasScene() const { return impl_->scene != nullptr; }
@@ -523,9 +753,7 @@ bool Renderer::setAnalysis(const GridAnalysis& analysis) {
     if (!impl_->scene || analysis.rows() != impl_->analysis.rows() ||
         analysis.cols() != impl_->analysis.cols())
         return false;
-    impl_->analysis.options = analysis.options;
-    impl_->analysis.cells = analysis.cells;
-    impl_->analysis.sites = analysis.sites;
+    keepForView(analysis, impl_->analysis);
     return true;
 }
 

@@ -53,21 +53,120 @@ Rgba cellColor(ColorMode mode, const CellResult& cell, const AnalysisOptions& op
     return viridis(colorScale(mode, options)->position(*value));
 }
 
+std::vector<int> topPicks(const GridAnalysis& analysis) {
+    std::vector<int> order(analysis.sites.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+        return analysis.sites[static_cast<std::size_t>(a)].rank < analysis.sites[static_cast<std::size_t>(b)].rank;
+    });
+    std::vector<int> picks;
+    std::vector<std::pair<int, int>> taken;  // the picks' cells
+    for (int k : order) {
+        if (static_cast<int>(picks.size()) == kTopPickCount) break;
+        const LandingSite& site = analysis.sites[static_cast<std::size_t>(k)];
+        if (site.row < 0 || site.row >= analysis.rows() || site.col < 0 || site.col >= analysis.cols())
+            continue;
+        const std::pair<int, int> cell{site.row, site.col};
+        if (std::find(taken.begin(), taken.end(), cell) != taken.end()) continue;
+        taken.push_back(cell);
+        picks.push_back(k);
+    }
+    return picks;
+}
+
+std::vector<int> cellsUnderDisc(const GroundMap& map, const Eigen::Vector2d& centre, double radius_m) {
+    std::vector<int> cells;
+    if (map.width <= 0 || map.height <= 0 || !(map.resolution_m > 0) || !(radius_m >= 0) ||
+        map.state.size() != map.size() || map.cell.size() != map.size() || !centre.allFinite())
+        return cells;
+    const Eigen::Vector2d p = (centre - map.origin) / map.resolution_m;
+    const double r = radius_m / map.resolution_m;
+    const int x0 = std::max(0, static_cast<int>(std::floor(p.x() - r)));
+    const int x1 = std::min(map.width - 1, static_cast<int>(std::ceil(p.x() + r)));
+    const int y0 = std::max(0, static_cast<int>(std::floor(p.y() - r)));
+    const int y1 = std::min(map.height - 1, static_cast<int>(std::ceil(p.y() + r)));
+    for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x) {
+            if ((map.centre(x, y) - centre).squaredNorm() > radius_m * radius_m) continue;
+            const std::size_t k = map.index(x, y);
+            if (map.state[k] == GroundState::Safe && map.cell[k] >= 0) cells.push_back(map.cell[k]);
+        }
+    std::sort(cells.begin(), cells.end());
+    cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+    return cells;
+}
+
+namespace {
+
+// The cells a pick's highlight and ring lift are about: those under its disc, else its own.
+std::vector<int> pickCells(const GridAnalysis& analysis, const LandingSite& site) {
+    std::vector<int> cells = cellsUnderDisc(analysis.map, site.ground, analysis.options.vehicle_radius_m);
+    const std::size_t total = analysis.cells.size();
+    std::erase_if(cells, [&](int k) { return k < 0 || static_cast<std::size_t>(k) >= total; });
+    if (cells.empty()) cells.push_back(site.row * analysis.cols() + site.col);
+    return cells;
+}
+
+}  // namespace
+
 std::vector<int> topPickRanks(const GridAnalysis& analysis) {
     std::vector<int> ranks(analysis.cells.size(), 0);
-    std::vector<LandingSite> sites = analysis.sites;
-    std::stable_sort(sites.begin(), sites.end(),
-                     [](const LandingSite& a, const LandingSite& b) { return a.rank < b.rank; });
-    int given = 0;
-    for (const LandingSite& site : sites) {
-        if (given == kTopPickCount) break;
-        if (site.row < 0 || site.row >= analysis.rows() || site.col < 0 ||
-            site.col >= analysis.cols())
-            continue;
-        int& rank = ranks[static_cast<std::size_t>(site.row) * analysis.cols() + site.col];
-        if (rank == 0) rank = ++given;
+    int medal = 0;
+    for (int k : topPicks(analysis)) {
+        ++medal;
+        for (int cell : pickCells(analysis, analysis.sites[static_cast<std::size_t>(k)]))
+            if (static_cast<std::size_t>(cell) < ranks.size() && ranks[static_cast<std::size_t>(cell)] == 0)
+                ranks[static_cast<std::size_t>(cell)] = medal;
     }
     return ranks;
+}
+
+double planeLiftM(const CellResult& cell) {
+    return std::isfinite(cell.rms_m) && cell.rms_m > 0 ? std::min(3.0 * cell.rms_m, 0.1) : 0.0;
+}
+
+double ringLiftM(const LandingSite& site, double radius_m, std::span<const CellResult> cells,
+                 std::span<const int> under) {
+    constexpr double kClearance = 0.01;
+    double standing = std::isfinite(site.roughness_m) ? std::max(site.roughness_m, 0.0) : 0.0;
+    for (int k : under)
+        if (k >= 0 && static_cast<std::size_t>(k) < cells.size() && cells[static_cast<std::size_t>(k)].has_plane)
+            standing = std::max(standing, planeLiftM(cells[static_cast<std::size_t>(k)]));
+    const double slope = std::isfinite(site.slope_deg) ? std::clamp(site.slope_deg, 0.0, 45.0) : 0.0;
+    const double rise = std::max(radius_m, 0.0) * std::tan(slope * 3.14159265358979323846 / 180.0);
+    return kClearance + standing + rise;
+}
+
+std::vector<PickRing> pickRings(const GridAnalysis& analysis, int segments) {
+    std::vector<PickRing> rings;
+    const GroundFrame& ground = analysis.ground;
+    const double radius = analysis.options.vehicle_radius_m;
+    if (!ground.valid || !(radius > 0) || segments < 3) return rings;
+    for (int k : topPicks(analysis)) {
+        const LandingSite& site = analysis.sites[static_cast<std::size_t>(k)];
+        PickRing ring;
+        ring.rank = static_cast<int>(rings.size()) + 1;
+        ring.color = kPickColors[ring.rank - 1];
+        ring.site = k;
+        ring.radius_m = radius;
+        const std::vector<Eigen::Vector3d> edge = siteRing(site, radius, ground, segments);
+        ring.lift_m = ringLiftM(site, radius, analysis.cells, pickCells(analysis, site));
+        ring.points.reserve(edge.size());
+        for (const Eigen::Vector3d& p : edge) ring.points.push_back(p + ring.lift_m * ground.up);
+        if (analysis.camera.valid) {
+            ring.pixels.reserve(edge.size());
+            for (const Eigen::Vector3d& p : edge) {
+                const std::optional<Eigen::Vector2d> pixel = analysis.camera.project(p);
+                if (!pixel || !pixel->allFinite()) {
+                    ring.pixels.clear();  // a ring cut by the image plane: no half ellipse
+                    break;
+                }
+                ring.pixels.emplace_back(pixel->y(), pixel->x());  // project gives (row, column)
+            }
+        }
+        rings.push_back(std::move(ring));
+    }
+    return rings;
 }
 
 namespace {
@@ -122,6 +221,7 @@ ViewModel buildViewModel(const GridAnalysis& analysis, const ViewState& view) {
         if (view.mode == ViewMode::View3D && view.show_planes && v.has_plane)
             model.plane_cells.push_back(v.index);
     }
+    if (view.color == ColorMode::TopPicks) model.rings = pickRings(analysis);
     model.bar = colorBarFor(view.color, analysis.options);
     return model;
 }

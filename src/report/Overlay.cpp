@@ -1,12 +1,14 @@
 #include "landsite/report/Overlay.h"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "landsite/analysis/LandingSites.h"
 #include "landsite/core/Error.h"
 #include "landsite/io/AtomicFile.h"
 
@@ -53,18 +55,23 @@ Image makeOverlay(const Scene& scene, const GridAnalysis& analysis, const Overla
     for (int k = 0; k < marked; ++k) {
         const LandingSite& site = analysis.sites[k];
         const auto& p = analysis.cell(site.row, site.col).pixels;
-        // A site is a safe cell with safe neighbours, so the marker spans the 3x3 block.
-        const int w = p.x1 - p.x0, h = p.y1 - p.y0;
-        const cv::Point a(std::max(0, p.x0 - w), std::max(0, p.y0 - h));
-        const cv::Point b(std::min(canvas.cols - 1, p.x1 + w - 1), std::min(canvas.rows - 1, p.y1 + h - 1));
-        cv::rectangle(canvas, a, b, marker, 2);
-        const cv::Point centre((p.x0 + p.x1) / 2, (p.y0 + p.y1) / 2);
+        const int w = p.x1 - p.x0;
+        // The vehicle's disc as the camera sees it: an ellipse on tilted ground.
+        std::vector<cv::Point> outline;
+        if (analysis.camera.valid && analysis.ground.valid)
+            for (const Eigen::Vector3d& point : siteRing(site, analysis.options.vehicle_radius_m, analysis.ground))
+                if (const auto pixel = analysis.camera.project(point))
+                    outline.emplace_back(static_cast<int>(std::lround(pixel->y())), static_cast<int>(std::lround(pixel->x())));
+        cv::Point centre((p.x0 + p.x1) / 2, (p.y0 + p.y1) / 2);
+        if (analysis.camera.valid)
+            if (const auto pixel = analysis.camera.project(site.centroid))
+                centre = cv::Point(static_cast<int>(std::lround(pixel->y())), static_cast<int>(std::lround(pixel->x())));
+        if (outline.size() > 2) cv::polylines(canvas, outline, true, marker, 2, cv::LINE_AA);
         cv::drawMarker(canvas, centre, marker, cv::MARKER_CROSS, std::max(6, w / 2), 2);
+        cv::Point a = centre + cv::Point(4, -4);
         const std::string label = std::to_string(site.rank);
-        cv::putText(canvas, label, cv::Point(a.x + 3, a.y + static_cast<int>(16 * font_scale / 0.4)),
-                    cv::FONT_HERSHEY_SIMPLEX, font_scale, cv::Scalar(0, 0, 0), 3, cv::LINE_AA);
-        cv::putText(canvas, label, cv::Point(a.x + 3, a.y + static_cast<int>(16 * font_scale / 0.4)),
-                    cv::FONT_HERSHEY_SIMPLEX, font_scale, marker, 1, cv::LINE_AA);
+        cv::putText(canvas, label, a, cv::FONT_HERSHEY_SIMPLEX, font_scale, cv::Scalar(0, 0, 0), 3, cv::LINE_AA);
+        cv::putText(canvas, label, a, cv::FONT_HERSHEY_SIMPLEX, font_scale, marker, 1, cv::LINE_AA);
     }
     return fromMat(canvas);
 }

@@ -1,5 +1,6 @@
 #include "landsite/report/Report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -31,14 +32,42 @@ json cellJson(const CellResult& c) {
         j["rms_m"] = number(c.rms_m);
         j["max_residual_m"] = number(c.max_residual_m);
         j["roughness_m"] = number(c.roughness_m);
+        j["step_m"] = number(c.step_m);
+        j["obstacle_height_m"] = number(c.obstacle_height_m);
+        j["obstruction"] = c.obstruction;
         j["normal"] = vec3(c.normal);
         j["centroid"] = vec3(c.centroid);
         j["size_m"] = json::array({c.size_m.x(), c.size_m.y()});
     } else {
         for (const char* key : {"slope_deg", "slope_sigma_deg", "neighbor_deg", "kurtosis", "rms_m",
-                                "max_residual_m", "roughness_m", "normal", "centroid", "size_m"})
+                                "max_residual_m", "roughness_m", "step_m", "obstacle_height_m", "obstruction",
+                                "normal", "centroid", "size_m"})
             j[key] = nullptr;
     }
+    return j;
+}
+
+json frameJson(const GroundFrame& g) {
+    if (!g.valid) return {{"valid", false}, {"inlier_cells", g.inlier_cells}, {"fitted_cells", g.fitted_cells}};
+    return {{"valid", true},
+            {"up", vec3(g.up)},
+            {"camera_height_m", g.camera_height_m},
+            {"camera_tilt_deg", g.camera_tilt_deg},
+            {"origin", vec3(g.origin)},
+            {"axis_u", vec3(g.axis_u)},
+            {"axis_v", vec3(g.axis_v)},
+            {"inlier_cells", g.inlier_cells},
+            {"fitted_cells", g.fitted_cells}};
+}
+
+// The frame the sites stand on, and the scene's own ground plane with how far it leans from the
+// vertical the slopes were judged against.
+json groundJson(const GroundFrame& used, const GroundFrame& estimated) {
+    json j = frameJson(used);
+    j["estimated"] = frameJson(estimated);
+    if (used.valid && estimated.valid)
+        j["estimated"]["slope_deg"] =
+            std::acos(std::clamp(std::abs(used.up.dot(estimated.up)), 0.0, 1.0)) * 57.29577951308232;
     return j;
 }
 
@@ -64,8 +93,15 @@ json makeReport(const Scene& scene, const GridAnalysis& analysis, const ReportTi
                          {"row", s.row},
                          {"col", s.col},
                          {"centroid", vec3(s.centroid)},
+                         {"ground", json::array({s.ground.x(), s.ground.y()})},
+                         {"radius_m", number(s.radius_m)},
                          {"clearance_m", number(s.clearance_m)},
-                         {"score", number(s.score)}});
+                         {"obstacle_distance_m", number(s.obstacle_distance_m)},
+                         {"distance_m", number(s.distance_m)},
+                         {"slope_deg", number(s.slope_deg)},
+                         {"roughness_m", number(s.roughness_m)},
+                         {"score", number(s.score)},
+                         {"reasons", s.reasons}});
     return {
         {"format", kReportFormat},
         {"scene",
@@ -82,7 +118,15 @@ json makeReport(const Scene& scene, const GridAnalysis& analysis, const ReportTi
           {"min_points", o.min_points},
           {"slope_confidence", o.slope_confidence},
           {"fit", toString(o.fit)},
-          {"up", vec3(o.up)}}},
+          {"up", vec3(o.up)},
+          {"up_auto", o.up_auto},
+          {"name", toString(o.criteria)},
+          {"max_step_m", o.max_step_m},
+          {"max_kurtosis", number(o.max_kurtosis)},
+          {"vehicle_radius_m", o.vehicle_radius_m},
+          {"margin_m", o.margin_m},
+          {"max_obstacle_m", o.max_obstacle_m}}},
+        {"ground", groundJson(analysis.ground, analysis.estimated_ground)},
         {"timing_ms", {{"load", timing.load_ms}, {"analyze", timing.analyze_ms}}},
         {"counts",
          {{"safe", analysis.count(Verdict::Safe)},
@@ -137,19 +181,34 @@ std::string formatSummary(const Scene& scene, const GridAnalysis& analysis, cons
     std::snprintf(line, sizeof line, "cells: %d safe, %d unsafe, %d unknown\n", analysis.count(Verdict::Safe),
                   analysis.count(Verdict::Unsafe), analysis.count(Verdict::Unknown));
     out += line;
+    const GroundFrame& g = analysis.ground;
+    if (g.valid) {
+        std::snprintf(line, sizeof line, "ground: camera %.2f m above it, tilted %.1f deg%s\n", g.camera_height_m,
+                      g.camera_tilt_deg, o.up_auto ? " (vertical from the ground plane)" : "");
+        out += line;
+    } else {
+        out += "ground: no plane found (too few cells with planes agree)\n";
+    }
     const int shown = std::min<int>(top_sites, static_cast<int>(analysis.sites.size()));
     if (shown == 0) {
-        out += "no landing site: no safe cell has safe neighbours all round\n";
+        if (o.criteria == Criteria::Thesis) {
+            out += "no landing site: no safe cell\n";
+        } else {
+            std::snprintf(line, sizeof line,
+                          "no landing site: no disc of %.2f m radius holds only safe ground with no obstruction "
+                          "within %.2f m more\n",
+                          o.vehicle_radius_m, o.margin_m);
+            out += line;
+        }
     } else {
-        out += "top landing sites (camera frame, metres):\n";
+        out += "top landing sites (ground u, v from the point below the camera, metres):\n";
         for (int k = 0; k < shown; ++k) {
             const LandingSite& s = analysis.sites[k];
-            const CellResult& c = analysis.cell(s.row, s.col);
             std::snprintf(line, sizeof line,
-                          "  %d. cell (%d, %d) at (%+.3f, %+.3f, %.3f), clearance %.2f m, slope %.1f deg, "
-                          "roughness %.3f m\n",
-                          s.rank, s.row, s.col, s.centroid.x(), s.centroid.y(), s.centroid.z(), s.clearance_m,
-                          c.slope_deg, c.roughness_m);
+                          "  %d. (%+.2f, %+.2f), %.2f m away, clear radius %.2f m, slope %.1f deg, roughness "
+                          "%.3f m, score %.3f\n",
+                          s.rank, s.ground.x(), s.ground.y(), s.distance_m, s.clearance_m, s.slope_deg,
+                          s.roughness_m, s.score);
             out += line;
         }
     }

@@ -73,7 +73,22 @@ INSTANTIATE_TEST_SUITE_P(
                       BadOption{"confidence NaN", [](AnalysisOptions& o) { o.slope_confidence = kNan; },
                                 "--slope-confidence"},
                       BadOption{"threads -1", [](AnalysisOptions& o) { o.threads = -1; }, "--threads"},
-                      BadOption{"sites -1", [](AnalysisOptions& o) { o.max_sites = -1; }, "--max-sites"}));
+                      BadOption{"sites -1", [](AnalysisOptions& o) { o.max_sites = -1; }, "--max-sites"},
+                      BadOption{"step 0", [](AnalysisOptions& o) { o.max_step_m = 0; }, "--max-step"},
+                      BadOption{"kurtosis inf", [](AnalysisOptions& o) { o.max_kurtosis = kInf; }, "--max-kurtosis"},
+                      BadOption{"radius 0", [](AnalysisOptions& o) { o.vehicle_radius_m = 0; }, "--vehicle-radius"},
+                      BadOption{"margin -1", [](AnalysisOptions& o) { o.margin_m = -1; }, "--margin"},
+                      BadOption{"margin NaN", [](AnalysisOptions& o) { o.margin_m = kNan; }, "--margin"},
+                      BadOption{"obstacle 0", [](AnalysisOptions& o) { o.max_obstacle_m = 0; }, "--max-obstacle"}));
+
+TEST(Criteria, NamesRoundTripAndUnknownNamesTheFlag) {
+    for (Criteria c : {Criteria::Landsite, Criteria::Thesis}) EXPECT_EQ(parseCriteria(toString(c)), c);
+    EXPECT_THROW(parseCriteria("nasa"), OptionsError);
+    AnalysisOptions o;
+    EXPECT_TRUE(std::isnan(o.max_kurtosis));  // the kurtosis test is off unless asked for
+    o.max_kurtosis = 3.0;
+    EXPECT_NO_THROW(o.check());
+}
 
 TEST(FitMethod, NamesRoundTrip) {
     for (FitMethod m : {FitMethod::Tls, FitMethod::Ols, FitMethod::Disparity})

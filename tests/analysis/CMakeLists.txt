@@ -7,4 +7,7 @@ landsite_add_test(landsite_analysis_tests
     LandingSites_test.cpp
     GridAnalysis_test.cpp
   LIBS landsite_analysis)
+landsite_add_test(landsite_ground_memory_tests
+  SOURCES GroundMemory_test.cpp
+  LIBS landsite_analysis)
 include(${CMAKE_CURRENT_SOURCE_DIR}/acceptance.cmake)

@@ -76,13 +76,24 @@ TEST(GridAnalysis, LevelGroundIsSafeEverywhere) {
     }
     // Gaussian noise: each cell's kurtosis scatters by sqrt(24 / 1600) = 0.12, their mean by 0.01.
     EXPECT_NEAR(kurtosis_sum / a.cells.size(), 0.0, 0.05);
+    // The ground 3 m below, seen straight down.
+    ASSERT_TRUE(a.ground.valid);
+    EXPECT_NEAR(a.ground.camera_height_m, 3.0, 0.01);
+    EXPECT_LT(a.ground.camera_tilt_deg, 0.5);
+    EXPECT_TRUE(a.ground.up.isApprox(Vector3d(0, 0, -1), 1e-9));  // the given vertical, toward the camera
+    ASSERT_TRUE(a.estimated_ground.valid);
+    EXPECT_LT(a.estimated_ground.camera_tilt_deg, 0.1);
+    ASSERT_TRUE(a.camera.valid);
+    EXPECT_NEAR(a.camera.fx, 500.0, 0.5);
     ASSERT_FALSE(a.sites.empty());
-    // The middle of 12 x 16 cells: rows 5-6, columns 7-8, 5.5 cells from the top and bottom edges.
+    // The point below the camera, the image centre: 1.44 m (240 pixels at 3 m) from the top and
+    // bottom of the view, to within a raster pixel (a third of a cell, 0.08 m).
     const LandingSite& best = a.sites.front();
+    EXPECT_LT(best.ground.norm(), 0.08);
     EXPECT_TRUE(best.row == 5 || best.row == 6);
-    EXPECT_TRUE(best.col >= 5 && best.col <= 10);
-    EXPECT_DOUBLE_EQ(best.clearance_cells, 5.5);
-    EXPECT_NEAR(best.clearance_m, 5.5 * 0.234, 0.03);
+    EXPECT_TRUE(best.col == 7 || best.col == 8);
+    EXPECT_NEAR(best.clearance_m, 1.44, 0.08);
+    EXPECT_NEAR(best.centroid.z(), 3.0, 0.01);
     EXPECT_LE(a.sites.size(), static_cast<std::size_t>(a.options.max_sites));
 }
 
@@ -109,8 +120,82 @@ TEST(GridAnalysis, ABoxEdgeIsTooRough) {
             EXPECT_EQ(c.verdict, Verdict::Safe) << c.row << "," << c.col;
         }
     }
-    for (const LandingSite& s : a.sites)
+    // The box stands 0.4 m high: an obstruction, and no site comes within radius + margin of it.
+    // Its footprint on the ground at 3 m: x in [-0.42, 0.42], y in [-0.3, 0.3].
+    for (const LandingSite& s : a.sites) {
         EXPECT_TRUE(s.row < 3 || s.row > 8 || s.col < 5 || s.col > 10) << "site " << s.row << "," << s.col;
+        const double dx = std::max(0.0, std::abs(s.ground.x()) - 0.42), dy = std::max(0.0, std::abs(s.ground.y()) - 0.3);
+        EXPECT_GE(std::hypot(dx, dy), a.options.vehicle_radius_m + a.options.margin_m - 0.1)
+            << "site at " << s.ground.transpose();
+    }
+    EXPECT_TRUE(a.cell(5, 7).obstruction || a.cell(4, 7).obstruction);
+}
+
+// Level ground 3 m below with the right half raised by `rise`: the edge falls between columns 7
+// and 8, so no cell straddles it and only the step between their planes shows it.
+Scene raisedHalf(double rise) {
+    Scene scene = test::emptyScene(kCam);
+    std::mt19937 rng(4);
+    test::addPlane(scene, kCam, Vector3d(0, 0, 1), 3.0, {0, 320, 0, 480}, 1e-4, rng);
+    test::addPlane(scene, kCam, Vector3d(0, 0, 1), 3.0 - rise, {320, 640, 0, 480}, 1e-4, rng);
+    return scene;
+}
+
+TEST(GridAnalysis, AStepBetweenCellsIsAStepAndATallOneAnObstruction) {
+    const GridAnalysis low = analyzeScene(raisedHalf(0.08), coarse());
+    for (const CellResult& c : low.cells) {
+        const bool edge = c.col == 7 || c.col == 8;
+        EXPECT_EQ(c.verdict, edge ? Verdict::Unsafe : Verdict::Safe) << c.row << "," << c.col;
+        EXPECT_EQ(c.reasons, edge ? static_cast<std::uint32_t>(kStep) : 0u) << c.row << "," << c.col;
+        EXPECT_NEAR(c.step_m, edge ? 0.08 : 0.0, 0.005) << c.row << "," << c.col;
+        EXPECT_FALSE(c.obstruction);  // 0.08 m is under max_obstacle (0.10)
+    }
+    const GridAnalysis tall = analyzeScene(raisedHalf(0.15), coarse());
+    for (const CellResult& c : tall.cells) {
+        // Only the higher side of the edge stands above its surroundings.
+        EXPECT_EQ(c.obstruction, c.col == 8) << c.row << "," << c.col;
+        EXPECT_NEAR(c.obstacle_height_m, c.col == 8 ? 0.15 : 0.0, 0.01) << c.row << "," << c.col;
+    }
+    // The thesis's criteria see two level planes and call every cell safe.
+    AnalysisOptions thesis = coarse();
+    thesis.criteria = Criteria::Thesis;
+    EXPECT_EQ(analyzeScene(raisedHalf(0.15), thesis).count(Verdict::Safe), 12 * 16);
+}
+
+TEST(GridAnalysis, KurtosisIsATestOnlyWhenAsked) {
+    Scene scene = groundScene(1e-4);
+    AnalysisOptions o = coarse();
+    const GridAnalysis a = analyzeScene(scene, o);
+    std::vector<CellResult> cells = a.cells;
+    cells[3 * 16 + 4].kurtosis = 6.0;  // a spiky cell
+    judgeCells(cells, o);
+    EXPECT_EQ(cells[3 * 16 + 4].verdict, Verdict::Safe);
+    o.max_kurtosis = 3.0;
+    judgeCells(cells, o);
+    EXPECT_EQ(cells[3 * 16 + 4].verdict, Verdict::Unsafe);
+    EXPECT_EQ(cells[3 * 16 + 4].reasons, static_cast<std::uint32_t>(kKurtosis));
+    EXPECT_EQ(std::count_if(cells.begin(), cells.end(), [](const CellResult& c) { return c.verdict == Verdict::Safe; }),
+              12 * 16 - 1);
+    o.criteria = Criteria::Thesis;  // which never had it
+    judgeCells(cells, o);
+    EXPECT_EQ(cells[3 * 16 + 4].verdict, Verdict::Safe);
+}
+
+TEST(GridAnalysis, AutoUpJudgesAgainstTheGroundPlane) {
+    // Ground tilted 30 degrees to the camera: too steep against the optical axis, level against
+    // the ground it finds.
+    std::mt19937 rng(5);
+    Scene scene = test::emptyScene(kCam);
+    const Vector3d n = test::tiltedNormal(Vector3d(0, 0, 1), 30.0, 0.0);
+    test::addPlane(scene, kCam, n, 3.0 * n.z(), kWholeImage, 1e-4, rng);
+    AnalysisOptions o = coarse();
+    EXPECT_EQ(analyzeScene(scene, o).count(Verdict::Safe), 0);
+    o.up_auto = true;
+    const GridAnalysis a = analyzeScene(scene, o);
+    EXPECT_EQ(a.count(Verdict::Safe), 12 * 16);
+    EXPECT_NEAR(a.ground.camera_tilt_deg, 30.0, 0.1);
+    EXPECT_LT(std::acos(std::min(1.0, std::abs(a.options.up.dot(n)))), 0.002);
+    EXPECT_FALSE(a.sites.empty());
 }
 
 TEST(GridAnalysis, SteepGroundIsTooSteep) {
@@ -378,6 +463,7 @@ TEST(GridAnalysis, NamesOfVerdictsAndReasons) {
               (std::vector<std::string>{"too_few_points", "too_rough", "no_neighbors"}));
     EXPECT_EQ(reasonNames(kNoPlane | kTooSteep | kSlopeUncertain | kNeighborsDiffer),
               (std::vector<std::string>{"no_plane", "too_steep", "slope_uncertain", "neighbors_differ"}));
+    EXPECT_EQ(reasonNames(kStep | kKurtosis), (std::vector<std::string>{"step", "kurtosis"}));
     EXPECT_TRUE(reasonNames(0).empty());
 }
 

@@ -103,6 +103,11 @@ TEST(ObstacleAcceptance, ClearFlatAreasAreFound) {
     const SyntheticScene s = makeScene(spec);
     AnalysisOptions options = grid(30);
     options.max_sites = 1000;  // every site, not the ten best
+    // The model's clear areas are 1.05 x 0.57 m and 0.8 x 0.6 m: the default vehicle (a 0.5 m
+    // radius) fits in neither, and the analysis rightly finds no site for it. A small one fits.
+    EXPECT_TRUE(analyzeScene(s.scene, options).sites.empty());
+    options.vehicle_radius_m = 0.2;
+    options.margin_m = 0.05;
     const GridAnalysis a = analyzeScene(s.scene, options);
     ASSERT_FALSE(s.truth.clear_areas.empty());
     for (const ClearArea& area : s.truth.clear_areas) {
@@ -118,7 +123,7 @@ TEST(ObstacleAcceptance, ClearFlatAreasAreFound) {
         EXPECT_GT(safe, cells / 2) << area.name << ": " << safe << " of " << cells << " cells safe";
         EXPECT_GE(3 * safe, 2 * judged) << area.name << ": " << safe << " of " << judged << " judged cells safe";
         int sites = 0;
-        for (const LandingSite& l : a.sites) sites += cellInside(s.truth, a.cell(l.row, l.col).pixels, area);
+        for (const LandingSite& l : a.sites) sites += area.contains(l.centroid.x(), l.centroid.y());
         EXPECT_GT(sites, 0) << "no landing site in the clear area " << area.name;
         std::printf("clear area %s: %d of %d cells safe (%d judged), %d landing sites\n", area.name.c_str(), safe,
                     cells, judged, sites);

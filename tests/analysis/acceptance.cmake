@@ -4,7 +4,12 @@
 if(TARGET landsite_analysis AND TARGET landsite_synth)
   landsite_add_test(landsite_acceptance_tests
     SOURCES ${CMAKE_CURRENT_LIST_DIR}/SceneAcceptance_test.cpp
-    LIBS landsite_analysis landsite_synth)
+    LIBS landsite_analysis landsite_synth landsite_evaluation)
   add_executable(landsite_fit_accuracy ${CMAKE_CURRENT_LIST_DIR}/FitAccuracy.cpp)
-  target_link_libraries(landsite_fit_accuracy PRIVATE landsite_analysis landsite_synth)
+  target_link_libraries(landsite_fit_accuracy PRIVATE landsite_analysis landsite_synth landsite_evaluation)
+endif()
+if(TARGET landsite_analysis AND TARGET landsite_synth)
+  landsite_add_test(landsite_ground_tests
+    SOURCES ${CMAKE_CURRENT_LIST_DIR}/GroundFrame_test.cpp
+    LIBS landsite_analysis landsite_synth landsite_evaluation)
 endif()

@@ -1,5 +1,7 @@
 #include "landsite/app/CellSummary.h"
 
+#include <limits>
+
 #include <gtest/gtest.h>
 
 #include "landsite/analysis/GridAnalysis.h"
@@ -52,6 +54,43 @@ TEST(CellSummary, MissingFiguresReadNotAvailable) {
     CellResult lonely = flatCell();
     lonely.neighbor_deg.reset();
     EXPECT_NE(describeCell(lonely).find("neighbour n/a, kurtosis 0.35"), std::string::npos);
+}
+
+LandingSite sampleSite() {
+    LandingSite s;
+    s.rank = 1;
+    s.row = 14;
+    s.col = 15;
+    s.ground = {0.013, -0.162};
+    s.radius_m = 0.344;
+    s.clearance_m = 0.344;
+    s.obstacle_distance_m = std::numeric_limits<double>::infinity();
+    s.distance_m = 0.1625;
+    s.slope_deg = 6.27;
+    s.roughness_m = 0.0251;
+    s.score = 0.1584;
+    s.reasons = {"clear_disc", "level"};
+    return s;
+}
+
+TEST(CellSummary, SiteColumnsGiveThePlaceOnTheGroundItsRoomDistanceAndScore) {
+    const SiteColumns c = siteColumns(sampleSite());
+    EXPECT_EQ(c.ground, "(+0.01, -0.16) m");
+    EXPECT_EQ(c.clear_radius, "0.34 m");
+    EXPECT_EQ(c.distance, "0.16 m");
+    EXPECT_EQ(c.score, "0.158");
+}
+
+TEST(CellSummary, DescribesASiteWithItsReasons) {
+    LandingSite s = sampleSite();
+    EXPECT_EQ(describeSite(s),
+              "site 1: ground (+0.01, -0.16) m, clear radius 0.34 m, 0.16 m away, slope 6.3\xC2\xB0, "
+              "roughness 25.1 mm, score 0.158 (clear_disc, level)");
+    s.obstacle_distance_m = 0.8;
+    s.reasons.clear();
+    EXPECT_EQ(describeSite(s),
+              "site 1: ground (+0.01, -0.16) m, clear radius 0.34 m, obstruction 0.80 m away, 0.16 m away, "
+              "slope 6.3\xC2\xB0, roughness 25.1 mm, score 0.158");
 }
 
 TEST(CellSummary, TheTitleNamesTheSceneAndTheLastSelectedCell) {

@@ -313,6 +313,47 @@ TEST_F(ViewerSessionTest, LiveModeDeliversSuccessiveFramesWithStageTimes) {
     EXPECT_EQ(session.capturedFrames(), frames);
 }
 
+TEST_F(ViewerSessionTest, LiveFramesShowTheMemorysSites) {
+    // Two frames of the same ground; in the second the cell under the first frame's best site, the
+    // middle of the left column, has no points (unknown), which moves that frame's own best site.
+    const Scene first = test::makeRampScene(200, 150, 1215000001, 7);
+    Scene second = test::makeRampScene(200, 150, 1215000002, 8);
+    std::erase_if(second.points, [](const Point& p) { return p.j < 40 && p.i >= 60 && p.i < 90; });
+    const GridAnalysis first_alone = analyzeScene(first, fiveByFive());
+    const GridAnalysis second_alone = analyzeScene(second, fiveByFive());
+    ASSERT_FALSE(first_alone.sites.empty());
+    ASSERT_FALSE(second_alone.sites.empty());
+    ASSERT_GT((second_alone.sites[0].ground - first_alone.sites[0].ground).norm(), 0.3);
+
+    const auto replay = folder.path() / "descent";
+    std::filesystem::create_directory(replay);
+    writeDataSet(first, replay / "1.ppm");
+    writeDataSet(second, replay / "2.ppm");
+    ViewerSession session(fiveByFive(), folder.path());
+    CaptureSetup setup;
+    setup.source = "replay:" + replay.string();
+    ASSERT_TRUE(session.setCaptureSource(setup));
+    session.setLive(true);
+    const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (session.capturedFrames() < 2 && std::chrono::steady_clock::now() < give_up) {
+        session.poll();
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    ASSERT_EQ(session.capturedFrames(), 2u);
+    EXPECT_EQ(session.memory().frames(), 2);
+    ASSERT_NE(session.analysis(), nullptr);
+    ASSERT_FALSE(session.analysis()->sites.empty());
+    // The memory still holds that cell as safe: the first frame's choice stands.
+    const LandingSite& shown = session.analysis()->sites[0];
+    EXPECT_LT((shown.ground - first_alone.sites[0].ground).norm(), 0.05);
+    EXPECT_EQ(shown.rank, 1);
+    EXPECT_GE(shown.row, 0);
+    settle(session);  // the replay has ended: live mode goes off
+
+    session.setLive(true);  // a fresh descent forgets the last
+    EXPECT_EQ(session.memory().frames(), 0);
+}
+
 TEST(ViewerSession, BadStartingLimitsThrow) {
     AnalysisOptions bad;
     bad.max_slope_deg = 0;

@@ -2,6 +2,7 @@
 // report on stdout, and outputs that are never overwritten silently.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -43,17 +44,47 @@ protected:
     const fs::path& dir_ = folder_.path();
 };
 
+// The bundled scene is the thesis's model site: its clear ground holds a small vehicle's disc,
+// not the default 0.5 m one.
+const std::string kSmallVehicle = " --vehicle-radius 0.25 --margin 0.1";
+
 TEST_F(AnalyzeCommand, SummaryOfTheBundledScene) {
-    const CommandRun run = landsite("analyze " + kScene + " --grid 15x15");
+    const CommandRun run = landsite("analyze " + kScene + " --grid 15x15" + kSmallVehicle);
     ASSERT_EQ(run.status, 0) << run.out;
     EXPECT_NE(run.out.find("51716 points, 320x240 image"), std::string::npos) << run.out;
     EXPECT_NE(run.out.find("grid 15x15, disparity fit"), std::string::npos) << run.out;
+    EXPECT_NE(run.out.find("ground: camera 2.4"), std::string::npos) << run.out;
     EXPECT_NE(run.out.find("top landing sites"), std::string::npos) << run.out;
-    EXPECT_NE(run.out.find("  1. cell ("), std::string::npos) << run.out;
+    EXPECT_NE(run.out.find("  1. ("), std::string::npos) << run.out;
+}
+
+TEST_F(AnalyzeCommand, TheDefaultVehicleFindsNoRoomOnTheModelAndSaysSo) {
+    const CommandRun run = landsite("analyze " + kScene + " --grid 15x15");
+    ASSERT_EQ(run.status, 0) << run.out;
+    EXPECT_NE(run.out.find("no landing site: no disc of 0.50 m radius"), std::string::npos) << run.out;
+}
+
+TEST_F(AnalyzeCommand, VehicleAndCriteriaFlagsAreCheckedAndReported) {
+    CommandRun run = landsite("analyze " + kScene + " --grid 15x15 --up auto --criteria thesis --max-kurtosis 4 --json -");
+    ASSERT_EQ(run.status, 0) << run.out;
+    const auto report = nlohmann::json::parse(run.out);
+    EXPECT_EQ(report["criteria"]["name"], "thesis");
+    EXPECT_EQ(report["criteria"]["up_auto"], true);
+    EXPECT_DOUBLE_EQ(report["criteria"]["max_kurtosis"].get<double>(), 4.0);
+    EXPECT_TRUE(report["ground"]["valid"].get<bool>());
+    EXPECT_LT(report["ground"]["camera_tilt_deg"].get<double>(), 3.0);
+    EXPECT_FALSE(report["sites"].empty());  // the thesis's criteria: every safe cell can be one
+    EXPECT_EQ(report["sites"][0]["reasons"][0], "safe_cell");
+    for (const std::string bad : {"--vehicle-radius 0", "--margin -1", "--criteria nasa", "--up sideways",
+                                  "--max-kurtosis lots", "--max-step 0"}) {
+        run = landsite("analyze " + kScene + " " + bad);
+        EXPECT_NE(run.status, 0) << bad;
+        EXPECT_EQ(std::count(run.out.begin(), run.out.end(), '\n'), 1) << bad << ": " << run.out;
+    }
 }
 
 TEST_F(AnalyzeCommand, JsonOnStdoutIsTheWholeReport) {
-    const CommandRun run = landsite("analyze " + kScene + " --grid 15x15 --json -");
+    const CommandRun run = landsite("analyze " + kScene + " --grid 15x15 --json -" + kSmallVehicle);
     ASSERT_EQ(run.status, 0) << run.out;
     const auto report = nlohmann::json::parse(run.out);
     EXPECT_EQ(report["format"], "landsite.report/1");
@@ -71,11 +102,13 @@ TEST_F(AnalyzeCommand, JsonOnStdoutIsTheWholeReport) {
     }
     EXPECT_EQ(report["counts"]["safe"], safe);
     ASSERT_FALSE(report["sites"].empty());
-    // The best site lies on the ground, 2.44 m below the camera, and is a safe cell.
+    // The best site lies on the ground, 2.44 m below the camera, on a safe cell, its disc clear.
     const auto& best = report["sites"][0];
     EXPECT_NEAR(best["centroid"][2].get<double>(), 2.44, 0.03);
     const int k = best["row"].get<int>() * 15 + best["col"].get<int>();
     EXPECT_EQ(report["cells"][k]["verdict"], "safe");
+    EXPECT_GE(best["clearance_m"].get<double>(), 0.25);
+    EXPECT_GE(best["obstacle_distance_m"].is_null() ? 1e9 : best["obstacle_distance_m"].get<double>(), 0.35);
 }
 
 TEST_F(AnalyzeCommand, WritesOutputsOnceAndRefusesToOverwrite) {

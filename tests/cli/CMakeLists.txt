@@ -2,3 +2,7 @@ landsite_add_test(landsite_cli_tests
   SOURCES AnalyzeCommand_test.cpp
   LIBS landsite_io nlohmann_json::nlohmann_json)
 add_dependencies(landsite_cli_tests landsite)
+landsite_add_test(landsite_sequence_cli_tests
+  SOURCES SequenceCommand_test.cpp
+  LIBS nlohmann_json::nlohmann_json)
+add_dependencies(landsite_sequence_cli_tests landsite)

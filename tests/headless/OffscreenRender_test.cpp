@@ -13,6 +13,7 @@
 #include "landsite/headless/OffscreenContext.h"
 #include "landsite/render/Camera.h"
 #include "landsite/render/ColorBarImage.h"
+#include "landsite/render/RankLabel.h"
 #include "landsite/render/Renderer.h"
 #include "landsite/render/ViewModel.h"
 
@@ -249,12 +250,16 @@ TEST_F(OffscreenRender, ColorBarEndsHaveTheMapsEndColours) {
 TEST_F(OffscreenRender, TopPicksShowAndTheColourBarKeepsOffThem) {
     const Scene scene = foldScene(false);
     GridAnalysis analysis = analyzeScene(scene, foldOptions());
-    // The best site in the top-right cell, where the bar would go.
+    // The best site in the top-right cell, where the bar would go; with no ground map the
+    // highlight is that cell alone.
     LandingSite best;
     best.rank = 1;
     best.row = 0;
     best.col = kCols - 1;
+    best.centroid = analysis.cell(best.row, best.col).centroid;
+    best.ground = analysis.ground.toGround(best.centroid);
     analysis.sites = {best};
+    analysis.map = GroundMap();
     renderer_->setScene(scene, analysis);
     ViewState view;
     view.color = ColorMode::TopPicks;
@@ -270,6 +275,113 @@ TEST_F(OffscreenRender, TopPicksShowAndTheColourBarKeepsOffThem) {
     const Rgb8 dimmed = blend({128, 128, 128}, kDimmedColor, view.tint_opacity);
     EXPECT_LT(corner.g, dimmed.g - 20) << "no panel in the bottom-right corner";
     EXPECT_LT(bar.image.height + 2 * kColorBarMargin, h);
+}
+
+// The site of the ring tests: on the flat ground 3 m below the camera, at image point (40, 60)
+// (continuous pixel coordinates: pixel (i, j) spans [j, j + 1) x [i, i + 1)).
+GridAnalysis withFlatSite(const Scene& scene) {
+    GridAnalysis analysis = analyzeScene(scene, foldOptions());
+    const Eigen::Vector3d on_ground((40.0 - kCx) / kF * kHeight, (60.0 - kCy) / kF * kHeight, kHeight);
+    LandingSite site;
+    site.rank = 1;
+    site.row = 3;
+    site.col = 2;
+    site.centroid = on_ground;
+    site.ground = analysis.ground.toGround(on_ground);
+    analysis.sites = {site};
+    return analysis;
+}
+
+bool isDark(Rgb8 c) { return c.r < 60 && c.g < 60 && c.b < 60; }
+
+// Along the row or column through (x, y), from `from` to `to` pixels off it: does a pixel within
+// `band` of the ring's `radius` have the medal colour, with dark outline pixels both sides?
+::testing::AssertionResult ringCrossing(const Picture& pic, int cx, int cy, int dx, int dy, double radius,
+                                        Rgb8 medal) {
+    bool coloured = false, dark_inside = false, dark_outside = false;
+    for (int d = static_cast<int>(radius) - 6; d <= static_cast<int>(radius) + 6; ++d) {
+        const Rgb8 c = pic.at(cx + d * dx, cy + d * dy);
+        const double off = d + 0.5 - radius;  // the pixel's centre from the ring line
+        if (std::abs(off) <= 1.5 && near(c, medal, 2)) coloured = true;
+        if (isDark(c) && off < 0) dark_inside = true;
+        if (isDark(c) && off > 0) dark_outside = true;
+    }
+    if (coloured && dark_inside && dark_outside) return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure() << "direction (" << dx << "," << dy << "): medal " << coloured
+                                         << ", outline inside " << dark_inside << ", outside " << dark_outside;
+}
+
+TEST_F(OffscreenRender, TopPicksDrawTheVehicleDiscAsARingIn2D) {
+    const Scene scene = foldScene(false);
+    const GridAnalysis analysis = withFlatSite(scene);
+    ASSERT_TRUE(analysis.ground.valid);
+    ASSERT_TRUE(analysis.camera.valid);
+    ASSERT_NEAR(analysis.ground.camera_height_m, kHeight, 0.01);
+    renderer_->setScene(scene, analysis);
+    ViewState view;
+    view.color = ColorMode::TopPicks;
+    view.show_color_bar = false;
+    const int w = 3 * kW, h = 3 * kH;
+    const Picture pic = render(view, w, h);
+    // The disc of 0.5 m 3 m away is 160 x 0.5 / 3 = 26.7 image pixels across, 80 window pixels
+    // at this scale, about window (120, 180).
+    const double radius = 3.0 * kF * 0.5 / kHeight;
+    const Rgb8 medal = toRgb8(kPickColors[0]);
+    EXPECT_TRUE(ringCrossing(pic, 120, 180, 1, 0, radius, medal));
+    EXPECT_TRUE(ringCrossing(pic, 120, 180, -1, 0, radius, medal));
+    EXPECT_TRUE(ringCrossing(pic, 120, 180, 0, 1, radius, medal));
+    EXPECT_TRUE(ringCrossing(pic, 120, 180, 0, -1, radius, medal));
+    // Inside, the safe cells under the disc are tinted in the medal colour, not painted with it.
+    const float strength = std::min(1.0f, 1.5f * view.tint_opacity);
+    EXPECT_TRUE(near(pic.at(120 + 10, 180 + 10), blend({128, 128, 128}, kPickColors[0], strength), 2));
+    // The rank beside it, up and right: a dark panel holding the digit in the medal colour.
+    std::vector<WindowPoint> ring;
+    for (int k = 0; k < 48; ++k)
+        ring.push_back({static_cast<float>(120 + radius * std::cos(2 * M_PI * k / 48)),
+                        static_cast<float>(180 + radius * std::sin(2 * M_PI * k / 48))});
+    const RgbaImage label = drawRankLabel(1, kPickColors[0], rankLabelScale(w, h));
+    const WindowPoint at = placeRankLabel(ring, label.width, label.height, w, h).value();
+    const int lx = static_cast<int>(std::lround(at.x)), ly = static_cast<int>(std::lround(at.y));
+    int digit = 0;
+    for (int y = ly + 1; y < ly + label.height - 1; ++y)
+        for (int x = lx + 1; x < lx + label.width - 1; ++x) digit += near(pic.at(x, y), medal, 2);
+    EXPECT_GT(digit, 20) << "no '1' in the medal colour at " << lx << "," << ly;
+    EXPECT_TRUE(isDark(pic.at(lx + 1, ly + 1)));
+}
+
+TEST_F(OffscreenRender, TopPicksRingIn3DIsLiftedOverTheCloud) {
+    const Scene scene = foldScene(false);
+    const GridAnalysis analysis = withFlatSite(scene);
+    renderer_->setScene(scene, analysis);
+    ViewState view;
+    view.mode = ViewMode::View3D;
+    view.color = ColorMode::TopPicks;
+    view.show_color_bar = false;
+    view.show_planes = false;  // the grey cloud alone under the ring
+    view.camera = fitCameraToScene(scene, static_cast<float>(kW) / kH);
+    view.camera.pitch = 20.0f;  // obliquely, so that a ring at the cloud's depth would be hidden
+    const int w = 3 * kW, h = 3 * kH;
+    const ViewModel model = buildViewModel(analysis, view);
+    ASSERT_EQ(model.rings.size(), 1u);
+    EXPECT_GT(model.rings[0].lift_m, 0.0);
+    const glm::mat4 m = projectionMatrix(view.camera, static_cast<float>(w) / h) * viewMatrix(view.camera);
+    Picture pic = render(view, w, h);
+    const Rgb8 medal = toRgb8(kPickColors[0]);
+    int shown = 0;
+    for (int k = 0; k < 48; k += 6) {
+        const Eigen::Vector3d& p = model.rings[0].points[k];
+        const glm::vec4 c = m * glm::vec4(p.x(), p.y(), p.z(), 1.0);
+        const int x = static_cast<int>((c.x / c.w * 0.5 + 0.5) * w), y = static_cast<int>((0.5 - c.y / c.w * 0.5) * h);
+        shown += near(pic.at(x, y), medal, 2);
+    }
+    EXPECT_EQ(shown, 8) << "ring points hidden or misplaced";
+    // With the planes on, the ring still shows over them.
+    view.show_planes = true;
+    pic = render(view, w, h);
+    const glm::vec4 c = m * glm::vec4(model.rings[0].points[12].x(), model.rings[0].points[12].y(),
+                                      model.rings[0].points[12].z(), 1.0);
+    EXPECT_TRUE(near(pic.at(static_cast<int>((c.x / c.w * 0.5 + 0.5) * w),
+                            static_cast<int>((0.5 - c.y / c.w * 0.5) * h)), medal, 2));
 }
 
 TEST_F(OffscreenRender, ThreeDPlanesTakeTheColourModeAndHideWithB) {

@@ -5,5 +5,6 @@ landsite_add_test(landsite_render_tests
     Camera_test.cpp
     ColorBarImage_test.cpp
     ColorMap_test.cpp
+    RankLabel_test.cpp
     ViewModel_test.cpp
   LIBS landsite_render)

@@ -1,5 +1,9 @@
 #include "landsite/render/ViewModel.h"
 
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 namespace landsite {
@@ -122,6 +126,212 @@ TEST(ViewModel, TopPickRanksIgnoreSitesOutsideTheGrid) {
     const std::vector<int> ranks = topPickRanks(a);
     EXPECT_EQ(ranks[3], 1);  // the first site that is a cell
     EXPECT_EQ(std::count(ranks.begin(), ranks.end(), 0), 5);
+}
+
+// A camera `height` m above level ground, looking straight down (its optical axis along the
+// ground's down), f = 500 px, principal point (320, 240), a 4 x 4 grid of 1 m cells.
+GridAnalysis levelGround(double height) {
+    GridAnalysis a;
+    a.options.rows = 4;
+    a.options.cols = 4;
+    a.options.vehicle_radius_m = 0.5;
+    a.cells.resize(16);
+    a.ground.valid = true;
+    a.ground.up = {0, 0, -1};
+    a.ground.offset = -height;
+    a.ground.origin = {0, 0, height};
+    a.ground.axis_u = {1, 0, 0};
+    a.ground.axis_v = {0, 1, 0};
+    a.ground.camera_height_m = height;
+    a.camera.valid = true;
+    a.camera.fx = a.camera.fy = 500.0;
+    a.camera.cx = 320.0;
+    a.camera.cy = 240.0;
+    return a;
+}
+
+LandingSite siteAt(const GridAnalysis& a, int rank, Eigen::Vector2d ground) {
+    LandingSite s;
+    s.rank = rank;
+    s.row = rank;  // distinct cells
+    s.col = 0;
+    s.ground = ground;
+    s.centroid = a.ground.fromGround(ground);
+    return s;
+}
+
+TEST(ViewModel, ARingBelowALevelCameraIsACircleOfFRoverHPixels) {
+    GridAnalysis a = levelGround(4.0);
+    a.sites = {siteAt(a, 1, {0, 0})};
+    const std::vector<PickRing> rings = pickRings(a);
+    ASSERT_EQ(rings.size(), 1u);
+    const PickRing& ring = rings[0];
+    EXPECT_EQ(ring.rank, 1);
+    EXPECT_EQ(ring.color, kPickColors[0]);
+    EXPECT_DOUBLE_EQ(ring.radius_m, 0.5);
+    ASSERT_EQ(ring.pixels.size(), 48u);
+    ASSERT_EQ(ring.points.size(), 48u);
+    for (const Eigen::Vector2d& p : ring.pixels)  // 500 px x 0.5 m / 4 m about the image centre
+        EXPECT_NEAR((p - Eigen::Vector2d(320, 240)).norm(), 62.5, 1e-9);
+    // Point 0 lies along the ground's u axis, the camera's x: to the right of the centre.
+    EXPECT_NEAR(ring.pixels[0].x(), 382.5, 1e-9);
+    EXPECT_NEAR(ring.pixels[0].y(), 240.0, 1e-9);
+    // Level, smooth, no planes: lifted the bare centimetre toward the camera (z = 4 - 0.01).
+    EXPECT_NEAR(ring.lift_m, 0.01, 1e-12);
+    for (const Eigen::Vector3d& p : ring.points) {
+        EXPECT_NEAR(p.z(), 3.99, 1e-12);
+        EXPECT_NEAR(std::hypot(p.x(), p.y()), 0.5, 1e-12);
+    }
+}
+
+TEST(ViewModel, ARingOnGroundSeenObliquelyIsAnEllipseNarrowerAcrossTheViewingDirection) {
+    // The camera tilted 60 degrees about its x axis: the optical axis meets the ground 8 m away.
+    const double tilt = 60.0 * M_PI / 180.0, height = 4.0;
+    GridAnalysis a = levelGround(height);
+    a.ground.up = {0, std::sin(tilt), -std::cos(tilt)};  // unit, from the ground at the camera
+    a.ground.offset = -height;
+    a.ground.origin = -height * a.ground.up;  // the point below the camera
+    a.ground.axis_u = {1, 0, 0};
+    a.ground.axis_v = a.ground.axis_u.cross(a.ground.up);
+    const Eigen::Vector3d on_axis(0, 0, height / std::cos(tilt));
+    a.sites = {siteAt(a, 1, a.ground.toGround(on_axis))};
+    const std::vector<PickRing> rings = pickRings(a);
+    ASSERT_EQ(rings.size(), 1u);
+    const std::vector<Eigen::Vector2d>& px = rings[0].pixels;
+    ASSERT_EQ(px.size(), 48u);
+    double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
+    for (const Eigen::Vector2d& p : px) {
+        x0 = std::min(x0, p.x());
+        x1 = std::max(x1, p.x());
+        y0 = std::min(y0, p.y());
+        y1 = std::max(y1, p.y());
+    }
+    // Across the view the disc's ends are 8 m away, as the centre: f R / 8 = 31.25 px either side.
+    EXPECT_NEAR(px[0].x() - 320.0, 31.25, 1e-9);
+    EXPECT_NEAR(x1 - x0, 62.5, 0.2);  // the widest points sit a little nearer the camera
+    // Along it the disc is foreshortened by cos 60 and its near half is larger: 16.52 px toward
+    // the camera's foot (at 7.567 m), 14.82 px away (8.433 m).
+    EXPECT_NEAR(240.0 - y0, 16.52, 0.01);
+    EXPECT_NEAR(y1 - 240.0, 14.82, 0.01);
+    // The ring is lifted along the ground's up, not the optical axis.
+    const Eigen::Vector3d lifted = rings[0].points[0] - a.ground.fromGround(a.sites[0].ground + Eigen::Vector2d(0.5, 0));
+    EXPECT_NEAR((lifted - rings[0].lift_m * a.ground.up).norm(), 0.0, 1e-12);
+}
+
+TEST(ViewModel, RingLiftClearsTheRoughnessThePlanesAndTheSlope) {
+    std::vector<CellResult> cells(3);
+    cells[0].has_plane = true;
+    cells[0].rms_m = 0.01;  // its plane is drawn 3 cm toward the eye
+    cells[1].has_plane = true;
+    cells[1].rms_m = 0.002;
+    cells[2].rms_m = 0.5;   // no plane: not drawn, ignored
+    LandingSite site;
+    site.roughness_m = 0.02;
+    const std::vector<int> under = {0, 1, 2};
+    EXPECT_NEAR(ringLiftM(site, 0.5, cells, under), 0.01 + 0.03, 1e-12);
+    site.roughness_m = 0.05;
+    EXPECT_NEAR(ringLiftM(site, 0.5, cells, under), 0.01 + 0.05, 1e-12);
+    site.slope_deg = 45.0;  // a rise of one radius across it
+    EXPECT_NEAR(ringLiftM(site, 0.5, cells, under), 0.01 + 0.05 + 0.5, 1e-12);
+    EXPECT_DOUBLE_EQ(planeLiftM(cells[0]), 0.03);
+    cells[0].rms_m = 1.0;
+    EXPECT_DOUBLE_EQ(planeLiftM(cells[0]), 0.1);  // capped
+}
+
+TEST(ViewModel, TopPicksModeCarriesTheBestThreeRingsInMedalColours) {
+    GridAnalysis a = levelGround(4.0);
+    a.sites = {siteAt(a, 4, {1.5, 0}), siteAt(a, 2, {-1.5, 0}), siteAt(a, 1, {0, 0}), siteAt(a, 3, {0, 1.5})};
+    a.sites[0].row = 0;  // ranks 4 and 1 would share row 1's cell 0
+    ViewState view;
+    view.color = ColorMode::TopPicks;
+    const ViewModel m = buildViewModel(a, view);
+    ASSERT_EQ(m.rings.size(), 3u);
+    EXPECT_EQ(m.rings[0].site, 2);
+    EXPECT_EQ(m.rings[1].site, 1);
+    EXPECT_EQ(m.rings[2].site, 3);
+    for (int k = 0; k < 3; ++k) {
+        EXPECT_EQ(m.rings[k].rank, k + 1);
+        EXPECT_EQ(m.rings[k].color, kPickColors[k]);
+    }
+    // The second ring 1.5 m to the left: 187.5 px left of the centre.
+    double mean_x = 0;
+    for (const Eigen::Vector2d& p : m.rings[1].pixels) mean_x += p.x() / m.rings[1].pixels.size();
+    EXPECT_NEAR(mean_x, 320.0 - 187.5, 1e-6);
+    // Other modes draw no rings, nor does a scene without a ground frame.
+    view.color = ColorMode::Threshold;
+    EXPECT_TRUE(buildViewModel(a, view).rings.empty());
+    view.color = ColorMode::TopPicks;
+    a.ground.valid = false;
+    EXPECT_TRUE(buildViewModel(a, view).rings.empty());
+}
+
+TEST(ViewModel, WithoutACameraModelTheRingIsOnlyIn3D) {
+    GridAnalysis a = levelGround(4.0);
+    a.camera.valid = false;
+    a.sites = {siteAt(a, 1, {0, 0})};
+    const std::vector<PickRing> rings = pickRings(a);
+    ASSERT_EQ(rings.size(), 1u);
+    EXPECT_TRUE(rings[0].pixels.empty());
+    EXPECT_EQ(rings[0].points.size(), 48u);
+}
+
+TEST(ViewModel, ARingReachingBehindTheCameraHasNoPixels) {
+    GridAnalysis a = levelGround(0.3);  // a 0.5 m disc reaches behind a lens 0.3 m up, tilted
+    a.ground.up = Eigen::Vector3d(0, 1, -1).normalized();
+    a.ground.offset = -0.3;
+    a.ground.origin = -0.3 * a.ground.up;
+    a.ground.axis_v = a.ground.axis_u.cross(a.ground.up);
+    a.sites = {siteAt(a, 1, {0, 0})};  // below the lens: half the disc is behind the image plane
+    const std::vector<PickRing> rings = pickRings(a);
+    ASSERT_EQ(rings.size(), 1u);
+    EXPECT_TRUE(rings[0].pixels.empty());
+}
+
+// A 4 x 4 ground map of 0.25 m pixels over u, v in [-0.5, 0.25], every pixel its own cell
+// k = 4 y + x, all safe but cell 5.
+GroundMap smallMap() {
+    GroundMap map;
+    map.resize(4, 4);
+    map.resolution_m = 0.25;
+    map.origin = {-0.5, -0.5};
+    map.grid_cols = 4;
+    for (int y = 0; y < 4; ++y)
+        for (int x = 0; x < 4; ++x) {
+            map.state[map.index(x, y)] = GroundState::Safe;
+            map.cell[map.index(x, y)] = 4 * y + x;
+        }
+    map.state[map.index(1, 1)] = GroundState::Unsafe;
+    return map;
+}
+
+TEST(ViewModel, CellsUnderADiscAreTheSafeOnesWhosePixelsItHolds) {
+    const GroundMap map = smallMap();
+    // About (0, 0), pixel (2, 2): within 0.26 m lie (2, 2) and its four neighbours, (1, 2) and
+    // (2, 1) among them; (1, 1) is a diagonal 0.354 m away.
+    EXPECT_EQ(cellsUnderDisc(map, {0, 0}, 0.26), (std::vector<int>{6, 9, 10, 11, 14}));
+    // 0.36 m takes the diagonals too, but cell 5 is unsafe.
+    EXPECT_EQ(cellsUnderDisc(map, {0, 0}, 0.36), (std::vector<int>{6, 7, 9, 10, 11, 13, 14, 15}));
+    EXPECT_TRUE(cellsUnderDisc(map, {5, 5}, 0.5).empty());  // off the map
+    EXPECT_TRUE(cellsUnderDisc(GroundMap{}, {0, 0}, 0.5).empty());
+}
+
+TEST(ViewModel, TopPicksHighlightTheCellsUnderTheDiscsTheBetterPickWinning) {
+    GridAnalysis a = levelGround(4.0);
+    a.map = smallMap();
+    a.options.vehicle_radius_m = 0.26;
+    LandingSite best = siteAt(a, 1, {0, 0});
+    best.row = 2;
+    best.col = 2;
+    LandingSite second = siteAt(a, 2, {0.25, 0.25});  // pixel (3, 3), its disc sharing cells 11, 14
+    second.row = 3;
+    second.col = 3;
+    a.sites = {second, best};
+    const std::vector<int> ranks = topPickRanks(a);
+    for (int k : {6, 9, 10, 11, 14}) EXPECT_EQ(ranks[k], 1) << "cell " << k;
+    EXPECT_EQ(ranks[15], 2);  // the second's only cell the first does not hold
+    EXPECT_EQ(ranks[7], 0);   // a diagonal neither disc reaches
+    EXPECT_EQ(ranks[0], 0);
+    EXPECT_EQ(ranks[5], 0);  // unsafe ground is never highlighted
 }
 
 TEST(ViewModel, SelectionDrivesOverlayIn2DAndPlanesIn3D) {

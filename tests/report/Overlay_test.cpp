@@ -54,13 +54,42 @@ TEST(Overlay, BoxesSafeCellsInBlueAndLeavesUnsafeOnesAlone) {
 
 TEST(Overlay, MarksTheTopSite) {
     Fixture f;
-    f.analysis.sites.push_back({1, 1, 1, {0, 0, 2}, 0.3, 1.0});
+    LandingSite site;
+    site.rank = site.row = site.col = 1;
+    site.centroid = {0, 0, 2};
+    f.analysis.sites.push_back(site);
     const Image out = makeOverlay(f.scene, f.analysis);
     // The site's marker is a cross at the centre of cell (1, 1), in amber.
     const auto centre = rgbAt(out, 15, 15);
     EXPECT_GT(centre[0], 200);
     EXPECT_GT(centre[1], 150);
     EXPECT_LT(centre[2], 60);
+}
+
+TEST(Overlay, DrawsTheVehiclesDiscAsTheCameraSeesIt) {
+    Fixture f;
+    // A camera 4 m above level ground, 20 px focal length, centre (14.5, 14.5): a disc of 0.5 m
+    // radius below it is a circle of 2.5 px; one of 1.0 m, 5 px.
+    f.analysis.camera.valid = true;
+    f.analysis.camera.fx = f.analysis.camera.fy = 20;
+    f.analysis.camera.cx = f.analysis.camera.cy = 14.5;
+    f.analysis.ground.valid = true;
+    f.analysis.ground.up = {0, 0, -1};
+    f.analysis.ground.offset = -4;
+    f.analysis.ground.origin = {0, 0, 4};
+    f.analysis.options.vehicle_radius_m = 1.0;
+    LandingSite site;
+    site.rank = 1;
+    site.row = site.col = 1;
+    site.centroid = {0, 0, 4};
+    f.analysis.sites.push_back(site);
+    const Image out = makeOverlay(f.scene, f.analysis, {.box_safe = false});
+    auto amber = [](std::array<int, 3> c) { return c[0] > 150 && c[1] > 100 && c[2] < 100; };
+    // The circle passes 5 px right of and below the centre, not 9 px.
+    EXPECT_TRUE(amber(rgbAt(out, 14, 19)) || amber(rgbAt(out, 15, 19)) || amber(rgbAt(out, 14, 20)));
+    EXPECT_TRUE(amber(rgbAt(out, 19, 14)) || amber(rgbAt(out, 19, 15)) || amber(rgbAt(out, 20, 14)));
+    EXPECT_FALSE(amber(rgbAt(out, 15, 24)));
+    EXPECT_FALSE(amber(rgbAt(out, 24, 15)));
 }
 
 TEST(Overlay, PngWritesThroughARenameAndRefusesToOverwrite) {

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace landsite {
@@ -45,7 +47,25 @@ GridAnalysis twoByTwo() {
     a.cells[2].reasons = kTooFewPoints;
     a.cells[3].points = 0;
     a.cells[3].reasons = kTooFewPoints;
-    a.sites.push_back({1, 0, 0, {0.25, -0.5, 2.44}, 0.35, 0.8});
+    LandingSite site;
+    site.rank = 1;
+    site.centroid = {0.25, -0.5, 2.44};
+    site.ground = {0.25, -0.5};
+    site.radius_m = site.clearance_m = 0.35;
+    site.obstacle_distance_m = std::numeric_limits<double>::infinity();  // none in view
+    site.distance_m = std::hypot(0.25, 0.5);
+    site.slope_deg = 1.5;
+    site.roughness_m = 0.01;
+    site.score = 0.8;
+    site.reasons = {"clear_disc", "obstacle_free_margin", "level"};
+    a.sites.push_back(site);
+    a.ground.valid = true;
+    a.ground.up = {0, 0, -1};
+    a.ground.offset = -2.44;
+    a.ground.origin = {0, 0, 2.44};
+    a.ground.camera_height_m = 2.44;
+    a.ground.inlier_cells = 1;
+    a.estimated_ground = a.ground;
     return a;
 }
 
@@ -91,6 +111,17 @@ TEST(Report, HoldsTheFieldsOfTheSchema) {
     ASSERT_EQ(j["sites"].size(), 1u);
     EXPECT_EQ(j["sites"][0]["rank"], 1);
     EXPECT_DOUBLE_EQ(j["sites"][0]["clearance_m"].get<double>(), 0.35);
+    EXPECT_DOUBLE_EQ(j["sites"][0]["radius_m"].get<double>(), 0.35);
+    EXPECT_DOUBLE_EQ(j["sites"][0]["ground"][1].get<double>(), -0.5);
+    EXPECT_TRUE(j["sites"][0]["obstacle_distance_m"].is_null());  // infinity: no obstruction in view
+    EXPECT_EQ(j["sites"][0]["reasons"], nlohmann::json::array({"clear_disc", "obstacle_free_margin", "level"}));
+    EXPECT_DOUBLE_EQ(j["criteria"]["vehicle_radius_m"].get<double>(), 0.5);
+    EXPECT_EQ(j["criteria"]["name"], "landsite");
+    EXPECT_TRUE(j["criteria"]["max_kurtosis"].is_null());  // off
+    EXPECT_EQ(j["ground"]["valid"], true);
+    EXPECT_DOUBLE_EQ(j["ground"]["camera_height_m"].get<double>(), 2.44);
+    EXPECT_DOUBLE_EQ(j["ground"]["estimated"]["slope_deg"].get<double>(), 0.0);
+    EXPECT_EQ(j["cells"][0]["obstruction"], false);
 }
 
 TEST(Report, NonFiniteFiguresBecomeNull) {
@@ -118,7 +149,9 @@ TEST(Report, CsvHasAHeaderAndOneLinePerCell) {
 TEST(Report, SummaryNamesCountsAndTopSite) {
     const std::string text = formatSummary(smallScene(), twoByTwo(), {3.0, 0.5}, "scene.ppm");
     EXPECT_NE(text.find("1 safe, 1 unsafe, 2 unknown"), std::string::npos) << text;
-    EXPECT_NE(text.find("1. cell (0, 0) at (+0.250, -0.500, 2.440), clearance 0.35 m"), std::string::npos) << text;
+    EXPECT_NE(text.find("1. (+0.25, -0.50), 0.56 m away, clear radius 0.35 m, slope 1.5 deg"), std::string::npos)
+        << text;
+    EXPECT_NE(text.find("ground: camera 2.44 m above it, tilted 0.0 deg"), std::string::npos) << text;
     EXPECT_NE(text.find("2008-11-17"), std::string::npos) << text;
 }
 

@@ -1,4 +1,5 @@
 #pragma once
+#include <limits>
 #include <string>
 
 #include <Eigen/Core>
@@ -15,6 +16,17 @@ enum class FitMethod {
 const char* toString(FitMethod method);
 FitMethod parseFitMethod(const std::string& text);  // "tls" | "ols" | "disparity"; throws OptionsError
 
+// Which tests make a cell safe and a place a landing site.
+enum class Criteria {
+    Landsite,  // every test below: slope, neighbours, roughness, steps, (kurtosis), the vehicle's disc
+    // The thesis's own (chapter IV C): slope and mean neighbour angle only, with no slope
+    // confidence, no roughness, step or kurtosis test; every safe cell is a place to land (no disc,
+    // no obstacle margin). Kept to measure what the other tests buy (docs/accuracy.md).
+    Thesis,
+};
+const char* toString(Criteria criteria);
+Criteria parseCriteria(const std::string& text);  // "landsite" | "thesis"; throws OptionsError
+
 // Every limit of the analysis, with the defaults documented in docs/analysis.md.
 struct AnalysisOptions {
     int rows = 30;  // the thesis divided every image into 30 x 30 cells
@@ -28,6 +40,19 @@ struct AnalysisOptions {
     // that the cell is flat, not merely fail to show that it is steep. 0 gives the thesis's test.
     double slope_confidence = 2.0;
     Eigen::Vector3d up{0.0, 0.0, 1.0};  // the vertical in the camera frame (normalised by check())
+    // --up auto: judge slopes against the normal of the ground plane estimated from the scene
+    // (GroundFrame.h) instead of `up`; `up` then only seeds the first pass.
+    bool up_auto = false;
+    Criteria criteria = Criteria::Landsite;
+    double max_step_m = 0.05;  // height difference of neighbouring planes at their shared edge
+    // Eq. 19 as a test: a cell whose residuals' excess kurtosis exceeds this is unsafe. NaN: off.
+    double max_kurtosis = std::numeric_limits<double>::quiet_NaN();
+    // The vehicle: a landing site is a disc of vehicle_radius_m on the ground holding only safe
+    // cells, with no obstruction (a cell standing more than max_obstacle_m above its neighbours or
+    // its own plane) within vehicle_radius_m + margin_m of its centre.
+    double vehicle_radius_m = 0.5;
+    double margin_m = 0.25;
+    double max_obstacle_m = 0.10;
     int max_sites = 10;                 // how many ranked landing sites the report keeps
     int threads = 0;                    // 0: all cores
 

@@ -8,66 +8,26 @@
 #include <Eigen/Core>
 
 #include "landsite/analysis/AnalysisOptions.h"
+#include "landsite/analysis/CellResult.h"
 #include "landsite/analysis/GridBinning.h"
+#include "landsite/analysis/GroundFrame.h"
+#include "landsite/analysis/GroundMap.h"
+#include "landsite/analysis/LandingSites.h"
+#include "landsite/analysis/PinholeModel.h"
 #include "landsite/core/Scene.h"
 
 namespace landsite {
 
-enum class Verdict { Safe, Unsafe, Unknown };
-const char* toString(Verdict verdict);
-
-// Why a cell is not safe. A cell may have several reasons; a safe cell has none.
-enum CellReason : std::uint32_t {
-    kTooFewPoints = 1u << 0,     // fewer than min_points: unknown
-    kNoPlane = 1u << 1,          // the points are degenerate (a line): unknown
-    kTooSteep = 1u << 2,         // slope over max_slope
-    kSlopeUncertain = 1u << 3,   // slope + k sigma over max_slope
-    kNeighborsDiffer = 1u << 4,  // mean neighbour angle over max_neighbor
-    kTooRough = 1u << 5,         // roughness_m over max_residual
-    kNoNeighbors = 1u << 6,      // no neighbouring plane to compare with: unknown
-};
-// Reason names as the report spells them ("too_steep", ...), in bit order.
-std::vector<std::string> reasonNames(std::uint32_t reasons);
-
-// Everything the analysis says about one cell. Figures that need a plane are empty without one.
-struct CellResult {
-    int row = 0, col = 0;
-    int points = 0;
-    GridBinning::PixelBounds pixels{};
-    Verdict verdict = Verdict::Unknown;
-    std::uint32_t reasons = 0;
-
-    bool has_plane = false;
-    Eigen::Vector3d normal = Eigen::Vector3d::Zero();    // unit, normal . up >= 0
-    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();  // metres, camera frame
-    double slope_deg = 0;
-    double slope_sigma_deg = 0;
-    std::optional<double> neighbor_deg;  // mean angle to the neighbouring planes (up to 8)
-    std::optional<double> kurtosis;      // excess kurtosis of the residuals (eq. 19)
-    double rms_m = 0;                    // RMS point-to-plane distance
-    double max_residual_m = 0;           // largest point-to-plane distance
-    // largest distance after a 3x3-pixel mean (CellMetrics.h): what kTooRough judges
-    double roughness_m = 0;
-    Eigen::Vector2d size_m = Eigen::Vector2d::Zero();  // extent on the plane along image x, y
-    // The cell's patch of plane, for drawing: corners in the order (x0,y0) (x1,y0) (x1,y1) (x0,y1)
-    // of the image directions.
-    std::array<Eigen::Vector3d, 4> corners{};
-};
-
-// A landing site: a safe cell whose neighbours are all safe, ranked by score.
-struct LandingSite {
-    int rank = 0;  // 1 is best
-    int row = 0, col = 0;
-    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-    double clearance_m = 0;  // ground distance to the nearest unsafe or unknown cell, or the edge
-    double clearance_cells = 0;  // the same in cell units (see clearanceInCells)
-    double score = 0;            // siteScore(): clearance discounted for slope and roughness
-};
-
 struct GridAnalysis {
-    AnalysisOptions options;
+    AnalysisOptions options;        // as given, checked; options.up is what slopes were judged against
     GridBinning binning;
     std::vector<CellResult> cells;  // row-major, rows * cols
+    GroundFrame ground;             // the ground the sites stand on, its vertical options.up
+    // The ground plane found with no vertical given (RANSAC over the cells): the same as `ground`
+    // under --up auto; otherwise how far the given vertical is from the scene's own.
+    GroundFrame estimated_ground;
+    PinholeModel camera;            // estimated from the points: how the ground maps to pixels
+    GroundMap map;                  // the cells' verdicts on the ground, with clearances in metres
     std::vector<LandingSite> sites;
 
     int rows() const { return options.rows; }
@@ -78,8 +38,9 @@ struct GridAnalysis {
     int count(Verdict v) const;
 };
 
-// Runs the whole analysis of chapter IV on a scene: binning, plane fits, cell metrics, neighbour
-// angles, verdicts and ranked sites. Options are checked first (OptionsError). The cells are
+// Runs the whole analysis of chapter IV on a scene, and what this project adds: binning, plane
+// fits, cell metrics, the ground frame (with --up auto a second pass judged against it), steps
+// between neighbours, neighbour angles, verdicts, the ground map and ranked sites. Options are checked first (OptionsError). The cells are
 // fitted on options.threads threads (rows of cells handed out in turn); each cell's figures
 // depend only on its own points, so the result is the same for any number of threads.
 GridAnalysis analyzeScene(const Scene& scene, AnalysisOptions options);
@@ -91,6 +52,11 @@ void analyzeScene(const Scene& scene, AnalysisOptions options, GridAnalysis& ana
 // The neighbour angles and verdicts of chapter IV C for cells whose own figures (points, plane,
 // slope, sigma, residuals) are filled in: sets neighbor_deg, verdict and reasons of every cell.
 // Row-major, options.rows x options.cols. analyzeScene calls it; tests call it on built cells.
+// Steps (measureSteps) must be measured first for the step test to see them.
 void judgeCells(std::vector<CellResult>& cells, const AnalysisOptions& options);
+
+// step_m, obstacle_height_m and obstruction of every cell, heights along `up` (unit, pointing from
+// the ground at the camera). Row-major, options.rows x options.cols.
+void measureSteps(std::vector<CellResult>& cells, const AnalysisOptions& options, const Eigen::Vector3d& up);
 
 }  // namespace landsite

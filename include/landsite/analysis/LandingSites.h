@@ -1,12 +1,38 @@
 #pragma once
-// The thesis's "top picks" (TopPickCount, never written): safe places ranked for the supervisor.
+// The thesis's "top picks" (TopPickCount, never written): places on the ground where the vehicle
+// can land, ranked for the supervisor.
 #include <cstdint>
 #include <span>
+#include <string>
 #include <vector>
 
-#include "landsite/analysis/GridAnalysis.h"
+#include <Eigen/Core>
+
+#include "landsite/analysis/AnalysisOptions.h"
+#include "landsite/analysis/CellResult.h"
+#include "landsite/analysis/GroundFrame.h"
+#include "landsite/analysis/GroundMap.h"
 
 namespace landsite {
+
+// A landing site: a place on the ground (GroundMap.h) where a disc of the vehicle's radius holds
+// only safe cells and no obstruction stands within the margin; ranked by siteScore().
+struct LandingSite {
+    int rank = 0;  // 1 is best
+    int row = 0, col = 0;  // the cell under the centre; -1 where no cell of the frame covers it
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();  // the centre on that cell's plane, camera frame
+    Eigen::Vector2d ground = Eigen::Vector2d::Zero();    // the centre in the ground frame (u, v), metres
+    double radius_m = 0;     // the clear disc about the centre: clearance_m (>= the vehicle's radius)
+    double clearance_m = 0;  // ground distance to the nearest unsafe, unknown or unseen ground
+    double obstacle_distance_m = 0;  // to the nearest obstruction (infinity: none in view)
+    double distance_m = 0;   // from the point below the camera (the ground frame's origin)
+    double slope_deg = 0;    // the worst over the cells under the vehicle's disc
+    double roughness_m = 0;  // the same
+    double score = 0;        // siteScore()
+    // Why it was chosen, for the supervisor: "clear_disc", "obstacle_free_margin", "level",
+    // "smooth", "below_vehicle" (within the vehicle's radius of the point below the camera).
+    std::vector<std::string> reasons;
+};
 
 // For every cell of a rows x cols grid (row-major), the distance in cell units from its centre to
 // the nearest blocked cell, cells beyond the grid counting as blocked. Measured centre to centre
@@ -15,16 +41,36 @@ namespace landsite {
 // columns and at most 0.21 cell generous on a diagonal. A blocked cell gets 0.
 std::vector<double> clearanceInCells(std::span<const std::uint8_t> blocked, int rows, int cols);
 
-// The ranking score of a site: clearance_m / ((1 + slope/max_slope) (1 + roughness/max_residual)),
-// metres of clearance discounted by up to 4x for a slope and roughness at their limits.
-double siteScore(double clearance_m, double slope_deg, double max_residual_m, const AnalysisOptions& options);
+// Squared centre-to-centre distances, in cells, from every cell of a rows x cols grid to the nearest
+// blocked one (1e12 where none is); with `edge_blocks` the ring beyond the grid
+// counts as blocked. What clearanceInCells and the ground map's clearances are made of.
+std::vector<double> squaredDistancesToBlocked(std::span<const std::uint8_t> blocked, int rows, int cols,
+                                              bool edge_blocks);
 
-// Sites from judged cells (row-major, options.rows x options.cols): a safe cell whose 8 neighbours
-// all exist and are safe. Ranked by score; a candidate within 2 cells (Chebyshev) of a better site
-// is dropped so that the picks are distinct places; at most options.max_sites are kept.
-std::vector<LandingSite> findLandingSites(std::span<const CellResult> cells, const AnalysisOptions& options);
+// The ranking score of a site (docs/analysis.md):
+//   min(clearance, 3 R) / ((1 + slope/max_slope) (1 + roughness/max_residual) (1 + distance/(4 R)))
+// with R the vehicle's radius (under the thesis's criteria, which have no vehicle, `resolution_m`):
+// room up to three radii counts, and each of slope, roughness at their limits and a distance of
+// four radii from the point below the camera halves it.
+double siteScore(double clearance_m, double slope_deg, double roughness_m, double distance_m,
+                 double resolution_m, const AnalysisOptions& options);
+
+// Sites on a ground map with its clearances: pixels whose clearance is at least the vehicle's
+// radius and whose obstacle distance at least radius + margin (under the thesis's criteria: every
+// Safe pixel). Ranked by score; a candidate within 2 radii of a better site is dropped so that the
+// picks are distinct places; at most options.max_sites are kept. Fills everything but centroid
+// (row, col from the map's cell; slope and roughness the worst over the disc of the vehicle's radius).
+std::vector<LandingSite> findLandingSites(const GroundMap& map, const AnalysisOptions& options);
 // The same into `sites` (cleared first), reusing its storage.
-void findLandingSites(std::span<const CellResult> cells, const AnalysisOptions& options,
-                      std::vector<LandingSite>& sites);
+void findLandingSites(const GroundMap& map, const AnalysisOptions& options, std::vector<LandingSite>& sites);
+
+// Each site's centroid: the point of its cell's plane on the vertical through its ground centre
+// (the ground plane there when the cell has no plane).
+void placeSites(std::span<LandingSite> sites, std::span<const CellResult> cells, const GroundFrame& frame);
+
+// The vehicle's disc at a site, for drawing: `segments` points on the circle of `radius_m` about
+// the site's ground centre, lifted to the height of its centroid (camera frame).
+std::vector<Eigen::Vector3d> siteRing(const LandingSite& site, double radius_m, const GroundFrame& frame,
+                                      int segments = 48);
 
 }  // namespace landsite

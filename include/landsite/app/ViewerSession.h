@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "landsite/analysis/GridAnalysis.h"
+#include "landsite/analysis/GroundMemory.h"
 #include "landsite/app/LatestJobRunner.h"
 #include "landsite/capture/FrameSources.h"
 #include "landsite/capture/FrameToScene.h"
@@ -83,8 +84,12 @@ public:
     void capture();
     // Key L: capture one frame after another, always showing the newest. A failed capture turns
     // it off. Turning it on without a source says why and stays off.
+    // Live frames are fused into a descent's memory (GroundMemory.h, the camera taken to descend
+    // straight down), emptied when live mode is switched on or the limits change; a live frame's
+    // sites are the memory's that the frame sees, ranked afresh.
     void setLive(bool on);
     bool live() const { return live_; }
+    const GroundMemory& memory() const { return memory_; }
     bool capturing() const { return captures_.busy(); }
     // Frames shown since the source was set, the stage times of the last one, and the rate of
     // live frames (0 until two have arrived).
@@ -174,6 +179,7 @@ private:
     std::string capture_unavailable_ = "no capture source configured (use --source)";
     bool live_ = false;
     bool live_fitted_ = false;  // the first live frame fits the camera, later ones keep the user's view
+    GroundMemory memory_;
     std::uint64_t captured_frames_ = 0;
     CaptureTimes capture_times_;
     double live_fps_ = 0;

@@ -4,8 +4,11 @@
 // colour bar says) without touching OpenGL, so that all of it is testable without a GPU. The GL
 // back end (Renderer) only uploads and draws what this gives.
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "landsite/analysis/GridAnalysis.h"
 #include "landsite/render/ColorMap.h"
@@ -28,7 +31,7 @@ std::optional<ColorScale> colorScale(ColorMode mode, const AnalysisOptions& opti
 
 // The colour of one cell in a mode, before selection: the figure through viridis, grey when the
 // cell lacks the figure; verdict colours for Threshold; medal colours or dimmed for TopPicks
-// (`pick_rank` 1..3 for the best three sites, 0 otherwise).
+// (`pick_rank` 1..3 for a cell under one of the best three sites' discs, 0 otherwise).
 Rgba cellColor(ColorMode mode, const CellResult& cell, const AnalysisOptions& options,
                int pick_rank);
 
@@ -39,7 +42,26 @@ struct CellView {
     Rgba fill;              // the colour mode's colour (what cellColor gives)
     bool selected = false;  // drawn blue instead
     bool has_plane = false;
-    int pick_rank = 0;  // 1..3 when among the top picks (every mode knows it)
+    int pick_rank = 0;  // 1..3 when under a top pick's disc (every mode knows it)
+};
+
+// One of the top picks as what it is: the vehicle's disc on the ground at a landing site, drawn as
+// a ring in the pick's medal colour in both views.
+struct PickRing {
+    int rank = 0;  // 1..kTopPickCount, the medal (the order among the picks, not LandingSite::rank)
+    Rgba color;    // kPickColors[rank - 1]
+    int site = 0;  // index into GridAnalysis::sites
+    double radius_m = 0;  // the vehicle's (AnalysisOptions::vehicle_radius_m)
+    // The 3D view: the disc's edge in the camera frame, a closed loop (the last point joins the
+    // first), lifted lift_m along the ground's up (toward the camera) so that neither the cloud
+    // nor the planes under it hide it; see ringLiftM.
+    std::vector<Eigen::Vector3d> points;
+    double lift_m = 0;
+    // The 2D view: the edge on the ground (not lifted) through the camera model, in the image's
+    // pixel coordinates (x, y) = (column j, row i) of PinholeModel::project, so pixel (i, j)'s
+    // centre is (j, i); an ellipse where the ground is tilted. A closed loop like `points`; empty
+    // when the camera model is invalid or part of the disc is behind the camera.
+    std::vector<Eigen::Vector2d> pixels;
 };
 
 // The legend: a gradient with labelled ends and a threshold tick for continuous modes, swatches
@@ -62,10 +84,36 @@ struct ViewModel {
     std::vector<int> overlay_cells;
     // Planes drawn in 3D (show_planes on and the cell has a plane).
     std::vector<int> plane_cells;
+    // TopPicks mode with a valid ground frame: the best sites' discs, best first.
+    std::vector<PickRing> rings;
 };
 
-// Ranks of the best kTopPickCount sites by cell index (0 for the rest), from GridAnalysis::sites.
+// The best kTopPickCount sites of GridAnalysis::sites by rank, as indices into it, best first:
+// sites whose cell is outside the grid, or is that of a better pick, are passed over.
+std::vector<int> topPicks(const GridAnalysis& analysis);
+
+// Ranks 1..kTopPickCount by cell index (0 for the rest): the cells with safe ground under each
+// pick's disc of the vehicle's radius on the ground map, a better pick winning a cell two discs
+// share; without a map (or a disc too small to hold a map pixel) the pick's own cell.
 std::vector<int> topPickRanks(const GridAnalysis& analysis);
+
+// Row-major indices, ascending, of the cells that hold Safe ground-map pixels whose centres lie
+// within radius_m of `centre` (ground frame, metres). Empty without a map.
+std::vector<int> cellsUnderDisc(const GroundMap& map, const Eigen::Vector2d& centre, double radius_m);
+
+// How far the 3D view draws a cell's plane toward the eye: 3 RMS residuals, at most 10 cm, so that
+// the plane covers the noise of the points it was fitted to (0 without a finite RMS).
+double planeLiftM(const CellResult& cell);
+
+// How far a pick's ring is lifted over the height of its centre: a centimetre over the highest the
+// ground under the disc can stand there, which is the larger of the site's roughness and the
+// lift of the planes drawn under it (the cells `under`), plus the rise of a slope of the site's
+// worst slope across the radius (at most one radius).
+double ringLiftM(const LandingSite& site, double radius_m, std::span<const CellResult> cells,
+                 std::span<const int> under);
+
+// The rings of the top picks (nothing without a valid ground frame); `segments` points a ring.
+std::vector<PickRing> pickRings(const GridAnalysis& analysis, int segments = 48);
 
 ViewModel buildViewModel(const GridAnalysis& analysis, const ViewState& view);
 

@@ -1,0 +1,102 @@
+// The suite's cases, the tilted camera's vertical, and the sim rig's truth beside its stereo cloud.
+#include "landsite/evaluation/EvaluationSuite.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "landsite/capture/SimRigFrameSource.h"
+#include "landsite/core/Error.h"
+#include "landsite/evaluation/CellTruth.h"
+#include "landsite/evaluation/RigTruth.h"
+
+namespace landsite {
+namespace {
+
+TEST(EvaluationSuite, CasesPerFamilyAndSeed) {
+    SuiteOptions o;
+    o.seeds = 2;
+    o.families = allSuiteFamilies();
+    const std::vector<SuiteCase> cases = makeSuite(o);
+    // Per seed: 3 obstacle heights, 1 pallet, 1 holes, 2 sloped, 1 tilted, 1 sim.
+    EXPECT_EQ(cases.size(), 2u * 9u);
+    std::set<std::string> names;
+    for (const SuiteCase& c : cases) names.insert(c.name);
+    EXPECT_EQ(names.size(), cases.size());
+    int tilted = 0, obstacles = 0;
+    for (const SuiteCase& c : cases) {
+        tilted += c.camera_tilted;
+        obstacles += c.family == SuiteFamily::Obstacles;
+        EXPECT_EQ(c.camera_tilted, c.family == SuiteFamily::TiltedCamera) << c.name;
+    }
+    EXPECT_EQ(tilted, 2);
+    EXPECT_EQ(obstacles, 6);
+    EXPECT_EQ(cases.front().name, "obstacles h2.44 s1");
+}
+
+TEST(EvaluationSuite, BadOptionsNameTheFlag) {
+    SuiteOptions o;
+    o.seeds = 0;
+    EXPECT_THROW(makeSuite(o), OptionsError);
+    o.seeds = 1;
+    o.heights = {9.0};
+    try {
+        makeSuite(o);
+        FAIL() << "no error";
+    } catch (const OptionsError& e) {
+        EXPECT_NE(std::string(e.what()).find("--heights"), std::string::npos);
+    }
+    EXPECT_THROW(parseSuiteFamily("forest"), OptionsError);
+    EXPECT_EQ(parseSuiteFamily("sim"), SuiteFamily::SimRig);
+}
+
+TEST(EvaluationSuite, TiltedCameraSeesLevelGround) {
+    SuiteOptions o;
+    o.seeds = 1;
+    o.families = {SuiteFamily::TiltedCamera};
+    const std::vector<SuiteCase> cases = makeSuite(o);
+    ASSERT_EQ(cases.size(), 1u);
+    EXPECT_DOUBLE_EQ(cases[0].spec.ground_tilt_deg, 57.0);
+    const CaseScene cs = makeCaseScene(cases[0]);
+    // The ground is level against the true vertical, which is 57 degrees off the optical axis.
+    EXPECT_NEAR(slopeAgainstDeg(cs.truth.ground_normal, cs.truth.up), 0.0, 1e-9);
+    EXPECT_NEAR(lineAngleDeg(cs.truth.up, Eigen::Vector3d::UnitZ()), 57.0, 1e-6);
+    EXPECT_GT(cs.scene.points.size(), 10000u);
+}
+
+TEST(EvaluationSuite, SimRigTruthMatchesTheRigAndItsStereoCloud) {
+    SuiteCase c;
+    c.family = SuiteFamily::SimRig;
+    c.spec.scene = SynthSceneKind::Pallet;
+    c.spec.tilt_deg = 15.89;
+    c.spec.camera_height_m = 2.44;
+    const CaseScene cs = makeCaseScene(c);
+    ASSERT_GT(cs.scene.points.size(), 100000u);
+
+    // The truth's objects per pixel are the rig's own map of them.
+    SimRigOptions rig;
+    rig.heights = {2.44};
+    rig.tilt_deg = 15.89;
+    SimRigFrameSource source(rig);
+    ASSERT_TRUE(source.next().has_value());
+    const cv::Mat& ids = source.truth().object_ids;
+    std::size_t same = 0, pixels = 0;
+    for (int i = 0; i < cs.truth.height(); ++i)
+        for (int j = 0; j < cs.truth.width(); ++j, ++pixels) same += ids.at<int>(i, j) == cs.truth.object_ids[cs.truth.index(i, j)];
+    EXPECT_EQ(same, pixels);
+
+    // Stereo's depths agree with the truth's on most points: within 3 % for 90 % of them.
+    std::vector<double> errors;
+    for (const Point& p : cs.scene.points) {
+        const float z = cs.truth.depth[cs.truth.index(p.i, p.j)];
+        if (z > 0) errors.push_back(std::abs(p.z - z) / z);
+    }
+    ASSERT_GT(errors.size(), 100000u);
+    std::nth_element(errors.begin(), errors.begin() + errors.size() * 9 / 10, errors.end());
+    EXPECT_LT(errors[errors.size() * 9 / 10], 0.03);
+}
+
+}  // namespace
+}  // namespace landsite

@@ -1,0 +1,97 @@
+// Whole analyses scored against the truth: a flat scene, where nearly all clear ground is found and
+// every site is right, and a site placed by hand on an obstacle, which must count as false safe.
+#include "landsite/evaluation/SceneScore.h"
+
+#include <gtest/gtest.h>
+
+#include "EvaluationTestScenes.h"
+#include "landsite/analysis/GridAnalysis.h"
+#include "landsite/synth/SyntheticScene.h"
+
+namespace landsite {
+namespace {
+
+TEST(SceneScore, FlatGroundIsMostlyFoundAndItsSitesAreClear) {
+    const SyntheticScene s = makeScene(test::flatGround());
+    const AnalysisOptions options;  // landsite's criteria, 30 x 30
+    const GridAnalysis a = analyzeScene(s.scene, options);
+    const SceneJudge judge(s.scene, s.truth, TruthLimits::of(options));
+    const SceneScore score = judge.score(a);
+    EXPECT_EQ(score.cells, 900);
+    EXPECT_EQ(score.hazardous_cells, 0);
+    EXPECT_EQ(score.false_safe_cells, 0);
+    EXPECT_EQ(score.clear_cells, 900);  // every cell sees level ground
+    // Textureless patches (10 % of the image) leave cells without points; the rest is safe.
+    EXPECT_GT(score.clear_found, 0.75 * score.clear_cells) << score.clear_found << " of " << score.clear_cells;
+    EXPECT_TRUE(score.clear_disc_exists);
+    ASSERT_FALSE(score.sites.empty());
+    EXPECT_EQ(score.falseSafeSites(), 0) << score.sites.front().truth.describe(s.truth);
+    EXPECT_TRUE(score.chosenClear());
+}
+
+TEST(SceneScore, SiteOnAnObstacleIsFalseSafe) {
+    SynthSpec spec;
+    spec.scene = SynthSceneKind::Obstacles;
+    const SyntheticScene s = makeScene(spec);
+    const AnalysisOptions options;
+    GridAnalysis a = analyzeScene(s.scene, options);
+    ASSERT_TRUE(a.ground.valid);
+    const SceneJudge judge(s.scene, s.truth, TruthLimits::of(options));
+
+    // A site put by hand on box 2's top (0.45 m high).
+    const SceneObject* box = nullptr;
+    for (const SceneObject& o : s.truth.objects)
+        if (o.name == "box 2") box = &o;
+    ASSERT_NE(box, nullptr);
+    LandingSite on_box;
+    on_box.rank = 1;
+    on_box.ground = a.ground.toGround(box->centre);
+    a.sites = {on_box};
+    const SceneScore score = judge.score(a);
+    ASSERT_EQ(score.sites.size(), 1u);
+    EXPECT_TRUE(score.sites[0].falseSafe());
+    EXPECT_EQ(score.falseSafeSites(), 1);
+    EXPECT_FALSE(score.chosenClear());
+    const std::string why = score.sites[0].truth.describe(s.truth);
+    EXPECT_NE(why.find("box 2"), std::string::npos) << why;
+
+    ScoreTotals totals;
+    totals.add(score);
+    EXPECT_EQ(totals.sites, 1);
+    EXPECT_EQ(totals.false_safe_sites, 1);
+    EXPECT_EQ(totals.scenes_with_false_safe_site, 1);
+    EXPECT_DOUBLE_EQ(totals.falseSafeSiteRate(), 1.0);
+    EXPECT_DOUBLE_EQ(totals.chosenClearRate(), 0.0);
+}
+
+TEST(SceneScore, TotalsCountScenesWithoutSites) {
+    SceneScore none;  // no site although a clear disc was in view
+    none.clear_disc_exists = true;
+    none.safe_cells = 10;
+    none.false_safe_cells = 1;
+    none.clear_cells = 20;
+    none.clear_found = 5;
+    SceneScore one;  // one right site
+    one.sites.resize(1);
+    one.sites[0].truth.in_view = one.sites[0].truth.on_ground = true;
+    one.sites[0].truth.level = one.sites[0].truth.flat = true;
+    one.sites[0].truth.margin_clear = true;
+    one.clear_disc_exists = true;
+    one.safe_cells = 30;
+    one.clear_cells = 20;
+    one.clear_found = 15;
+    ScoreTotals t;
+    t.add(none);
+    t.add(one);
+    EXPECT_EQ(t.scenes, 2);
+    EXPECT_EQ(t.scenes_without_site, 1);
+    EXPECT_EQ(t.without_site_but_clear_disc, 1);
+    EXPECT_EQ(t.scenes_with_site, 1);
+    EXPECT_EQ(t.chosen_clear, 1);
+    EXPECT_DOUBLE_EQ(t.falseSafeCellRate(), 1.0 / 40);
+    EXPECT_DOUBLE_EQ(t.clearFoundRate(), 0.5);
+    EXPECT_DOUBLE_EQ(t.falseSafeSiteRate(), 0.0);
+}
+
+}  // namespace
+}  // namespace landsite
