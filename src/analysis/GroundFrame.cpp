@@ -115,9 +115,10 @@ std::optional<double> robustOffset(const std::vector<GroundCell>& cells, const V
 std::optional<Plane> ransacPlane(const std::vector<GroundCell>& cells, const GroundFitOptions& options,
                                  double min_cos) {
     if (cells.size() < 3) return std::nullopt;
-    // Candidates are scored on at most ~1000 cells spread over the grid: a fine grid's 14,400
-    // cells would cost 15x more for the same choice. The refit below uses every cell.
-    constexpr std::size_t kScoringCells = 1024;
+    // Candidates are scored on at most ~300 cells spread over the grid: enough to tell the ground
+    // from a box top, where every cell of a fine grid would cost 50x more for the same choice.
+    // The refit below uses every cell.
+    constexpr std::size_t kScoringCells = 300;
     std::vector<GroundCell> spread;
     const std::size_t stride = (cells.size() + kScoringCells - 1) / kScoringCells;
     if (stride > 1)

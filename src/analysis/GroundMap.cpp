@@ -1,6 +1,7 @@
 #include "landsite/analysis/GroundMap.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -20,6 +21,44 @@ GroundState stateOf(const CellResult& cell) {
         case Verdict::Unknown: return GroundState::Unknown;
     }
     return GroundState::Unknown;
+}
+
+// Where a cell's points lie on the ground: its patch of plane (the points' extent on it) seen
+// straight down, a convex quadrilateral, grown by `tolerance` so that neighbouring patches, a
+// pixel apart in the image, still meet.
+struct Footprint {
+    std::array<Eigen::Vector2d, 4> corner{};
+    double tolerance = 0;
+    bool valid = false;
+    bool holds(const Eigen::Vector2d& g) const {
+        if (!valid) return false;
+        // Inside a convex polygon wound counter-clockwise: left of (or within tolerance of) every edge.
+        for (int k = 0; k < 4; ++k) {
+            const Eigen::Vector2d a = corner[static_cast<std::size_t>(k)], b = corner[static_cast<std::size_t>((k + 1) % 4)];
+            const Eigen::Vector2d edge = b - a;
+            const double length = edge.norm();
+            if (length < 1e-12) continue;
+            const double side = (edge.x() * (g - a).y() - edge.y() * (g - a).x()) / length;
+            if (side < -tolerance) return false;
+        }
+        return true;
+    }
+};
+
+Footprint footprintOf(const CellResult& cell, const GroundFrame& frame, double tolerance) {
+    Footprint f;
+    for (std::size_t k = 0; k < 4; ++k) f.corner[k] = frame.toGround(cell.corners[k]);
+    // Wind it counter-clockwise, whatever way the camera's axes lie on the ground.
+    double area = 0;
+    for (std::size_t k = 0; k < 4; ++k) {
+        const Eigen::Vector2d& a = f.corner[k];
+        const Eigen::Vector2d& b = f.corner[(k + 1) % 4];
+        area += a.x() * b.y() - a.y() * b.x();
+    }
+    if (area < 0) std::reverse(f.corner.begin(), f.corner.end());
+    f.tolerance = tolerance;
+    f.valid = true;
+    return f;
 }
 
 double median(std::vector<double> values) {
@@ -53,7 +92,8 @@ void GroundMap::resize(int w, int h) {
 }
 
 GroundMap rasterizeGround(std::span<const CellResult> cells, const GridBinning& binning, int image_width,
-                          int image_height, const GroundFrame& frame, const PinholeModel& camera) {
+                          int image_height, const GroundFrame& frame, const PinholeModel& camera,
+                          double finest_m) {
     GroundMap map;
     if (!frame.valid || !camera.valid || cells.empty() || image_width <= 0 || image_height <= 0) return map;
     const int rows = binning.rows(), cols = binning.cols();
@@ -76,7 +116,7 @@ GroundMap rasterizeGround(std::span<const CellResult> cells, const GridBinning& 
     hi += Eigen::Vector2d::Constant(cell_size);
     double resolution = cell_size / kPixelsPerCell;
     const double longest = std::max(hi.x() - lo.x(), hi.y() - lo.y());
-    resolution = std::max(resolution, longest / kMaxSide);
+    resolution = std::max({resolution, finest_m, longest / kMaxSide});
 
     map.resolution_m = resolution;
     map.grid_cols = cols;
@@ -84,26 +124,69 @@ GroundMap rasterizeGround(std::span<const CellResult> cells, const GridBinning& 
     map.resize(std::clamp(static_cast<int>(std::ceil((hi.x() - lo.x()) / resolution)), 1, kMaxSide),
                std::clamp(static_cast<int>(std::ceil((hi.y() - lo.y()) / resolution)), 1, kMaxSide));
 
-    // Each ground point takes the cell that its pixel falls in: what the camera sees along the ray
-    // to it. Ground hidden behind an obstacle takes the obstacle's cell, which keeps it from ever
-    // counting as clear.
+    // Each ground square takes the cells its corners and centre are seen in: what the camera sees
+    // along the rays to it. Ground hidden behind an obstacle takes the obstacle's cells, which
+    // keeps it from ever counting as clear.
+    auto cellRow = [&](double i) { return static_cast<int>(static_cast<long long>(i) * rows / image_height); };
+    auto cellCol = [&](double j) { return static_cast<int>(static_cast<long long>(j) * cols / image_width); };
+    std::vector<Footprint> footprints(cells.size());
+    for (std::size_t k = 0; k < cells.size(); ++k)
+        if (cells[k].has_plane) footprints[k] = footprintOf(cells[k], frame, std::max(0.25 * cell_size, 0.5 * resolution));
+
+    // The image position of every pixel corner, shared by the four pixels that meet there.
+    const int cw = map.width + 1;
+    std::vector<Eigen::Vector2d> corners(static_cast<std::size_t>(cw) * (map.height + 1));
+    std::vector<std::uint8_t> seen(corners.size(), 0);
+    for (int y = 0; y <= map.height; ++y)
+        for (int x = 0; x <= map.width; ++x) {
+            const Eigen::Vector2d g = map.centre(x, y) - Eigen::Vector2d::Constant(0.5 * resolution);
+            if (const auto pixel = camera.project(frame.fromGround(g))) {
+                corners[static_cast<std::size_t>(y) * cw + x] = pixel->array().floor().matrix();
+                seen[static_cast<std::size_t>(y) * cw + x] = 1;
+            }
+        }
     for (int y = 0; y < map.height; ++y)
         for (int x = 0; x < map.width; ++x) {
-            const auto pixel = camera.project(frame.fromGround(map.centre(x, y)));
-            if (!pixel) continue;
-            const double i = std::floor(pixel->x()), j = std::floor(pixel->y());
-            if (!(i >= 0 && j >= 0 && i < image_height && j < image_width)) continue;
-            // The binning's own integer arithmetic: c = j * C / W, r = i * R / H.
-            const int r = static_cast<int>(static_cast<long long>(i) * rows / image_height);
-            const int c = static_cast<int>(static_cast<long long>(j) * cols / image_width);
-            const std::size_t k = static_cast<std::size_t>(r) * cols + c;
-            const CellResult& cell = cells[k];
+            const Eigen::Vector2d g = map.centre(x, y);
+            const auto centre = camera.project(frame.fromGround(g));
+            if (!centre) continue;
+            const double ci = std::floor(centre->x()), cj = std::floor(centre->y());
+            if (!(ci >= 0 && cj >= 0 && ci < image_height && cj < image_width)) continue;
+            // The image box of the square's corners, clipped to the image.
+            double i0 = ci, i1 = ci, j0 = cj, j1 = cj;
+            for (const std::size_t k : {static_cast<std::size_t>(y) * cw + x, static_cast<std::size_t>(y) * cw + x + 1,
+                                        static_cast<std::size_t>(y + 1) * cw + x, static_cast<std::size_t>(y + 1) * cw + x + 1}) {
+                if (!seen[k]) continue;
+                i0 = std::min(i0, corners[k].x());
+                i1 = std::max(i1, corners[k].x());
+                j0 = std::min(j0, corners[k].y());
+                j1 = std::max(j1, corners[k].y());
+            }
+            const int r0 = cellRow(std::max(0.0, i0)), r1 = cellRow(std::min<double>(image_height - 1, i1));
+            const int c0 = cellCol(std::max(0.0, j0)), c1 = cellCol(std::min<double>(image_width - 1, j1));
+            bool unsafe = false, unknown = false, obstruction = false;
+            float slope = 0, roughness = 0;
+            for (int r = r0; r <= r1; ++r)
+                for (int c = c0; c <= c1; ++c) {
+                    const CellResult& cell = cells[static_cast<std::size_t>(r) * cols + c];
+                    const GroundState state = stateOf(cell);
+                    unsafe |= state == GroundState::Unsafe;
+                    unknown |= state == GroundState::Unknown;
+                    obstruction |= cell.obstruction;
+                    slope = std::max(slope, static_cast<float>(cell.slope_deg));
+                    roughness = std::max(roughness, static_cast<float>(cell.roughness_m));
+                }
             const std::size_t at = map.index(x, y);
-            map.state[at] = stateOf(cell);
-            map.cell[at] = static_cast<std::int32_t>(k);
-            map.obstruction[at] = cell.obstruction ? 1 : 0;
-            map.slope_deg[at] = static_cast<float>(cell.slope_deg);
-            map.roughness_m[at] = static_cast<float>(cell.roughness_m);
+            const std::size_t centre_cell = static_cast<std::size_t>(cellRow(ci)) * cols + cellCol(cj);
+            // Ground is only known safe where the centre cell's points reach: a surface above or
+            // below the ground plane (a plateau at the image's edge), or a cell cut by the depth
+            // limit, ends sooner on the ground than its pixels do.
+            if (!unsafe && !unknown && !footprints[centre_cell].holds(g)) unknown = true;
+            map.state[at] = unsafe ? GroundState::Unsafe : unknown ? GroundState::Unknown : GroundState::Safe;
+            map.cell[at] = static_cast<std::int32_t>(centre_cell);
+            map.obstruction[at] = obstruction ? 1 : 0;
+            map.slope_deg[at] = slope;
+            map.roughness_m[at] = roughness;
         }
     computeClearances(map);
     return map;

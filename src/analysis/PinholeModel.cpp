@@ -6,8 +6,9 @@
 namespace landsite {
 namespace {
 
-// Enough points for a fit good to a hundredth of a pixel; more only cost time.
-constexpr std::size_t kSampleTarget = 20000;
+// Enough points for a fit good to a hundredth of a pixel (stereo points lie on their rays to float
+// rounding); more only cost time.
+constexpr std::size_t kSampleTarget = 4096;
 constexpr std::size_t kMinPoints = 16;
 
 // Least squares y = slope * x + intercept from running sums.

@@ -16,6 +16,7 @@
 #include "Commands.h"
 #include "landsite/analysis/GridAnalysis.h"
 #include "landsite/analysis/GroundMemory.h"
+#include "landsite/capture/ReplayFrameSource.h"
 #include "landsite/core/Error.h"
 #include "landsite/io/AtomicFile.h"
 #include "landsite/io/DataSet.h"
@@ -51,32 +52,6 @@ void writeText(const std::string& path, const std::string& text, bool force) {
     writeFileAtomically(path, text, force);
 }
 
-// Natural order of file stems: capture names frames "<seconds>.ppm", "<seconds>-2.ppm", ...,
-// "<seconds>-10.ppm", "<seconds+1>.ppm", which is their order once digit runs compare as numbers
-// and a stem sorts before its own "-n" variants.
-bool naturalLess(const std::string& a, const std::string& b) {
-    std::size_t i = 0, j = 0;
-    while (i < a.size() && j < b.size()) {
-        if (std::isdigit(static_cast<unsigned char>(a[i])) && std::isdigit(static_cast<unsigned char>(b[j]))) {
-            std::size_t ie = i, je = j;
-            while (ie < a.size() && std::isdigit(static_cast<unsigned char>(a[ie]))) ++ie;
-            while (je < b.size() && std::isdigit(static_cast<unsigned char>(b[je]))) ++je;
-            std::string da = a.substr(i, ie - i), db = b.substr(j, je - j);
-            da.erase(0, std::min(da.find_first_not_of('0'), da.size()));
-            db.erase(0, std::min(db.find_first_not_of('0'), db.size()));
-            if (da.size() != db.size()) return da.size() < db.size();
-            if (da != db) return da < db;
-            i = ie;
-            j = je;
-        } else {
-            if (a[i] != b[j]) return a[i] < b[j];
-            ++i;
-            ++j;
-        }
-    }
-    return a.size() - i < b.size() - j;
-}
-
 bool isDataSetName(const fs::path& path) {
     std::string ext = path.extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
@@ -93,6 +68,7 @@ std::vector<fs::path> listSequence(const std::string& dir) {
     if (ec) throw InputError(dir + ": cannot list this folder: " + ec.message());
     if (files.empty()) throw InputError(dir + ": no data sets (*.ppm) in this folder");
     std::sort(files.begin(), files.end(), [](const fs::path& x, const fs::path& y) {
+        // capture names frames "<s>.ppm", "<s>-2.ppm", ..., "<s>-10.ppm": natural order is frame order
         return naturalLess(x.stem().string(), y.stem().string());
     });
     return files;

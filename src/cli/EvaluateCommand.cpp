@@ -183,21 +183,26 @@ void printRow(const char* criteria, const std::string& family, const ScoreTotals
                 t.scenes_without_site, t.scenes_with_clear_disc, t.without_site_but_clear_disc);
 }
 
-void runSuite(const EvaluateArgs& a, const AnalysisOptions& base, const StereoOptions& stereo) {
+// What a run of the suite gathered, per criteria (kCriteria's order).
+struct SuiteRun {
+    std::size_t cases = 0;
+    std::map<std::string, ScoreTotals> totals[2];  // "all" and per family
+    std::vector<std::string> false_safe_lines[2];
+    std::vector<std::string> missed_lines[2];      // no site, though a truly clear disc was in view
+    json scenes = json::array();
+    double seconds = 0;
+};
+
+SuiteRun scoreSuite(const EvaluateArgs& a, const AnalysisOptions& base, const StereoOptions& stereo,
+                    const TruthLimits& limits) {
     SuiteOptions suite;
     suite.seeds = a.seeds;
     suite.first_seed = a.first_seed;
     suite.families = parseFamilies(a.scenes);
     suite.heights = parseHeights(a.heights);
     const std::vector<SuiteCase> cases = makeSuite(suite);
-    TruthLimits limits = TruthLimits::of(base);
-    limits.ground_only = a.truth_surface == "ground";
-    limits.check();
-
-    std::map<std::string, ScoreTotals> totals[2];  // per criteria: "all" and per family
-    std::vector<std::string> false_safe_lines[2];
-    std::vector<std::string> missed_lines[2];  // no site, though a truly clear disc was in view
-    json scenes = json::array();
+    SuiteRun run;
+    run.cases = cases.size();
     const auto started = Clock::now();
     for (const SuiteCase& c : cases) {
         const CaseScene cs = makeCaseScene(c, stereo);
@@ -211,15 +216,15 @@ void runSuite(const EvaluateArgs& a, const AnalysisOptions& base, const StereoOp
         for (int k = 0; k < 2; ++k) {
             const GridAnalysis analysis = analyzeScene(cs.scene, optionsFor(base, kCriteria[k], cs.truth));
             const SceneScore score = judge.score(analysis);
-            totals[k]["all"].add(score);
-            totals[k][toString(c.family)].add(score);
+            run.totals[k]["all"].add(score);
+            run.totals[k][toString(c.family)].add(score);
             for (const SiteScore& site : score.sites)
                 if (site.falseSafe())
-                    false_safe_lines[k].push_back(c.name + ", site " + std::to_string(site.rank) + " at " +
-                                                  placeText(site.ground) + ": " + site.truth.describe(cs.truth));
+                    run.false_safe_lines[k].push_back(c.name + ", site " + std::to_string(site.rank) + " at " +
+                                                      placeText(site.ground) + ": " + site.truth.describe(cs.truth));
             if (score.sites.empty() && score.best_clear_disc)
-                missed_lines[k].push_back(c.name + ": " + placeText(score.best_clear_disc->place) + " " +
-                                          score.best_clear_disc->describe());
+                run.missed_lines[k].push_back(c.name + ": " + placeText(score.best_clear_disc->place) + " " +
+                                              score.best_clear_disc->describe());
             entry["criteria"][toString(kCriteria[k])] = sceneScoreJson(score, cs.truth);
             if (a.verbose)
                 std::fprintf(stderr, "%-28s %-8s %6zu points, safe %3d (false %d), clear %3d/%3d, sites %2zu (false %d)%s\n",
@@ -227,64 +232,75 @@ void runSuite(const EvaluateArgs& a, const AnalysisOptions& base, const StereoOp
                              score.false_safe_cells, score.clear_found, score.clear_cells, score.sites.size(),
                              score.falseSafeSites(), score.clear_disc_exists ? "" : ", no clear disc in view");
         }
-        scenes.push_back(entry);
+        run.scenes.push_back(entry);
     }
-    const double seconds = std::chrono::duration<double>(Clock::now() - started).count();
+    run.seconds = std::chrono::duration<double>(Clock::now() - started).count();
+    return run;
+}
 
-    if (a.json_out != "-") {
-        std::printf("%zu scenes, seeds %llu-%llu, grid %dx%d, vehicle radius %.2f m, margin %.2f m, max obstacle "
-                    "%.2f m, max step %.2f m, max slope %.1f deg, clear discs on %s; %.1f s\n\n",
-                    cases.size(), static_cast<unsigned long long>(a.first_seed),
-                    static_cast<unsigned long long>(a.first_seed + a.seeds - 1), base.rows, base.cols,
-                    limits.vehicle_radius_m, limits.margin_m, limits.max_obstacle_m, limits.max_step_m,
-                    limits.max_slope_deg, limits.ground_only ? "the ground" : "any level surface", seconds);
-        std::printf("%-9s %-10s %6s %8s %17s %8s %17s %6s %15s %13s %7s %10s %9s\n", "criteria", "scenes", "count",
-                    "safe", "false safe", "clear", "clear found", "sites", "false safe", "chosen clear", "no site",
-                    "clear disc", "missed");
-        for (int k = 0; k < 2; ++k) {
-            for (const auto& [family, t] : totals[k])
-                if (family != "all") printRow(toString(kCriteria[k]), family, t);
-            printRow(toString(kCriteria[k]), "all", totals[k]["all"]);
-        }
-        for (int k = 0; k < 2; ++k) {
-            const auto& lines = false_safe_lines[k];
-            std::printf("\n%s criteria: %zu false safe sites%s\n", toString(kCriteria[k]), lines.size(),
-                        lines.empty() ? "" : ":");
-            for (std::size_t i = 0; i < lines.size() && static_cast<int>(i) < a.failures; ++i)
-                std::printf("  %s\n", lines[i].c_str());
-            if (static_cast<int>(lines.size()) > a.failures)
-                std::printf("  ... and %zu more (--failures N lists more)\n", lines.size() - a.failures);
-            const auto& missed = missed_lines[k];
-            if (missed.empty()) continue;
-            std::printf("%s criteria: %zu scenes without a site though a truly clear disc was in view; under the "
-                        "disc the analysis judged safest:\n",
-                        toString(kCriteria[k]), missed.size());
-            for (std::size_t i = 0; i < missed.size() && static_cast<int>(i) < a.failures; ++i)
-                std::printf("  %s\n", missed[i].c_str());
-            if (static_cast<int>(missed.size()) > a.failures)
-                std::printf("  ... and %zu more\n", missed.size() - a.failures);
-        }
+// Lines 0 to `limit` of `lines`, indented, and how many more there were.
+void printList(const std::vector<std::string>& lines, int limit) {
+    for (std::size_t i = 0; i < lines.size() && static_cast<int>(i) < limit; ++i) std::printf("  %s\n", lines[i].c_str());
+    if (static_cast<int>(lines.size()) > limit)
+        std::printf("  ... and %zu more (--failures N lists more)\n", lines.size() - limit);
+}
+
+void printSuite(const EvaluateArgs& a, const AnalysisOptions& base, const TruthLimits& limits, SuiteRun& run) {
+    std::printf("%zu scenes, seeds %llu-%llu, grid %dx%d, vehicle radius %.2f m, margin %.2f m, max obstacle "
+                "%.2f m, max step %.2f m, max slope %.1f deg, clear discs on %s; %.1f s\n\n",
+                run.cases, static_cast<unsigned long long>(a.first_seed),
+                static_cast<unsigned long long>(a.first_seed + a.seeds - 1), base.rows, base.cols,
+                limits.vehicle_radius_m, limits.margin_m, limits.max_obstacle_m, limits.max_step_m,
+                limits.max_slope_deg, limits.ground_only ? "the ground" : "any level surface", run.seconds);
+    std::printf("%-9s %-10s %6s %8s %17s %8s %17s %6s %15s %13s %7s %10s %9s\n", "criteria", "scenes", "count",
+                "safe", "false safe", "clear", "clear found", "sites", "false safe", "chosen clear", "no site",
+                "clear disc", "missed");
+    for (int k = 0; k < 2; ++k) {
+        for (const auto& [family, t] : run.totals[k])
+            if (family != "all") printRow(toString(kCriteria[k]), family, t);
+        printRow(toString(kCriteria[k]), "all", run.totals[k]["all"]);
     }
-    if (!a.json_out.empty()) {
-        json report = {{"format", "landsite.evaluation/1"},
-                       {"seeds", a.seeds},
-                       {"first_seed", a.first_seed},
-                       {"grid", {{"rows", base.rows}, {"cols", base.cols}}},
-                       {"limits",
-                        {{"truth_surface", a.truth_surface},
-                         {"max_slope_deg", limits.max_slope_deg},
-                         {"max_step_m", limits.max_step_m},
-                         {"vehicle_radius_m", limits.vehicle_radius_m},
-                         {"margin_m", limits.margin_m},
-                         {"max_obstacle_m", limits.max_obstacle_m}}},
-                       {"seconds", seconds},
-                       {"scenes", scenes}};
-        for (int k = 0; k < 2; ++k) {
-            json& out = report["totals"][toString(kCriteria[k])];
-            for (const auto& [family, t] : totals[k]) out[family] = totalsJson(t);
-        }
-        writeText(a.json_out, report.dump(2) + "\n", a.force);
+    for (int k = 0; k < 2; ++k) {
+        const char* name = toString(kCriteria[k]);
+        const auto& lines = run.false_safe_lines[k];
+        std::printf("\n%s criteria: %zu false safe sites%s\n", name, lines.size(), lines.empty() ? "" : ":");
+        printList(lines, a.failures);
+        if (run.missed_lines[k].empty()) continue;
+        std::printf("%s criteria: %zu scenes without a site though a truly clear disc was in view; under the "
+                    "disc the analysis judged safest:\n",
+                    name, run.missed_lines[k].size());
+        printList(run.missed_lines[k], a.failures);
     }
+}
+
+json suiteJson(const EvaluateArgs& a, const AnalysisOptions& base, const TruthLimits& limits, SuiteRun& run) {
+    json report = {{"format", "landsite.evaluation/1"},
+                   {"seeds", a.seeds},
+                   {"first_seed", a.first_seed},
+                   {"grid", {{"rows", base.rows}, {"cols", base.cols}}},
+                   {"limits",
+                    {{"truth_surface", a.truth_surface},
+                     {"max_slope_deg", limits.max_slope_deg},
+                     {"max_step_m", limits.max_step_m},
+                     {"vehicle_radius_m", limits.vehicle_radius_m},
+                     {"margin_m", limits.margin_m},
+                     {"max_obstacle_m", limits.max_obstacle_m}}},
+                   {"seconds", run.seconds},
+                   {"scenes", run.scenes}};
+    for (int k = 0; k < 2; ++k) {
+        json& out = report["totals"][toString(kCriteria[k])];
+        for (const auto& [family, t] : run.totals[k]) out[family] = totalsJson(t);
+    }
+    return report;
+}
+
+void runSuite(const EvaluateArgs& a, const AnalysisOptions& base, const StereoOptions& stereo) {
+    TruthLimits limits = TruthLimits::of(base);
+    limits.ground_only = a.truth_surface == "ground";
+    limits.check();
+    SuiteRun run = scoreSuite(a, base, stereo, limits);
+    if (a.json_out != "-") printSuite(a, base, limits, run);
+    if (!a.json_out.empty()) writeText(a.json_out, suiteJson(a, base, limits, run).dump(2) + "\n", a.force);
 }
 
 // Mean and sample standard deviation.
@@ -414,7 +430,9 @@ void runEvaluate(const EvaluateArgs& a) {
 void addEvaluateCommand(CLI::App& app) {
     auto a = std::make_shared<EvaluateArgs>();
     CLI::App* cmd = app.add_subcommand(
-        "evaluate", "score landsite on synthetic scenes with ground truth, landsite's criteria beside the thesis's");
+        "evaluate",
+        "score landsite on synthetic scenes with ground truth, landsite's criteria beside the thesis's; each "
+        "analysis is given the scene's true vertical (--up is ignored) unless --up auto");
     cmd->add_option("--seeds", a->seeds, "seeds per scene family")->capture_default_str();
     cmd->add_option("--first-seed", a->first_seed, "the first seed")->capture_default_str();
     cmd->add_option("--scenes", a->scenes, "scene families: obstacles, pallet, holes, sloped, tilted, sim, or all")

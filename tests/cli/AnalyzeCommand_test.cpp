@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/CommandRun.h"
 #include "common/TempFolder.h"
 #include "landsite/io/DataSet.h"
 
@@ -18,23 +19,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct CommandRun {
-    int status = -1;
-    std::string out;  // stdout and stderr together
-};
-
-CommandRun landsite(const std::string& args) {
-    const std::string command = std::string(LANDSITE_BINARY_DIR) + "/landsite " + args + " 2>&1";
-    CommandRun run;
-    FILE* pipe = popen(command.c_str(), "r");
-    if (!pipe) return run;
-    std::array<char, 4096> buffer;
-    std::size_t n;
-    while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.out.append(buffer.data(), n);
-    const int raw = pclose(pipe);
-    run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    return run;
-}
+using landsite::test::CommandRun;
+using landsite::test::landsite;
 
 const std::string kScene = std::string(LANDSITE_SOURCE_DIR) + "/data/model-scene.ppm";
 

@@ -11,29 +11,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/CommandRun.h"
 #include "common/TempFolder.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct CommandRun {
-    int status = -1;
-    std::string out;  // stdout and stderr together
-};
-
-CommandRun landsite(const std::string& args) {
-    const std::string command = std::string(LANDSITE_BINARY_DIR) + "/landsite " + args + " 2>&1";
-    CommandRun run;
-    FILE* pipe = popen(command.c_str(), "r");
-    if (!pipe) return run;
-    std::array<char, 4096> buffer;
-    std::size_t n;
-    while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.out.append(buffer.data(), n);
-    const int raw = pclose(pipe);
-    run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    return run;
-}
+using landsite::test::CommandRun;
+using landsite::test::landsite;
 
 int lineCount(const std::string& text) { return static_cast<int>(std::count(text.begin(), text.end(), '\n')); }
 

@@ -2,34 +2,18 @@
 // JSON file that is never overwritten without --force.
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
 #include <fstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "common/CommandRun.h"
 #include "common/TempFolder.h"
 
 namespace {
 
-struct CommandRun {
-    int status = -1;
-    std::string out;  // stdout and stderr together
-};
-
-CommandRun landsite(const std::string& args) {
-    const std::string command = std::string(LANDSITE_BINARY_DIR) + "/landsite " + args + " 2>&1";
-    CommandRun run;
-    FILE* pipe = popen(command.c_str(), "r");
-    if (!pipe) return run;
-    std::array<char, 4096> buffer;
-    std::size_t n;
-    while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.out.append(buffer.data(), n);
-    const int raw = pclose(pipe);
-    run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    return run;
-}
+using landsite::test::CommandRun;
+using landsite::test::landsite;
 
 TEST(EvaluateCommand, JsonOnStdoutScoresBothCriteria) {
     const CommandRun run = landsite("evaluate --seeds 1 --scenes holes --json -");

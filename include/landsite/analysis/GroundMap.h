@@ -52,11 +52,14 @@ struct GroundMap {
 };
 
 // The raster of the cells' verdicts. Its extent is the ground under the cells' centroids, plus a
-// cell all round; its resolution a third of the median ground size of a cell, coarsened so that it
-// never exceeds 1024 x 1024. Empty (width 0) without a valid frame and camera. Fills the
-// clearances too.
+// cell all round; its pixel a third of the median ground size of a cell, but never finer than
+// `finest_m` (a tenth of the vehicle's radius is plenty to place its disc) nor a raster larger
+// than 1024 x 1024. Each pixel takes the worst cell its ground square is seen in (any unsafe cell
+// makes it Unsafe, else any unknown one Unknown), so a pixel coarser than a cell misses none.
+// Empty (width 0) without a valid frame and camera. Fills the clearances too.
 GroundMap rasterizeGround(std::span<const CellResult> cells, const GridBinning& binning, int image_width,
-                          int image_height, const GroundFrame& frame, const PinholeModel& camera);
+                          int image_height, const GroundFrame& frame, const PinholeModel& camera,
+                          double finest_m = 0);
 
 // clearance_m and obstacle_distance_m from state and obstruction: exact Euclidean distance
 // transforms, pixel centre to pixel centre, less half a pixel (the near side of the blocked pixel).
