@@ -92,8 +92,9 @@ double windowedMaxResidual(std::span<const Vector3d> points, std::span<const std
 }
 
 double windowedMaxResidual(std::span<const float> distances, std::span<const std::uint32_t> padded_pixels,
-                           int width, int height, RoughnessScratch& s) {
+                           int width, int height, RoughnessScratch& s, double* relief) {
     constexpr float kMinWindowPoints = 3;
+    if (relief) *relief = 0;
     if (distances.empty() || width <= 0 || height <= 0) return 0;
     // The cell's pixels with a border of one empty pixel all round, so that no window needs a
     // bounds check and the row pass below vectorises.
@@ -112,14 +113,16 @@ double windowedMaxResidual(std::span<const float> distances, std::span<const std
         s.row_sum[i] = s.sum[i - 1] + s.sum[i] + s.sum[i + 1];
         s.row_count[i] = s.count[i - 1] + s.count[i] + s.count[i + 1];
     }
-    float largest = 0;
+    float lowest = 0, highest = 0;
     for (const std::uint32_t i : padded_pixels) {
         const float count = s.row_count[i - stride] + s.row_count[i] + s.row_count[i + stride];
         if (count < kMinWindowPoints) continue;
-        const float sum = s.row_sum[i - stride] + s.row_sum[i] + s.row_sum[i + stride];
-        largest = std::max(largest, std::abs(sum) / count);
+        const float mean = (s.row_sum[i - stride] + s.row_sum[i] + s.row_sum[i + stride]) / count;
+        lowest = std::min(lowest, mean);
+        highest = std::max(highest, mean);
     }
-    return largest;
+    if (relief) *relief = static_cast<double>(highest) - lowest;
+    return std::max(highest, -lowest);
 }
 
 }  // namespace landsite

@@ -67,7 +67,8 @@ void measureOwnCell(const Scene& scene, const GridBinning& binning, int r, int c
     out.kurtosis = metrics.kurtosis;
     out.rms_m = metrics.rms_m;
     out.max_residual_m = metrics.max_residual_m;
-    out.roughness_m = windowedMaxResidual(scratch.distances, scratch.pixels, width, height, scratch.roughness);
+    out.roughness_m = windowedMaxResidual(scratch.distances, scratch.pixels, width, height, scratch.roughness,
+                                          &out.relief_m);
     out.size_m = metrics.size_m;
     out.corners = metrics.corners;
 }
@@ -250,7 +251,9 @@ void measureSteps(std::vector<CellResult>& cells, const AnalysisOptions& options
     for (std::size_t k = 0; k < cells.size(); ++k) {
         CellResult& cell = cells[k];
         if (!cell.has_plane) continue;
-        double height = std::max(cell.roughness_m, step_up[k]);
+        // A cell across an edge has its plane through the middle of the rise, half each side: its
+        // relief, not its largest residual, is the edge's height.
+        double height = std::max(cell.relief_m, step_up[k]);
         // A steep patch (a wall, a box's side) stands as high as it rises.
         if (cell.slope_deg > options.max_slope_deg) {
             double lo = up.dot(cell.corners[0]), hi = lo;

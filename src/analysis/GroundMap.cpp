@@ -129,20 +129,34 @@ GroundMap rasterizeGround(std::span<const CellResult> cells, const GridBinning& 
     // keeps it from ever counting as clear.
     auto cellRow = [&](double i) { return static_cast<int>(static_cast<long long>(i) * rows / image_height); };
     auto cellCol = [&](double j) { return static_cast<int>(static_cast<long long>(j) * cols / image_width); };
+    // Patches of neighbouring cells lie an image pixel apart (each spans its points, pixel centre
+    // to pixel centre): grown by three quarters of a pixel's ground size they meet, and reach a
+    // quarter pixel past the last pixel of the view.
     std::vector<Footprint> footprints(cells.size());
-    for (std::size_t k = 0; k < cells.size(); ++k)
-        if (cells[k].has_plane) footprints[k] = footprintOf(cells[k], frame, std::max(0.25 * cell_size, 0.5 * resolution));
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+        const CellResult& c = cells[k];
+        if (!c.has_plane) continue;
+        const double px = 0.5 * (c.size_m.x() / std::max(1, c.pixels.x1 - c.pixels.x0) +
+                                 c.size_m.y() / std::max(1, c.pixels.y1 - c.pixels.y0));
+        footprints[k] = footprintOf(c, frame, 0.75 * px);
+    }
 
     // The image position of every pixel corner, shared by the four pixels that meet there.
     const int cw = map.width + 1;
     std::vector<Eigen::Vector2d> corners(static_cast<std::size_t>(cw) * (map.height + 1));
-    std::vector<std::uint8_t> seen(corners.size(), 0);
+    std::vector<std::uint8_t> seen(corners.size(), 0), covered(corners.size(), 0);
     for (int y = 0; y <= map.height; ++y)
         for (int x = 0; x <= map.width; ++x) {
             const Eigen::Vector2d g = map.centre(x, y) - Eigen::Vector2d::Constant(0.5 * resolution);
             if (const auto pixel = camera.project(frame.fromGround(g))) {
-                corners[static_cast<std::size_t>(y) * cw + x] = pixel->array().floor().matrix();
-                seen[static_cast<std::size_t>(y) * cw + x] = 1;
+                const std::size_t k = static_cast<std::size_t>(y) * cw + x;
+                // Points sit on their pixels' centres (integer i, j): the nearest pixel holds it.
+                corners[k] = (pixel->array() + 0.5).floor().matrix();
+                seen[k] = 1;
+                // A corner is covered when the cell it is seen in has points that reach it.
+                const double i = corners[k].x(), j = corners[k].y();
+                if (i >= 0 && j >= 0 && i < image_height && j < image_width)
+                    covered[k] = footprints[static_cast<std::size_t>(cellRow(i)) * cols + cellCol(j)].holds(g);
             }
         }
     for (int y = 0; y < map.height; ++y)
@@ -150,7 +164,7 @@ GroundMap rasterizeGround(std::span<const CellResult> cells, const GridBinning& 
             const Eigen::Vector2d g = map.centre(x, y);
             const auto centre = camera.project(frame.fromGround(g));
             if (!centre) continue;
-            const double ci = std::floor(centre->x()), cj = std::floor(centre->y());
+            const double ci = std::floor(centre->x() + 0.5), cj = std::floor(centre->y() + 0.5);
             if (!(ci >= 0 && cj >= 0 && ci < image_height && cj < image_width)) continue;
             // The image box of the square's corners, clipped to the image.
             double i0 = ci, i1 = ci, j0 = cj, j1 = cj;
@@ -181,7 +195,10 @@ GroundMap rasterizeGround(std::span<const CellResult> cells, const GridBinning& 
             // Ground is only known safe where the centre cell's points reach: a surface above or
             // below the ground plane (a plateau at the image's edge), or a cell cut by the depth
             // limit, ends sooner on the ground than its pixels do.
-            if (!unsafe && !unknown && !footprints[centre_cell].holds(g)) unknown = true;
+            // Every corner of the pixel, and its centre, must be covered for it to be known.
+            const std::size_t k00 = static_cast<std::size_t>(y) * cw + x;
+            const bool all_covered = covered[k00] && covered[k00 + 1] && covered[k00 + cw] && covered[k00 + cw + 1];
+            if (!unsafe && !unknown && !(all_covered && footprints[centre_cell].holds(g))) unknown = true;
             map.state[at] = unsafe ? GroundState::Unsafe : unknown ? GroundState::Unknown : GroundState::Safe;
             map.cell[at] = static_cast<std::int32_t>(centre_cell);
             map.obstruction[at] = obstruction ? 1 : 0;

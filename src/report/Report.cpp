@@ -32,6 +32,7 @@ json cellJson(const CellResult& c) {
         j["rms_m"] = number(c.rms_m);
         j["max_residual_m"] = number(c.max_residual_m);
         j["roughness_m"] = number(c.roughness_m);
+        j["relief_m"] = number(c.relief_m);
         j["step_m"] = number(c.step_m);
         j["obstacle_height_m"] = number(c.obstacle_height_m);
         j["obstruction"] = c.obstruction;
@@ -40,7 +41,7 @@ json cellJson(const CellResult& c) {
         j["size_m"] = json::array({c.size_m.x(), c.size_m.y()});
     } else {
         for (const char* key : {"slope_deg", "slope_sigma_deg", "neighbor_deg", "kurtosis", "rms_m",
-                                "max_residual_m", "roughness_m", "step_m", "obstacle_height_m", "obstruction",
+                                "max_residual_m", "roughness_m", "relief_m", "step_m", "obstacle_height_m", "obstruction",
                                 "normal", "centroid", "size_m"})
             j[key] = nullptr;
     }

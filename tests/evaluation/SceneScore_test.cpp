@@ -6,6 +6,7 @@
 
 #include "EvaluationTestScenes.h"
 #include "landsite/analysis/GridAnalysis.h"
+#include "landsite/evaluation/EvaluationSuite.h"
 #include "landsite/synth/SyntheticScene.h"
 
 namespace landsite {
@@ -27,6 +28,30 @@ TEST(SceneScore, FlatGroundIsMostlyFoundAndItsSitesAreClear) {
     ASSERT_FALSE(score.sites.empty());
     EXPECT_EQ(score.falseSafeSites(), 0) << score.sites.front().truth.describe(s.truth);
     EXPECT_TRUE(score.chosenClear());
+}
+
+// The two scenes where an earlier ground map let a site's disc reach out of the view: on the
+// 0.15 m plateau at the image's edge (the view ends sooner on its top than on the ground), and on
+// ground seen 57 degrees off straight down, past the 5 m depth limit. Neither may have a false
+// safe site, and each still has sites where the truth has room.
+TEST(SceneScore, NoSiteReachesOutOfTheView) {
+    SuiteOptions suite;
+    suite.seeds = 13;
+    suite.families = {SuiteFamily::Obstacles, SuiteFamily::TiltedCamera};
+    int checked = 0;
+    for (const SuiteCase& c : makeSuite(suite)) {
+        if (c.name != "obstacles h3.20 s4" && c.name != "tilted 57deg h2.44 s13") continue;
+        const CaseScene scene = makeCaseScene(c);
+        AnalysisOptions options;
+        options.up = scene.truth.up;  // the true vertical, as an IMU gives it
+        const GridAnalysis a = analyzeScene(scene.scene, options);
+        const SceneScore score = SceneJudge(scene.scene, scene.truth, TruthLimits::of(options)).score(a);
+        EXPECT_EQ(score.falseSafeSites(), 0) << c.name;
+        for (const auto& site : score.sites)
+            EXPECT_FALSE(site.falseSafe()) << c.name << ": " << site.truth.describe(scene.truth);
+        ++checked;
+    }
+    EXPECT_EQ(checked, 2);
 }
 
 TEST(SceneScore, SiteOnAnObstacleIsFalseSafe) {

@@ -56,7 +56,9 @@ double windowedMaxResidual(std::span<const Eigen::Vector3d> points,
 
 // The same from each point's signed distance and its pixel's index in the cell's grid padded by
 // one pixel all round (index = (row + 1) * (width + 2) + col + 1), as the analysis has them.
+// `relief`, when given, receives the highest less the lowest of those window means: how far the
+// surface under the cell rises, which a step across it splits between the two signs.
 double windowedMaxResidual(std::span<const float> distances, std::span<const std::uint32_t> padded_pixels,
-                           int width, int height, RoughnessScratch& scratch);
+                           int width, int height, RoughnessScratch& scratch, double* relief = nullptr);
 
 }  // namespace landsite

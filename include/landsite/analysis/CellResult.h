@@ -49,10 +49,11 @@ struct CellResult {
     double max_residual_m = 0;           // largest point-to-plane distance
     // largest distance after a 3x3-pixel mean (CellMetrics.h): what kTooRough judges
     double roughness_m = 0;
+    double relief_m = 0;  // highest less lowest of those 3x3-pixel means: how far the surface rises
     // The largest height difference, along the vertical, between this cell's plane and a 4-way
     // neighbour's at the midpoint of their centroids (grid_map's step filter); 0 without planes.
     double step_m = 0;
-    // How far this cell stands above its surroundings: the larger of roughness_m and the largest
+    // How far this cell stands above its surroundings: the larger of relief_m and the largest
     // step up from a 4-way neighbour (this plane higher). Over max_obstacle_m it is an obstruction.
     double obstacle_height_m = 0;
     bool obstruction = false;
