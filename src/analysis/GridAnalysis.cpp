@@ -294,8 +294,7 @@ void analyzeScene(const Scene& scene, AnalysisOptions options, GridAnalysis& ana
     analysis.camera = estimatePinhole(scene);
     // A tenth of the vehicle's radius places its disc well enough; finer only costs time.
     const double finest = options.criteria == Criteria::Thesis ? 0.0 : 0.1 * options.vehicle_radius_m;
-    analysis.map = rasterizeGround(analysis.cells, binning, scene.width(), scene.height(), analysis.ground,
-                                   analysis.camera, finest);
+    analysis.map = rasterizeGround(analysis.cells, binning, analysis.ground, analysis.camera, finest);
     findLandingSites(analysis.map, options, analysis.sites);
     placeSites(analysis.sites, analysis.cells, analysis.ground);
 }

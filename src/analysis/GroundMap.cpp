@@ -91,9 +91,9 @@ void GroundMap::resize(int w, int h) {
     obstacle_distance_m.assign(n, std::numeric_limits<float>::infinity());
 }
 
-GroundMap rasterizeGround(std::span<const CellResult> cells, const GridBinning& binning, int image_width,
-                          int image_height, const GroundFrame& frame, const PinholeModel& camera,
-                          double finest_m) {
+GroundMap rasterizeGround(std::span<const CellResult> cells, const GridBinning& binning, const GroundFrame& frame,
+                          const PinholeModel& camera, double finest_m) {
+    const int image_width = binning.width(), image_height = binning.height();
     GroundMap map;
     if (!frame.valid || !camera.valid || cells.empty() || image_width <= 0 || image_height <= 0) return map;
     const int rows = binning.rows(), cols = binning.cols();
@@ -127,8 +127,8 @@ GroundMap rasterizeGround(std::span<const CellResult> cells, const GridBinning& 
     // Each ground square takes the cells its corners and centre are seen in: what the camera sees
     // along the rays to it. Ground hidden behind an obstacle takes the obstacle's cells, which
     // keeps it from ever counting as clear.
-    auto cellRow = [&](double i) { return static_cast<int>(static_cast<long long>(i) * rows / image_height); };
-    auto cellCol = [&](double j) { return static_cast<int>(static_cast<long long>(j) * cols / image_width); };
+    auto cellRow = [&](double i) { return binning.cellRowOf(static_cast<int>(i)); };
+    auto cellCol = [&](double j) { return binning.cellColOf(static_cast<int>(j)); };
     // Patches of neighbouring cells lie an image pixel apart (each spans its points, pixel centre
     // to pixel centre): grown by three quarters of a pixel's ground size they meet, and reach a
     // quarter pixel past the last pixel of the view.

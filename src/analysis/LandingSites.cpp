@@ -189,7 +189,6 @@ void findLandingSites(const GroundMap& map, const AnalysisOptions& options, std:
         site.rank = static_cast<int>(sites.size()) + 1;
         const std::int32_t cell = map.cell[k];
         site.ground = centre;
-        site.radius_m = map.clearance_m[k];
         site.clearance_m = map.clearance_m[k];
         site.obstacle_distance_m = map.obstacle_distance_m[k];
         site.distance_m = centre.norm();

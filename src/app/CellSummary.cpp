@@ -43,7 +43,7 @@ std::string describeCell(const CellResult& cell) {
 SiteColumns siteColumns(const LandingSite& site) {
     char ground[64];
     std::snprintf(ground, sizeof ground, "(%+.2f, %+.2f) m", site.ground.x(), site.ground.y());
-    return {ground, format("%.2f m", site.radius_m), format("%.2f m", site.distance_m), format("%.3f", site.score)};
+    return {ground, format("%.2f m", site.radius_m()), format("%.2f m", site.distance_m), format("%.3f", site.score)};
 }
 
 std::string describeSite(const LandingSite& site) {

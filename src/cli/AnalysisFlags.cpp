@@ -8,7 +8,6 @@
 #include "landsite/core/Error.h"
 
 namespace landsite::cli {
-namespace {
 
 std::vector<double> parseNumbers(const std::string& text, const std::string& flag, std::size_t count) {
     std::vector<double> values;
@@ -23,12 +22,11 @@ std::vector<double> parseNumbers(const std::string& text, const std::string& fla
         values.push_back(v);
         p = next;
     }
-    if (values.size() != count)
+    if (count == 0 && values.empty()) throw OptionsError(flag + ": expected numbers, got '" + text + "'");
+    if (count != 0 && values.size() != count)
         throw OptionsError(flag + ": expected " + std::to_string(count) + " numbers, got '" + text + "'");
     return values;
 }
-
-}  // namespace
 
 std::pair<int, int> parseGrid(const std::string& text, const std::string& flag) {
     int rows = 0, cols = 0;

@@ -1,6 +1,7 @@
 #pragma once
 // The analysis flags that analyze, render, view and capture share, so that each spells them alike.
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -21,6 +22,10 @@ struct AnalysisFlags {
 };
 
 void addAnalysisFlags(CLI::App* command, AnalysisFlags& flags);
+
+// Numbers separated by commas or spaces; exactly `count` of them, or at least one when count is 0.
+// Throws OptionsError naming `flag`.
+std::vector<double> parseNumbers(const std::string& text, const std::string& flag, std::size_t count = 0);
 
 // "RxC" (also "R,C" or "R C") -> rows, cols; throws OptionsError naming `flag`.
 std::pair<int, int> parseGrid(const std::string& text, const std::string& flag = "--grid");

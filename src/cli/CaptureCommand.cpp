@@ -45,23 +45,6 @@ struct CaptureArgs {
 
 double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
-std::vector<double> parseHeights(const std::string& text) {
-    std::vector<double> heights;
-    std::stringstream in(text);
-    std::string item;
-    while (std::getline(in, item, ',')) {
-        try {
-            std::size_t used = 0;
-            heights.push_back(std::stod(item, &used));
-            if (used != item.size()) throw std::invalid_argument(item);
-        } catch (const std::exception&) {
-            throw OptionsError("--descent: expected heights in metres such as 2.44,2.11,1.42, got '" + text + "'");
-        }
-    }
-    if (heights.empty()) throw OptionsError("--descent: no heights");
-    return heights;
-}
-
 FrameSourceOptions sourceOptions(const CaptureArgs& a) {
     FrameSourceOptions o;
     o.format.layout = parseFrameLayout(a.layout);
@@ -77,7 +60,8 @@ FrameSourceOptions sourceOptions(const CaptureArgs& a) {
     o.loop = a.loop;
     o.sim = a.sim;
     std::tie(o.sim.width, o.sim.height) = parseGrid(a.sim_size, "--sim-size");
-    o.sim.heights = a.descent.empty() ? std::vector<double>{a.sim_height} : parseHeights(a.descent);
+    o.sim.heights = a.descent.empty() ? std::vector<double>{a.sim_height}
+                                      : parseNumbers(a.descent, "--descent (heights in metres such as 2.44,2.11,1.42)");
     o.sim.clutter = !a.no_clutter;
     // More frames than heights: go round the heights again, with fresh sensor noise.
     o.sim.repeat = a.frames > static_cast<int>(o.sim.heights.size());

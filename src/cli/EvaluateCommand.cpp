@@ -49,6 +49,8 @@ struct EvaluateArgs {
 
 constexpr Criteria kCriteria[] = {Criteria::Landsite, Criteria::Thesis};
 
+constexpr const char* kHeightsFlag = "--heights (heights in metres such as 2.44,3.2,4.0)";
+
 std::vector<std::string> splitList(const std::string& text) {
     std::vector<std::string> items;
     std::stringstream in(text);
@@ -68,20 +70,6 @@ std::vector<SuiteFamily> parseFamilies(const std::string& text) {
         families.push_back(parseSuiteFamily(name));
     }
     return families;
-}
-
-std::vector<double> parseHeights(const std::string& text) {
-    std::vector<double> heights;
-    for (const std::string& item : splitList(text)) {
-        try {
-            std::size_t used = 0;
-            heights.push_back(std::stod(item, &used));
-            if (used != item.size()) throw std::invalid_argument(item);
-        } catch (const std::exception&) {
-            throw OptionsError("--heights: expected heights in metres such as 2.44,3.2,4.0, got '" + text + "'");
-        }
-    }
-    return heights;
 }
 
 std::string percent(int part, int whole) {
@@ -199,7 +187,7 @@ SuiteRun scoreSuite(const EvaluateArgs& a, const AnalysisOptions& base, const St
     suite.seeds = a.seeds;
     suite.first_seed = a.first_seed;
     suite.families = parseFamilies(a.scenes);
-    suite.heights = parseHeights(a.heights);
+    suite.heights = parseNumbers(a.heights, kHeightsFlag);
     const std::vector<SuiteCase> cases = makeSuite(suite);
     SuiteRun run;
     run.cases = cases.size();
@@ -341,7 +329,7 @@ std::string spreadText(const Spread& s) {
 void runTable7(const EvaluateArgs& a, const AnalysisOptions& base, const StereoOptions& stereo) {
     const std::vector<SuiteFamily> families = parseFamilies(a.scenes);
     const bool sim = std::find(families.begin(), families.end(), SuiteFamily::SimRig) != families.end();
-    const std::vector<double> heights = parseHeights(a.heights);
+    const std::vector<double> heights = parseNumbers(a.heights, kHeightsFlag);
     if (a.seeds < 1) throw OptionsError("--seeds must be at least 1");
     const double height = heights.front();
     json rows = json::array();
@@ -415,7 +403,7 @@ void runEvaluate(const EvaluateArgs& a) {
     if (a.truth_surface != "ground" && a.truth_surface != "any")
         throw OptionsError("--truth-surface: expected ground or any, got '" + a.truth_surface + "'");
     parseFamilies(a.scenes);
-    parseHeights(a.heights);
+    parseNumbers(a.heights, kHeightsFlag);
     // Refuse before the suite runs, not after minutes of work.
     if (!a.json_out.empty() && a.json_out != "-" && !a.force && std::filesystem::exists(a.json_out))
         throw InputError(a.json_out + " exists; use --force to replace it");

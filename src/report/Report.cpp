@@ -95,7 +95,7 @@ json makeReport(const Scene& scene, const GridAnalysis& analysis, const ReportTi
                          {"col", s.col},
                          {"centroid", vec3(s.centroid)},
                          {"ground", json::array({s.ground.x(), s.ground.y()})},
-                         {"radius_m", number(s.radius_m)},
+                         {"radius_m", number(s.radius_m())},
                          {"clearance_m", number(s.clearance_m)},
                          {"obstacle_distance_m", number(s.obstacle_distance_m)},
                          {"distance_m", number(s.distance_m)},

@@ -25,7 +25,7 @@ json sitesJson(const std::vector<LandingSite>& sites, const Eigen::Vector2d& off
         const Eigen::Vector2d g = s.ground + offset;
         out.push_back({{"rank", s.rank},
                        {"ground", json::array({g.x(), g.y()})},
-                       {"radius_m", number(s.radius_m)},
+                       {"radius_m", number(s.radius_m())},
                        {"score", number(s.score)},
                        {"in_view", s.row >= 0}});
     }
@@ -45,7 +45,7 @@ std::string describeSite(const SequenceFrame& frame, std::optional<double> jump,
     if (!g) return "no site";
     char text[96];
     const LandingSite& site = sitesOf(frame, with_memory).front();
-    std::snprintf(text, sizeof text, "(%+.2f, %+.2f) r %.2f%s", g->x(), g->y(), site.radius_m,
+    std::snprintf(text, sizeof text, "(%+.2f, %+.2f) r %.2f%s", g->x(), g->y(), site.radius_m(),
                   site.row < 0 ? " out of view" : "");
     std::string out = text;
     if (jump) {

@@ -102,7 +102,7 @@ void expectWellFormed(const std::vector<LandingSite>& sites, const GroundMap& ma
         EXPECT_EQ(s.rank, static_cast<int>(k) + 1);
         if (k > 0) EXPECT_LE(s.score, sites[k - 1].score);
         EXPECT_GE(s.clearance_m, o.vehicle_radius_m - 1e-6);
-        EXPECT_DOUBLE_EQ(s.radius_m, s.clearance_m);
+        EXPECT_DOUBLE_EQ(s.radius_m(), s.clearance_m);
         EXPECT_NEAR(s.distance_m, s.ground.norm(), 1e-12);
         for (int y = 0; y < map.height; ++y)
             for (int x = 0; x < map.width; ++x) {

@@ -62,7 +62,7 @@ LandingSite sampleSite() {
     s.row = 14;
     s.col = 15;
     s.ground = {0.013, -0.162};
-    s.radius_m = 0.344;
+    s.clearance_m = 0.344;
     s.clearance_m = 0.344;
     s.obstacle_distance_m = std::numeric_limits<double>::infinity();
     s.distance_m = 0.1625;

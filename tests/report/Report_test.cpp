@@ -51,7 +51,7 @@ GridAnalysis twoByTwo() {
     site.rank = 1;
     site.centroid = {0.25, -0.5, 2.44};
     site.ground = {0.25, -0.5};
-    site.radius_m = site.clearance_m = 0.35;
+    site.clearance_m = 0.35;
     site.obstacle_distance_m = std::numeric_limits<double>::infinity();  // none in view
     site.distance_m = std::hypot(0.25, 0.5);
     site.slope_deg = 1.5;

@@ -11,7 +11,7 @@ LandingSite siteAt(double u, double v, int rank = 1, double radius = 0.7, double
     LandingSite s;
     s.rank = rank;
     s.ground = {u, v};
-    s.radius_m = radius;
+    s.clearance_m = radius;
     s.score = score;
     return s;
 }

@@ -36,6 +36,11 @@ public:
                                                                                              : static_cast<int>(cell);
     }
 
+    int width() const { return width_; }    // of the image binned
+    int height() const { return height_; }
+    // The row and column of the cell holding image row i, column j (inside the image).
+    int cellRowOf(int i) const { return static_cast<int>(static_cast<std::int64_t>(i) * rows_ / height_); }
+    int cellColOf(int j) const { return static_cast<int>(static_cast<std::int64_t>(j) * cols_ / width_); }
     // Pixel bounds of cell (r, c): columns [x0, x1), rows [y0, y1).
     struct PixelBounds {
         int x0, x1, y0, y1;

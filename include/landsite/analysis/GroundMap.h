@@ -57,9 +57,8 @@ struct GroundMap {
 // than 1024 x 1024. Each pixel takes the worst cell its ground square is seen in (any unsafe cell
 // makes it Unsafe, else any unknown one Unknown), so a pixel coarser than a cell misses none.
 // Empty (width 0) without a valid frame and camera. Fills the clearances too.
-GroundMap rasterizeGround(std::span<const CellResult> cells, const GridBinning& binning, int image_width,
-                          int image_height, const GroundFrame& frame, const PinholeModel& camera,
-                          double finest_m = 0);
+GroundMap rasterizeGround(std::span<const CellResult> cells, const GridBinning& binning, const GroundFrame& frame,
+                          const PinholeModel& camera, double finest_m = 0);
 
 // clearance_m and obstacle_distance_m from state and obstruction: exact Euclidean distance
 // transforms, pixel centre to pixel centre, less half a pixel (the near side of the blocked pixel).

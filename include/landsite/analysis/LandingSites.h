@@ -22,7 +22,6 @@ struct LandingSite {
     int row = 0, col = 0;  // the cell under the centre; -1 where no cell of the frame covers it
     Eigen::Vector3d centroid = Eigen::Vector3d::Zero();  // the centre on that cell's plane, camera frame
     Eigen::Vector2d ground = Eigen::Vector2d::Zero();    // the centre in the ground frame (u, v), metres
-    double radius_m = 0;     // the clear disc about the centre: clearance_m (>= the vehicle's radius)
     double clearance_m = 0;  // ground distance to the nearest unsafe, unknown or unseen ground
     double obstacle_distance_m = 0;  // to the nearest obstruction (infinity: none in view)
     double distance_m = 0;   // from the point below the camera (the ground frame's origin)
@@ -32,6 +31,9 @@ struct LandingSite {
     // Why it was chosen, for the supervisor: "clear_disc", "obstacle_free_margin", "level",
     // "smooth", "below_vehicle" (within the vehicle's radius of the point below the camera).
     std::vector<std::string> reasons;
+
+    // The clear disc about the centre (at least the vehicle's radius): its clearance.
+    double radius_m() const { return clearance_m; }
 };
 
 // For every cell of a rows x cols grid (row-major), the distance in cell units from its centre to

@@ -17,8 +17,6 @@ struct PinholeModel {
 
     // Pixel (row i, column j) of a camera-frame point; nothing behind the camera (z <= 0).
     std::optional<Eigen::Vector2d> project(const Eigen::Vector3d& p) const;
-    // The ray through pixel (i, j), scaled to z = 1.
-    Eigen::Vector3d ray(double i, double j) const { return {(j - cx) / fx, (i - cy) / fy, 1.0}; }
 };
 
 // Least squares over (a sample of) the scene's points with z > 0. Invalid when fewer than 16 points
