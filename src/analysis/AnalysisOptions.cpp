@@ -73,6 +73,12 @@ void AnalysisOptions::check() {
     if (!(margin_m >= 0 && std::isfinite(margin_m))) fail("--margin", "a distance >= 0 in metres", margin_m);
     if (!(max_obstacle_m > 0 && std::isfinite(max_obstacle_m)))
         fail("--max-obstacle", "a positive height in metres", max_obstacle_m);
+    if (!(disparity_noise_px > 0 && std::isfinite(disparity_noise_px)))
+        fail("--disparity-noise", "a positive number of pixels", disparity_noise_px);
+    if (!(focal_baseline_pxm >= 0 && std::isfinite(focal_baseline_pxm)))
+        fail("--focal-baseline", ">= 0 pixel metres (0: from the points' disparities)", focal_baseline_pxm);
+    if (!(confidence > 0 && confidence < 1)) fail("--confidence", "a probability in (0, 1)", confidence);
+    if (!(max_tilt_deg > 0 && max_tilt_deg <= 90)) fail("--max-tilt", "in (0, 90] degrees", max_tilt_deg);
     const double length = up.norm();
     if (!(length > 0 && std::isfinite(length))) {
         std::ostringstream message;

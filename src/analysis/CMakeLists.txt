@@ -6,6 +6,8 @@ add_library(landsite_analysis STATIC
   PinholeModel.cpp
   GroundFrame.cpp
   GroundMap.cpp
+  ElevationMap.cpp
+  FootprintMap.cpp
   LandingSites.cpp
   GridAnalysis.cpp
   GroundMemory.cpp)

@@ -4,6 +4,8 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <cstdio>
+#include <string>
 #include <thread>
 
 #include "landsite/analysis/CellMetrics.h"
@@ -17,6 +19,10 @@ using Eigen::Vector3d;
 
 // Below this many points per thread, starting a thread costs more than it saves.
 constexpr std::size_t kPointsPerThread = 20000;
+
+// The elevation map's cell is an eighth of the vehicle's radius: the footprint spans 16 cells, as
+// planetary hazard detection spans a lander with a few to ten or more, whatever the height.
+constexpr double kMapCellsPerRadius = 10.0;
 
 constexpr std::uint32_t kUnknownReasons = kTooFewPoints | kNoPlane | kNoNeighbors;
 
@@ -118,7 +124,7 @@ const char* toString(Verdict verdict) {
 std::vector<std::string> reasonNames(std::uint32_t reasons) {
     static constexpr const char* kNames[] = {"too_few_points", "no_plane",    "too_steep", "slope_uncertain",
                                              "neighbors_differ", "too_rough", "no_neighbors", "step",
-                                             "kurtosis"};
+                                             "kurtosis", "map_hazard"};
     std::vector<std::string> names;
     for (std::uint32_t bit = 0; bit < std::size(kNames); ++bit)
         if (reasons & (1u << bit)) names.emplace_back(kNames[bit]);
@@ -268,6 +274,92 @@ void measureSteps(std::vector<CellResult>& cells, const AnalysisOptions& options
     }
 }
 
+void markMapHazards(const Scene& scene, const GridBinning& binning, const GroundFrame& frame, const ElevationMap& map,
+                    const FootprintMap& footprints, std::vector<CellResult>& cells) {
+    if (map.size() == 0 || footprints.size() != map.size()) return;
+    const double inv_res = 1.0 / map.resolution_m;
+    for (std::size_t k = 0; k < scene.points.size(); ++k) {
+        const int cell = binning.cellIndexOf(k);
+        if (cell < 0 || cells[static_cast<std::size_t>(cell)].verdict != Verdict::Safe) continue;
+        const Point& p = scene.points[k];
+        const Eigen::Vector2d g = frame.toGround(Vector3d(p.x, p.y, p.z));
+        const double fx = std::floor((g.x() - map.origin.x()) * inv_res + 0.5);
+        const double fy = std::floor((g.y() - map.origin.y()) * inv_res + 0.5);
+        if (!(fx >= 0 && fy >= 0 && fx < map.width && fy < map.height)) continue;
+        const std::uint8_t reasons = footprints.reasons[map.index(static_cast<int>(fx), static_cast<int>(fy))];
+        if (reasons & (kMapObstruction | kMapUneven)) {
+            CellResult& c = cells[static_cast<std::size_t>(cell)];
+            c.verdict = Verdict::Unsafe;
+            c.reasons |= kMapHazard;
+        }
+    }
+}
+
+namespace {
+
+// Where each site's centre is seen: the grid cell of its pixel (-1 when out of the image).
+void locateSites(std::span<LandingSite> sites, const PinholeModel& camera, const GridBinning& binning) {
+    for (LandingSite& s : sites) {
+        s.row = s.col = -1;
+        if (!camera.valid) continue;
+        const auto pixel = camera.project(s.centroid);
+        if (!pixel) continue;
+        const double i = std::floor(pixel->x() + 0.5), j = std::floor(pixel->y() + 0.5);
+        if (!(i >= 0 && j >= 0 && i < binning.height() && j < binning.width())) continue;
+        s.row = binning.cellRowOf(static_cast<int>(i));
+        s.col = binning.cellColOf(static_cast<int>(j));
+    }
+}
+
+std::string percentText(double share) { return std::to_string(static_cast<int>(std::lround(100 * share))) + " %"; }
+
+// The operator's warnings about the vertical and the noise model (docs/analysis.md).
+void warnAboutVertical(const GridAnalysis& a, std::vector<std::string>& warnings) {
+    warnings.clear();
+    const AnalysisOptions& o = a.options;
+    char text[320];
+    if (o.up_auto && a.ground.valid && a.ground.camera_tilt_deg > o.max_tilt_deg) {
+        std::snprintf(text, sizeof text,
+                      "the ground found leans %.0f deg from the optical axis (over --max-tilt %.0f): it may be a wall "
+                      "or a slope, not level ground; give the vertical with --up if it is known",
+                      a.ground.camera_tilt_deg, o.max_tilt_deg);
+        warnings.emplace_back(text);
+    }
+    if (a.ground.valid && a.elevation.points_used > 0 && a.ground_support < 0.3) {
+        warnings.push_back("only " + percentText(a.ground_support) +
+                           " of the points lie on ground reached from the plane found: it may not be the ground");
+    }
+    if (!o.up_auto && o.up == Eigen::Vector3d(0, 0, 1)) {
+        int planes = 0, level = 0;
+        for (const CellResult& c : a.cells)
+            if (c.has_plane) {
+                ++planes;
+                level += c.slope_deg <= o.max_slope_deg;
+            }
+        if (planes > 0 && level < 0.1 * planes)
+            warnings.push_back("almost no cell (" + percentText(double(level) / planes) +
+                               ") is level against the default vertical (the optical axis): the camera may be "
+                               "tilted; try --up auto or give a measured vertical with --up");
+    }
+    if (a.elevation.size() > 0 && a.elevation.noise.assumed) {
+        std::snprintf(text, sizeof text,
+                      "the points carry no disparities: depth noise assumed for the thesis's camera (f B %.1f px m); "
+                      "give --focal-baseline",
+                      a.elevation.noise.focal_baseline_pxm);
+        warnings.emplace_back(text);
+    }
+}
+
+double groundSupport(const ElevationMap& map, const FootprintMap& footprints, std::size_t points) {
+    if (points == 0 || footprints.size() != map.size()) return 0;
+    std::size_t on_ground = 0;
+    for (std::size_t k = 0; k < map.size(); ++k)
+        if (map.count[k] > 0 && !(footprints.reasons[k] & kMapOffGround)) on_ground += map.count[k];
+    return static_cast<double>(on_ground) / static_cast<double>(points);
+}
+
+}  // namespace
+
 void analyzeScene(const Scene& scene, AnalysisOptions options, GridAnalysis& analysis) {
     options.check();
     analysis.options = options;
@@ -294,9 +386,29 @@ void analyzeScene(const Scene& scene, AnalysisOptions options, GridAnalysis& ana
     analysis.camera = estimatePinhole(scene);
     // A tenth of the vehicle's radius places its disc well enough; finer only costs time.
     const double finest = options.criteria == Criteria::Thesis ? 0.0 : 0.1 * options.vehicle_radius_m;
+    // The landing decision on the elevation map; the thesis's criteria keep the cells' raster.
+    if (options.criteria == Criteria::Landsite && analysis.ground.valid) {
+        const DepthNoise noise = estimateDepthNoise(scene, options.disparity_noise_px, options.focal_baseline_pxm);
+        ElevationMapOptions map_options;
+        map_options.resolution_m = kMapCellsPerRadius > 0 ? options.vehicle_radius_m / kMapCellsPerRadius : 0.0;
+        map_options.max_height_m = analysis.ground.camera_height_m;
+        buildElevationMap(scene, analysis.ground, noise, map_options, analysis.elevation, analysis.camera);
+        evaluateFootprints(analysis.elevation, options, analysis.footprints);
+        markMapHazards(scene, binning, analysis.ground, analysis.elevation, analysis.footprints, analysis.cells);
+    } else {
+        analysis.elevation = ElevationMap{};
+        analysis.footprints = FootprintMap{};
+    }
     analysis.map = rasterizeGround(analysis.cells, binning, analysis.ground, analysis.camera, finest);
-    findLandingSites(analysis.map, options, analysis.sites);
-    placeSites(analysis.sites, analysis.cells, analysis.ground);
+    if (options.criteria == Criteria::Landsite) {
+        findMapSites(analysis.elevation, analysis.footprints, analysis.ground, options, analysis.sites);
+        locateSites(analysis.sites, analysis.camera, binning);
+    } else {
+        findLandingSites(analysis.map, options, analysis.sites);
+        placeSites(analysis.sites, analysis.cells, analysis.ground);
+    }
+    analysis.ground_support = groundSupport(analysis.elevation, analysis.footprints, scene.points.size());
+    warnAboutVertical(analysis, analysis.warnings);
 }
 
 GridAnalysis analyzeScene(const Scene& scene, AnalysisOptions options) {

@@ -5,6 +5,9 @@
 #include <cstdlib>
 #include <limits>
 
+#include "landsite/analysis/ElevationMap.h"
+#include "landsite/analysis/FootprintMap.h"
+
 namespace landsite {
 namespace {
 
@@ -209,6 +212,66 @@ void findLandingSites(const GroundMap& map, const AnalysisOptions& options, std:
         if (site.slope_deg <= 0.5 * options.max_slope_deg) site.reasons.emplace_back("level");
         if (site.roughness_m <= 0.5 * options.max_residual_m) site.reasons.emplace_back("smooth");
         if (site.distance_m <= std::max(radius, map.resolution_m)) site.reasons.emplace_back("below_vehicle");
+        sites.push_back(std::move(site));
+    }
+}
+
+void findMapSites(const ElevationMap& map, const FootprintMap& footprints, const GroundFrame& frame,
+                  const AnalysisOptions& options, std::vector<LandingSite>& sites) {
+    sites.clear();
+    if (footprints.size() == 0 || options.max_sites == 0) return;
+    const double radius = options.vehicle_radius_m, keep_away = radius + options.margin_m;
+    const double res = footprints.resolution_m;
+    struct Candidate {
+        double score;
+        std::uint32_t cell;
+    };
+    std::vector<Candidate> candidates;
+    for (std::size_t k = 0; k < footprints.size(); ++k) {
+        if (footprints.clearance_m[k] < radius || footprints.obstacle_distance_m[k] < keep_away ||
+            !(footprints.p_safe[k] >= options.confidence))
+            continue;
+        const int x = static_cast<int>(k % static_cast<std::size_t>(footprints.width));
+        const int y = static_cast<int>(k / static_cast<std::size_t>(footprints.width));
+        const double score = siteScore(footprints.clearance_m[k], footprints.slope_deg[k], footprints.roughness_m[k],
+                                       map.centre(x, y).norm(), res, options);
+        candidates.push_back({score, static_cast<std::uint32_t>(k)});
+    }
+    std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+        if (a.score != b.score) return a.score > b.score;
+        return a.cell < b.cell;
+    });
+    for (const Candidate& candidate : candidates) {
+        if (static_cast<int>(sites.size()) >= options.max_sites) break;
+        const std::size_t k = candidate.cell;
+        const int x = static_cast<int>(k % static_cast<std::size_t>(footprints.width));
+        const int y = static_cast<int>(k / static_cast<std::size_t>(footprints.width));
+        const Eigen::Vector2d centre = map.centre(x, y);
+        if (std::any_of(sites.begin(), sites.end(),
+                        [&](const LandingSite& s) { return (s.ground - centre).norm() < 2.0 * radius; }))
+            continue;
+        LandingSite site;
+        site.rank = static_cast<int>(sites.size()) + 1;
+        site.row = site.col = -1;
+        site.ground = centre;
+        site.centroid = frame.fromGround(centre, footprints.plane_height_m[k]);
+        site.clearance_m = footprints.clearance_m[k];
+        site.obstacle_distance_m = footprints.obstacle_distance_m[k];
+        site.distance_m = centre.norm();
+        site.slope_deg = footprints.slope_deg[k];
+        site.slope_sigma_deg = footprints.slope_sigma_deg[k];
+        site.roughness_m = footprints.roughness_m[k];
+        site.score = candidate.score;
+        const SiteCheck check = checkSite(map, footprints, x, y, options);
+        if (!check.ok) continue;
+        site.p_safe = check.p_safe;
+        site.deviation_m = check.deviation_m;
+        site.deviation_sigma_m = check.deviation_sigma_m;
+        site.unknown_share = check.unknown_share;
+        site.reasons = {"clear_disc", "obstacle_free_margin", "confident"};
+        if (site.slope_deg <= 0.5 * options.max_slope_deg) site.reasons.emplace_back("level");
+        if (site.roughness_m <= 0.5 * options.max_residual_m) site.reasons.emplace_back("smooth");
+        if (site.distance_m <= radius) site.reasons.emplace_back("below_vehicle");
         sites.push_back(std::move(site));
     }
 }

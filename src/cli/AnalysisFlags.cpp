@@ -59,6 +59,12 @@ AnalysisOptions AnalysisFlags::resolve() const {
     return o;
 }
 
+AnalysisOptions AnalysisFlags::resolveFor(MatcherKind matcher) const {
+    AnalysisOptions o = resolve();
+    if (!disparity_noise || disparity_noise->count() == 0) o.disparity_noise_px = disparityNoisePx(matcher);
+    return o;
+}
+
 void addAnalysisFlags(CLI::App* command, AnalysisFlags& f) {
     AnalysisOptions& o = f.options;
     command->add_option("--grid", f.grid, "cells as ROWSxCOLS")->capture_default_str();
@@ -86,6 +92,19 @@ void addAnalysisFlags(CLI::App* command, AnalysisFlags& f) {
     command->add_option("--margin", o.margin_m, "clearance beyond the vehicle's disc that must hold no obstruction, m")
         ->capture_default_str();
     command->add_option("--max-obstacle", o.max_obstacle_m, "an obstruction stands higher than this above its surroundings, m")
+        ->capture_default_str();
+    f.disparity_noise = command
+                            ->add_option("--disparity-noise", o.disparity_noise_px,
+                                         "sigma of the matcher's disparity, pixels: depth noise is z^2 sigma / (f B) "
+                                         "(scenes from capture and view: the matcher's, SGBM 0.3, BM 0.5)")
+                            ->capture_default_str();
+    command->add_option("--focal-baseline", o.focal_baseline_pxm,
+                        "f times B of the stereo camera, pixel metres, for points without disparities (0: the thesis's camera)")
+        ->capture_default_str();
+    command->add_option("--confidence", o.confidence, "a landing site's probability of being safe must reach this")
+        ->capture_default_str();
+    command->add_option("--max-tilt", o.max_tilt_deg,
+                        "under --up auto, warn when the ground found leans more than this from the optical axis, degrees")
         ->capture_default_str();
     command->add_option("--max-sites", o.max_sites, "ranked landing sites to report")->capture_default_str();
     command->add_option("--threads", o.threads, "worker threads, 0 for all cores")->capture_default_str();

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "landsite/analysis/AnalysisOptions.h"
+#include "landsite/stereo/DisparityMatcher.h"
 
 namespace landsite::cli {
 
@@ -16,9 +17,13 @@ struct AnalysisFlags {
     std::string criteria;      // empty: the library's default
     std::string max_kurtosis = "off";
     AnalysisOptions options;
+    CLI::Option* disparity_noise = nullptr;  // set by addAnalysisFlags: was --disparity-noise given?
 
     // Turns the text flags into options and checks them (OptionsError names the flag).
     AnalysisOptions resolve() const;
+    // The same for scenes a matcher makes: its disparity noise (disparityNoisePx) unless
+    // --disparity-noise was given.
+    AnalysisOptions resolveFor(MatcherKind matcher) const;
 };
 
 void addAnalysisFlags(CLI::App* command, AnalysisFlags& flags);

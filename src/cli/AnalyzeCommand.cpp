@@ -200,7 +200,7 @@ void addAnalyzeCommand(CLI::App& app) {
         ->capture_default_str();
     addAnalysisFlags(cmd, args->flags);
     cmd->add_option("--json", args->json,
-                    "write the landsite.report/1 JSON here, landsite.sequence/1 with --sequence (- for stdout)");
+                    "write the landsite.report/2 JSON here, landsite.sequence/1 with --sequence (- for stdout)");
     cmd->add_option("--csv", args->csv, "write one line per cell here (- for stdout)");
     cmd->add_option("--overlay", args->overlay, "write the image with safe cells boxed and top sites marked (PNG)");
     cmd->add_option("--overlay-ppm", args->overlay_ppm, "the same picture as the thesis's Overlay.ppm");

@@ -25,6 +25,7 @@
 #include "landsite/evaluation/PalletSlope.h"
 #include "landsite/evaluation/SceneScore.h"
 #include "landsite/io/AtomicFile.h"
+#include "landsite/io/DataSet.h"
 
 namespace landsite::cli {
 namespace {
@@ -41,6 +42,8 @@ struct EvaluateArgs {
     std::string truth_surface = "ground";
     int failures = 20;
     std::string json_out;
+    std::string only;          // --cases: only the cases whose name holds this
+    std::string write_scenes;  // --write-scenes: a folder for each case's data set
     bool force = false;
     bool verbose = false;
     AnalysisFlags analysis;
@@ -99,9 +102,14 @@ void writeText(const std::string& path, const std::string& text, bool force) {
 
 // The analysis options for one case: the criteria, and the scene's true vertical (an IMU's)
 // unless the vertical is to be estimated (--up auto).
-AnalysisOptions optionsFor(const AnalysisOptions& base, Criteria criteria, const GroundTruth& truth) {
+// The sim rig's scenes come through a matcher, whose disparity noise the map's model takes unless
+// --disparity-noise asks for more.
+AnalysisOptions optionsFor(const AnalysisOptions& base, Criteria criteria, const GroundTruth& truth,
+                           const SuiteCase& c, const StereoOptions& stereo) {
     AnalysisOptions o = base;
     o.criteria = criteria;
+    if (c.family == SuiteFamily::SimRig)
+        o.disparity_noise_px = std::max(o.disparity_noise_px, disparityNoisePx(stereo.matcher.kind));
     if (!o.up_auto) o.up = truth.up;
     o.check();
     return o;
@@ -193,7 +201,13 @@ SuiteRun scoreSuite(const EvaluateArgs& a, const AnalysisOptions& base, const St
     run.cases = cases.size();
     const auto started = Clock::now();
     for (const SuiteCase& c : cases) {
+        if (!a.only.empty() && c.name.find(a.only) == std::string::npos) continue;
         const CaseScene cs = makeCaseScene(c, stereo);
+        if (!a.write_scenes.empty()) {
+            std::string file = c.name;
+            std::replace(file.begin(), file.end(), ' ', '_');
+            writeDataSet(cs.scene, std::filesystem::path(a.write_scenes) / (file + ".ppm"), {a.force});
+        }
         const SceneJudge judge(cs.scene, cs.truth, limits);
         json entry = {{"name", c.name},
                       {"family", toString(c.family)},
@@ -202,7 +216,7 @@ SuiteRun scoreSuite(const EvaluateArgs& a, const AnalysisOptions& base, const St
                       {"points", cs.scene.points.size()},
                       {"clear_disc", !judge.clearDiscs().empty()}};
         for (int k = 0; k < 2; ++k) {
-            const GridAnalysis analysis = analyzeScene(cs.scene, optionsFor(base, kCriteria[k], cs.truth));
+            const GridAnalysis analysis = analyzeScene(cs.scene, optionsFor(base, kCriteria[k], cs.truth, c, stereo));
             const SceneScore score = judge.score(analysis);
             run.totals[k]["all"].add(score);
             run.totals[k][toString(c.family)].add(score);
@@ -356,7 +370,7 @@ void runTable7(const EvaluateArgs& a, const AnalysisOptions& base, const StereoO
                 if (family == SuiteFamily::SimRig && !sim) continue;
                 c.family = family;
                 const CaseScene cs = makeCaseScene(c, stereo);
-                const GridAnalysis analysis = analyzeScene(cs.scene, optionsFor(base, Criteria::Landsite, cs.truth));
+                const GridAnalysis analysis = analyzeScene(cs.scene, optionsFor(base, Criteria::Landsite, cs.truth, c, stereo));
                 const PalletSlope p = measurePalletSlope(cs.truth, analysis);
                 auto& sel = family == SuiteFamily::SimRig ? sim_selection : selection;
                 auto& mid = family == SuiteFamily::SimRig ? sim_centre : centre;
@@ -436,6 +450,10 @@ void addEvaluateCommand(CLI::App& app) {
     cmd->add_option("--json", a->json_out, "write the scores as JSON to this file, or - for stdout (no table then)");
     cmd->add_flag("--force", a->force, "replace the JSON file if it exists");
     cmd->add_flag("-v,--verbose", a->verbose, "one line per scene and criteria on stderr");
+    cmd->add_option("--cases", a->only, "only the cases whose name holds this text, e.g. 'sim 0deg h3.20'");
+    cmd->add_option("--write-scenes", a->write_scenes,
+                    "write each case's data set into this folder as NAME.ppm (spaces as _), to look at with view or analyze")
+        ->check(CLI::ExistingDirectory);
     addAnalysisFlags(cmd, a->analysis);
     addStereoFlags(cmd, a->stereo, StereoProfile::SinglePair);
     cmd->callback([a] { runEvaluate(*a); });

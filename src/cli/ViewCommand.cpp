@@ -53,6 +53,7 @@ void runView(const ViewArgs& a) {
         capture.source = a.source;
         parseSourceSpec(a.source);
         capture.stereo = a.stereo.resolve();
+        options.analysis = a.flags.resolveFor(capture.stereo.matcher.kind);
         capture.calibration = a.calib;
         capture.source_options.sim.repeat = true;  // the sim rig keeps giving frames, as a camera does
         capture.source_options.loop = a.loop;

@@ -19,6 +19,47 @@ SceneJudge::SceneJudge(const Scene& scene, const GroundTruth& truth, const Truth
     clear_discs_ = map_.findClearDiscs(limits_, 0.1);
 }
 
+namespace {
+
+// What the footprint map says at ground point g, into d.
+void analyseFootprint(const GridAnalysis& analysis, const Eigen::Vector2d& g, double radius, DiscAnalysis& d) {
+    const ElevationMap& em = analysis.elevation;
+    const FootprintMap& fm = analysis.footprints;
+    const std::ptrdiff_t at = em.indexAt(g);
+    if (at < 0 || fm.size() != em.size()) return;
+    d.on_map = true;
+    const std::size_t k = static_cast<std::size_t>(at);
+    d.map_clearance_m = fm.clearance_m[k];
+    d.map_obstacle_distance_m = fm.obstacle_distance_m[k];
+    d.p_safe = fm.p_safe[k];
+    const Eigen::Vector2d c = (g - em.origin) / em.resolution_m;
+    const double R = radius / em.resolution_m;
+    std::map<std::string, int> by_reason;
+    int total = 0;
+    for (int y = static_cast<int>(std::floor(c.y() - R)); y <= static_cast<int>(std::ceil(c.y() + R)); ++y)
+        for (int x = static_cast<int>(std::floor(c.x() - R)); x <= static_cast<int>(std::ceil(c.x() + R)); ++x) {
+            if ((Eigen::Vector2d(x, y) - c).squaredNorm() > R * R) continue;
+            ++total;
+            if (x < 0 || y < 0 || x >= em.width || y >= em.height) {
+                ++by_reason["unknown"];
+                continue;
+            }
+            for (const std::string& reason : mapReasonNames(fm.reasons[em.index(x, y)])) ++by_reason[reason];
+        }
+    for (const auto& [reason, count] : by_reason) d.map_reasons.emplace_back(reason, double(count) / std::max(1, total));
+    std::sort(d.map_reasons.begin(), d.map_reasons.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+}
+
+// How close the analysis came to a site at a disc: on the footprint map, the shares of the room and
+// of the obstruction margin a site needs, plus p_safe; on the cells' raster, the safe share.
+double judgedSafety(const DiscAnalysis& d, const TruthLimits& limits) {
+    if (!d.on_map) return d.safe_share;
+    return std::min(1.0, d.map_clearance_m / limits.vehicle_radius_m) +
+           std::min(1.0, d.map_obstacle_distance_m / (limits.vehicle_radius_m + limits.margin_m)) + d.p_safe;
+}
+
+}  // namespace
+
 SiteScore SceneJudge::judgeSite(const GridAnalysis& analysis, int rank, const Eigen::Vector2d& ground) const {
     SiteScore s;
     s.rank = rank;
@@ -67,6 +108,7 @@ DiscAnalysis SceneJudge::analyseDisc(const GridAnalysis& analysis, const Eigen::
                 for (const std::string& reason : reasonNames(analysis.cells[static_cast<std::size_t>(cell)].reasons))
                     ++by_reason[reason];
         }
+    analyseFootprint(analysis, g, limits_.vehicle_radius_m, d);
     if (total == 0) return d;
     d.safe_share = double(safe) / total;
     d.unsafe_share = double(unsafe) / total;
@@ -88,6 +130,13 @@ std::string DiscAnalysis::describe() const {
         std::snprintf(room, sizeof room, "; clearance %.2f m, no obstruction", clearance_m);
     text += room;
     for (std::size_t i = 0; i < reasons.size(); ++i) text += (i == 0 ? "; " : ", ") + reasons[i].first + " " + pct(reasons[i].second);
+    if (on_map) {
+        char map[128];
+        std::snprintf(map, sizeof map, "; map: clearance %.2f m, obstruction %.2f m away, p_safe %.4f", map_clearance_m,
+                      map_obstacle_distance_m, p_safe);
+        text += map;
+        for (const auto& [reason, share] : map_reasons) text += ", " + reason + " " + pct(share);
+    }
     return text;
 }
 
@@ -121,7 +170,8 @@ SceneScore SceneJudge::score(const GridAnalysis& analysis) const {
     out.clear_disc_exists = !clear_discs_.empty();
     for (const Eigen::Vector2d& place : clear_discs_) {
         DiscAnalysis d = analyseDisc(analysis, place);
-        if (!out.best_clear_disc || d.safe_share > out.best_clear_disc->safe_share) out.best_clear_disc = std::move(d);
+        if (!out.best_clear_disc || judgedSafety(d, limits_) > judgedSafety(*out.best_clear_disc, limits_))
+            out.best_clear_disc = std::move(d);
     }
     return out;
 }

@@ -1,5 +1,7 @@
 #include "landsite/report/Report.h"
 
+#include <map>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -72,6 +74,53 @@ json groundJson(const GroundFrame& used, const GroundFrame& estimated) {
     return j;
 }
 
+// Why the footprint map gave no site, for the operator: what blocks the roomiest place.
+std::string explainNoSite(const GridAnalysis& a) {
+    const AnalysisOptions& o = a.options;
+    const FootprintMap& f = a.footprints;
+    char text[320];
+    if (!a.ground.valid) return "no ground plane found (too few cells with planes agree)";
+    if (f.size() == 0) return "no point falls on the ground map";
+    std::size_t roomiest = 0;
+    for (std::size_t k = 1; k < f.size(); ++k)
+        if (f.clearance_m[k] > f.clearance_m[roomiest]) roomiest = k;
+    if (f.clearance_m[roomiest] < o.vehicle_radius_m) {
+        std::map<std::string, std::size_t> blocked;
+        for (const std::uint8_t r : f.reasons)
+            for (const std::string& name : mapReasonNames(r)) ++blocked[name];
+        std::vector<std::pair<std::size_t, std::string>> order;
+        for (const auto& [name, count] : blocked) order.emplace_back(count, name);
+        std::sort(order.rbegin(), order.rend());
+        std::string why;
+        for (const auto& [count, name] : order) {
+            if (!why.empty()) why += ", ";
+            why += name + " " + std::to_string(static_cast<int>(std::lround(100.0 * count / f.size()))) + " %";
+        }
+        std::snprintf(text, sizeof text, "the widest clear ground is %.2f m in radius, under the vehicle's %.2f m (map cells: ",
+                      f.clearance_m[roomiest], o.vehicle_radius_m);
+        return text + why + ")";
+    }
+    // Room enough somewhere: the roomy place judged most likely safe, and what stops it.
+    std::size_t best = roomiest;
+    for (std::size_t k = 0; k < f.size(); ++k)
+        if (f.clearance_m[k] >= o.vehicle_radius_m &&
+            (f.clearance_m[best] < o.vehicle_radius_m || f.obstacle_distance_m[k] > f.obstacle_distance_m[best] ||
+             (f.obstacle_distance_m[k] >= o.vehicle_radius_m + o.margin_m && f.p_safe[k] > f.p_safe[best])))
+            best = k;
+    if (f.obstacle_distance_m[best] < o.vehicle_radius_m + o.margin_m) {
+        std::snprintf(text, sizeof text,
+                      "every disc of %.2f m radius with clear ground has an obstruction within the margin (the "
+                      "farthest %.2f m away, needs %.2f m)",
+                      o.vehicle_radius_m, f.obstacle_distance_m[best], o.vehicle_radius_m + o.margin_m);
+        return text;
+    }
+    std::snprintf(text, sizeof text,
+                  "the best clear disc is safe with probability %.4f under the noise model (slope %.1f +- %.1f deg), "
+                  "below --confidence %.4f",
+                  f.p_safe[best], f.slope_deg[best], f.slope_sigma_deg[best], o.confidence);
+    return text;
+}
+
 std::string formatTime(std::int64_t timestamp) {
     const std::time_t t = static_cast<std::time_t>(timestamp);
     std::tm tm{};
@@ -102,7 +151,28 @@ json makeReport(const Scene& scene, const GridAnalysis& analysis, const ReportTi
                          {"slope_deg", number(s.slope_deg)},
                          {"roughness_m", number(s.roughness_m)},
                          {"score", number(s.score)},
+                         {"p_safe", number(s.p_safe)},
+                         {"slope_sigma_deg", number(s.slope_sigma_deg)},
+                         {"deviation_m", number(s.deviation_m)},
+                         {"deviation_sigma_m", number(s.deviation_sigma_m)},
+                         {"unknown_share", number(s.unknown_share)},
                          {"reasons", s.reasons}});
+    const ElevationMap& em = analysis.elevation;
+    json elevation = {{"resolution_m", number(em.resolution_m)},
+                      {"width", em.width},
+                      {"height", em.height},
+                      {"origin", json::array({em.origin.x(), em.origin.y()})},
+                      {"points_used", em.points_used},
+                      {"points_dropped", em.points_dropped},
+                      {"focal_baseline_pxm", number(em.noise.focal_baseline_pxm)},
+                      {"focal_baseline_source", em.noise.from_data ? "data" : em.noise.assumed ? "assumed" : "option"},
+                      {"disparity_noise_px", number(em.noise.disparity_sigma_px)}};
+    if (em.size() > 0) {
+        std::map<std::string, std::size_t> blocked;
+        for (const std::uint8_t r : analysis.footprints.reasons)
+            for (const std::string& name : mapReasonNames(r)) ++blocked[name];
+        elevation["cells_by_reason"] = blocked;
+    }
     return {
         {"format", kReportFormat},
         {"scene",
@@ -126,8 +196,16 @@ json makeReport(const Scene& scene, const GridAnalysis& analysis, const ReportTi
           {"max_kurtosis", number(o.max_kurtosis)},
           {"vehicle_radius_m", o.vehicle_radius_m},
           {"margin_m", o.margin_m},
-          {"max_obstacle_m", o.max_obstacle_m}}},
+          {"max_obstacle_m", o.max_obstacle_m},
+          {"confidence", o.confidence},
+          {"disparity_noise_px", o.disparity_noise_px}}},
         {"ground", groundJson(analysis.ground, analysis.estimated_ground)},
+        {"vertical",
+         {{"tilt_deg", number(analysis.ground.camera_tilt_deg)},
+          {"support", number(analysis.ground_support)},
+          {"source", o.up_auto ? "auto" : "given"},
+          {"warnings", analysis.warnings}}},
+        {"elevation_map", std::move(elevation)},
         {"timing_ms", {{"load", timing.load_ms}, {"analyze", timing.analyze_ms}}},
         {"counts",
          {{"safe", analysis.count(Verdict::Safe)},
@@ -190,26 +268,23 @@ std::string formatSummary(const Scene& scene, const GridAnalysis& analysis, cons
     } else {
         out += "ground: no plane found (too few cells with planes agree)\n";
     }
+    for (const std::string& warning : analysis.warnings) out += "warning: " + warning + "\n";
     const int shown = std::min<int>(top_sites, static_cast<int>(analysis.sites.size()));
     if (shown == 0) {
         if (o.criteria == Criteria::Thesis) {
             out += "no landing site: no safe cell\n";
         } else {
-            std::snprintf(line, sizeof line,
-                          "no landing site: no disc of %.2f m radius holds only safe ground with no obstruction "
-                          "within %.2f m more\n",
-                          o.vehicle_radius_m, o.margin_m);
-            out += line;
+            out += "no landing site: " + explainNoSite(analysis) + "\n";
         }
     } else {
         out += "top landing sites (ground u, v from the point below the camera, metres):\n";
         for (int k = 0; k < shown; ++k) {
             const LandingSite& s = analysis.sites[k];
             std::snprintf(line, sizeof line,
-                          "  %d. (%+.2f, %+.2f), %.2f m away, clear radius %.2f m, slope %.1f deg, roughness "
-                          "%.3f m, score %.3f\n",
+                          "  %d. (%+.2f, %+.2f), %.2f m away, clear radius %.2f m, slope %.1f +- %.1f deg, "
+                          "roughness %.3f m, p_safe %.4f, score %.3f\n",
                           s.rank, s.ground.x(), s.ground.y(), s.distance_m, s.clearance_m, s.slope_deg,
-                          s.roughness_m, s.score);
+                          s.slope_sigma_deg, s.roughness_m, s.p_safe, s.score);
             out += line;
         }
     }

@@ -107,6 +107,8 @@ void keepConsistent(cv::Mat& reference, const cv::Mat& other, int direction, dou
 
 const char* toString(MatcherKind kind) { return kind == MatcherKind::Bm ? "bm" : "sgbm"; }
 
+double disparityNoisePx(MatcherKind kind) { return kind == MatcherKind::Bm ? 0.5 : 0.3; }
+
 MatcherKind parseMatcherKind(const std::string& text) {
     if (text == "sgbm") return MatcherKind::Sgbm;
     if (text == "bm") return MatcherKind::Bm;

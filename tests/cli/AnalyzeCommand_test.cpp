@@ -73,7 +73,7 @@ TEST_F(AnalyzeCommand, JsonOnStdoutIsTheWholeReport) {
     const CommandRun run = landsite("analyze " + kScene + " --grid 15x15 --json -" + kSmallVehicle);
     ASSERT_EQ(run.status, 0) << run.out;
     const auto report = nlohmann::json::parse(run.out);
-    EXPECT_EQ(report["format"], "landsite.report/1");
+    EXPECT_EQ(report["format"], "landsite.report/2");
     EXPECT_EQ(report["scene"]["points"], 51716);
     EXPECT_EQ(report["grid"]["rows"], 15);
     ASSERT_EQ(report["cells"].size(), 225u);

@@ -80,7 +80,7 @@ Scene smallScene() {
 TEST(Report, HoldsTheFieldsOfTheSchema) {
     const GridAnalysis a = twoByTwo();
     const auto j = makeReport(smallScene(), a, {12.5, 1.25}, "scene.ppm");
-    EXPECT_EQ(j["format"], "landsite.report/1");
+    EXPECT_EQ(j["format"], "landsite.report/2");
     EXPECT_EQ(j["scene"]["points"], 7);
     EXPECT_EQ(j["scene"]["width"], 20);
     EXPECT_EQ(j["scene"]["height"], 16);

@@ -53,6 +53,15 @@ struct AnalysisOptions {
     double vehicle_radius_m = 0.5;
     double margin_m = 0.25;
     double max_obstacle_m = 0.10;
+    // The landing decision on the elevation map (ElevationMap.h, FootprintMap.h, docs/analysis.md).
+    // Stereo depth noise is sigma_z = z^2 disparity_noise_px / (f B): f B from the points' own
+    // z * disparity, or focal_baseline_pxm when that is > 0 (a calibration's f times B, px m).
+    double disparity_noise_px = 0.15;  // SGBM with subpixel refinement; synth's noise_px
+    double focal_baseline_pxm = 0;
+    double confidence = 0.99;          // a site's probability of being safe must reach this
+    // Under --up auto, a ground leaning more than this from the optical axis is unlikely to be
+    // gravity's (a wall seen ahead): the report warns.
+    double max_tilt_deg = 60.0;
     int max_sites = 10;                 // how many ranked landing sites the report keeps
     int threads = 0;                    // 0: all cores
 

@@ -26,6 +26,7 @@ enum CellReason : std::uint32_t {
     kNoNeighbors = 1u << 6,      // no neighbouring plane to compare with: unknown
     kStep = 1u << 7,             // a neighbouring plane's height at the shared edge differs by > max_step
     kKurtosis = 1u << 8,         // residual kurtosis over max_kurtosis (only when that test is on)
+    kMapHazard = 1u << 9,        // some of its points stand in an obstructed or uneven elevation-map column
 };
 // Reason names as the report spells them ("too_steep", ...), in bit order.
 std::vector<std::string> reasonNames(std::uint32_t reasons);

@@ -9,6 +9,8 @@
 
 #include "landsite/analysis/AnalysisOptions.h"
 #include "landsite/analysis/CellResult.h"
+#include "landsite/analysis/ElevationMap.h"
+#include "landsite/analysis/FootprintMap.h"
 #include "landsite/analysis/GridBinning.h"
 #include "landsite/analysis/GroundFrame.h"
 #include "landsite/analysis/GroundMap.h"
@@ -28,6 +30,14 @@ struct GridAnalysis {
     GroundFrame estimated_ground;
     PinholeModel camera;            // estimated from the points: how the ground maps to pixels
     GroundMap map;                  // the cells' verdicts on the ground, with clearances in metres
+    // The landing decision (landsite's criteria): the points on a map of the ground at an eighth of
+    // the vehicle's radius, and the vehicle's footprint tried at every position of it.
+    ElevationMap elevation;
+    FootprintMap footprints;
+    // Share of the points on ground the map reaches from the ground plane found (the plane's support).
+    double ground_support = 0;
+    // What the operator should know about the vertical and the noise model, one sentence each.
+    std::vector<std::string> warnings;
     std::vector<LandingSite> sites;
 
     int rows() const { return options.rows; }
@@ -57,6 +67,11 @@ void judgeCells(std::vector<CellResult>& cells, const AnalysisOptions& options);
 
 // step_m, obstacle_height_m and obstruction of every cell, heights along `up` (unit, pointing from
 // the ground at the camera). Row-major, options.rows x options.cols.
+// Marks a safe cell unsafe (kMapHazard) where some of its points lie in an elevation-map column that
+// is an obstruction or uneven: an edge or a bump that the cell's one plane averages over.
+void markMapHazards(const Scene& scene, const GridBinning& binning, const GroundFrame& frame, const ElevationMap& map,
+                    const FootprintMap& footprints, std::vector<CellResult>& cells);
+
 void measureSteps(std::vector<CellResult>& cells, const AnalysisOptions& options, const Eigen::Vector3d& up);
 
 }  // namespace landsite

@@ -28,6 +28,13 @@ struct LandingSite {
     double slope_deg = 0;    // the worst over the cells under the vehicle's disc
     double roughness_m = 0;  // the same
     double score = 0;        // siteScore()
+    // From the elevation map (FootprintMap.h); a site of the cells' raster (the thesis's criteria,
+    // a descent's memory) has p_safe 1 and the other figures 0.
+    double p_safe = 1;            // the probability, under the noise model, that the disc is safe
+    double slope_sigma_deg = 0;   // of slope_deg, the footprint plane's tilt
+    double deviation_m = 0;       // the largest |mean height less the plane| of a cell under the disc
+    double deviation_sigma_m = 0; // that cell's sigma
+    double unknown_share = 0;     // of the disc of radius + margin, ground with no point
     // Why it was chosen, for the supervisor: "clear_disc", "obstacle_free_margin", "level",
     // "smooth", "below_vehicle" (within the vehicle's radius of the point below the camera).
     std::vector<std::string> reasons;
@@ -65,6 +72,16 @@ double siteScore(double clearance_m, double slope_deg, double roughness_m, doubl
 std::vector<LandingSite> findLandingSites(const GroundMap& map, const AnalysisOptions& options);
 // The same into `sites` (cleared first), reusing its storage.
 void findLandingSites(const GroundMap& map, const AnalysisOptions& options, std::vector<LandingSite>& sites);
+
+// Sites on the elevation map's footprints: positions whose clearance (to any MapReason) is at
+// least the vehicle's radius, whose nearest obstruction is at least radius + margin away and whose
+// p_safe reaches options.confidence; ranked by siteScore() with the footprint's slope and
+// roughness, distinct places 2 radii apart, at most options.max_sites. Fills everything but
+// row, col (-1) and centroid (on the footprint's plane in `frame`).
+struct ElevationMap;
+struct FootprintMap;
+void findMapSites(const ElevationMap& map, const FootprintMap& footprints, const GroundFrame& frame,
+                  const AnalysisOptions& options, std::vector<LandingSite>& sites);
 
 // Each site's centroid: the point of its cell's plane on the vertical through its ground centre
 // (the ground plane there when the cell has no plane).

@@ -32,6 +32,12 @@ struct DiscAnalysis {
     double clearance_m = 0, obstacle_distance_m = 0;
     // Of the area under unsafe or unknown cells, the share each reason (reasonNames) covers.
     std::vector<std::pair<std::string, double>> reasons;
+    // The elevation map's footprint there (FootprintMap.h), which the sites come from: its
+    // clearance, obstruction distance and p_safe at the centre, and the share of the disc's map
+    // cells each MapReason blocks.
+    bool on_map = false;
+    double map_clearance_m = 0, map_obstacle_distance_m = 0, p_safe = 0;
+    std::vector<std::pair<std::string, double>> map_reasons;
     // "safe 71 %, unsafe 7 %, unknown 22 %; clearance 0.31 m, obstruction 0.52 m away; too_few_points 22 %, ..."
     std::string describe() const;
 };

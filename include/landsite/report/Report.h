@@ -1,5 +1,5 @@
 #pragma once
-// What `landsite analyze` tells a supervisor or a script: the JSON report (landsite.report/1,
+// What `landsite analyze` tells a supervisor or a script: the JSON report (landsite.report/2,
 // docs/report.md), the CSV of cells and the short human summary.
 #include <string>
 
@@ -15,7 +15,7 @@ struct ReportTiming {
     double analyze_ms = 0;
 };
 
-inline constexpr const char* kReportFormat = "landsite.report/1";
+inline constexpr const char* kReportFormat = "landsite.report/2";
 
 nlohmann::json makeReport(const Scene& scene, const GridAnalysis& analysis,
                           const ReportTiming& timing, const std::string& scene_path);

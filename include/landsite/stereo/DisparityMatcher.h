@@ -12,6 +12,14 @@ enum class MatcherKind {
     Bm,    // block matching with SAD (cv::StereoBM), the Bumblebee's eq. 14: the fast one
 };
 const char* toString(MatcherKind kind);
+
+// The sigma of a matcher's disparity that the landing decision's noise model should take
+// (AnalysisOptions::disparity_noise_px, docs/analysis.md). SGBM's subpixel estimate is biased
+// toward whole pixels and its errors run in streaks (on the sim rig the map's deviations were 3.9
+// times a 0.15 px model's): 0.3 px, the least that kept every sim-rig site of the evaluation
+// truly clear (0.2 px let stones smoothed away at 4 m under a site). BM's 0.5 px is an assumption,
+// not measured. Synthetic scenes (synth's noise_px) and the thesis's files keep 0.15.
+double disparityNoisePx(MatcherKind kind);
 MatcherKind parseMatcherKind(const std::string& text);  // "sgbm" | "bm"; throws OptionsError
 
 // cv::StereoSGBM's path modes. Hh (8 paths, full cost volume) measured best on Middlebury

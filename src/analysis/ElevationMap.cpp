@@ -1,0 +1,276 @@
+#include "landsite/analysis/ElevationMap.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "landsite/core/Point.h"
+
+namespace landsite {
+namespace {
+
+// Point.d counts 1/256 pixel (Triclops' 16-bit disparity, synth and landsite's stereo alike).
+constexpr double kDisparityUnits = 256.0;
+// How many points the extent and f B are estimated from: enough for percentiles to 0.1 %.
+constexpr std::size_t kSamples = 8192;
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+
+double quantile(std::vector<double>& values, double q) {
+    const auto at = values.begin() + static_cast<std::ptrdiff_t>(q * static_cast<double>(values.size() - 1));
+    std::nth_element(values.begin(), at, values.end());
+    return *at;
+}
+
+bool usable(const Point& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && p.z > 0; }
+
+struct ColumnSums {
+    double w = 0, wh = 0, whh = 0;
+    float lo = 0, hi = 0, second = 0;
+    std::uint32_t n = 0;
+};
+
+// A cell is in view when its four corners, at its mean height (the ground plane's where unknown),
+// project inside the image (pixel centres 0 .. size - 1).
+void markInView(ElevationMap& map, const GroundFrame& frame, const PinholeModel& camera, int width, int height) {
+    const double half = 0.5 * map.resolution_m;
+    for (int y = 0; y < map.height; ++y)
+        for (int x = 0; x < map.width; ++x) {
+            const std::size_t k = map.index(x, y);
+            const double h = map.known(k) ? map.mean_m[k] : 0.0;
+            const Eigen::Vector2d c = map.centre(x, y);
+            bool inside = true;
+            for (const Eigen::Vector2d& d : {Eigen::Vector2d(-half, -half), Eigen::Vector2d(half, -half),
+                                             Eigen::Vector2d(half, half), Eigen::Vector2d(-half, half)}) {
+                const auto pixel = camera.project(frame.fromGround(c + d, h));
+                inside = inside && pixel && pixel->x() >= -0.5 && pixel->y() >= -0.5 && pixel->x() <= height - 0.5 &&
+                         pixel->y() <= width - 0.5;
+            }
+            map.in_view[k] = inside ? 1 : 0;
+        }
+}
+
+}  // namespace
+
+double normalCdf(double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); }
+
+double normalQuantile(double p) {
+    if (!(p > 0)) return -std::numeric_limits<double>::infinity();
+    if (!(p < 1)) return std::numeric_limits<double>::infinity();
+    // Acklam's rational approximation (relative error 1.2e-9), then one Halley step on erfc.
+    static constexpr double a[] = {-3.969683028665376e+01, 2.209460984245205e+02, -2.759285104469687e+02,
+                                   1.383577518672690e+02,  -3.066479806614716e+01, 2.506628277459239e+00};
+    static constexpr double b[] = {-5.447609879822406e+01, 1.615858368580409e+02, -1.556989798598866e+02,
+                                   6.680131188771972e+01,  -1.328068155288572e+01};
+    static constexpr double c[] = {-7.784894002430293e-03, -3.223964580411365e-01, -2.400758277161838e+00,
+                                   -2.549732539343734e+00, 4.374664141464968e+00,  2.938163982698783e+00};
+    static constexpr double d[] = {7.784695709041462e-03, 3.224671290700398e-01, 2.445134137142996e+00,
+                                   3.754408661907416e+00};
+    double x;
+    if (p < 0.02425) {
+        const double q = std::sqrt(-2 * std::log(p));
+        x = (((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
+            ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1);
+    } else if (p <= 1 - 0.02425) {
+        const double q = p - 0.5, r = q * q;
+        x = (((((a[0] * r + a[1]) * r + a[2]) * r + a[3]) * r + a[4]) * r + a[5]) * q /
+            (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1);
+    } else {
+        const double q = std::sqrt(-2 * std::log1p(-p));
+        x = -(((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
+            ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1);
+    }
+    const double e = normalCdf(x) - p;
+    const double u = e * std::sqrt(2 * 3.14159265358979323846) * std::exp(0.5 * x * x);
+    return x - u / (1 + 0.5 * x * u);
+}
+
+DepthNoise estimateDepthNoise(const Scene& scene, double disparity_sigma_px, double given_focal_baseline_pxm) {
+    DepthNoise noise;
+    noise.disparity_sigma_px = disparity_sigma_px;
+    const std::size_t n = scene.points.size();
+    const std::size_t stride = std::max<std::size_t>(1, n / kSamples);
+    std::vector<double> products;
+    products.reserve(std::min(n, kSamples + 1));
+    for (std::size_t k = 0; k < n; k += stride) {
+        const Point& p = scene.points[k];
+        if (p.d > 0 && usable(p)) products.push_back(static_cast<double>(p.z) * p.d / kDisparityUnits);
+    }
+    if (products.size() >= 16) {
+        const double median = quantile(products, 0.5);
+        const double q1 = quantile(products, 0.25), q3 = quantile(products, 0.75);
+        // Stereo points all share one f B; a file whose disparities do not follow 1/z has none to give.
+        if (median > 0 && std::isfinite(median) && q1 >= 0.95 * median && q3 <= 1.05 * median) {
+            noise.focal_baseline_pxm = median;
+            noise.from_data = true;
+            return noise;
+        }
+    }
+    if (given_focal_baseline_pxm > 0) {
+        noise.focal_baseline_pxm = given_focal_baseline_pxm;
+    } else {
+        noise.focal_baseline_pxm = kAssumedFocalBaselinePxm;
+        noise.assumed = true;
+    }
+    return noise;
+}
+
+std::ptrdiff_t ElevationMap::indexAt(const Eigen::Vector2d& g) const {
+    if (width <= 0 || !(resolution_m > 0)) return -1;
+    const Eigen::Vector2d p = (g - origin) / resolution_m;
+    const double x = std::floor(p.x() + 0.5), y = std::floor(p.y() + 0.5);
+    if (!(x >= 0 && y >= 0 && x < width && y < height)) return -1;
+    return static_cast<std::ptrdiff_t>(index(static_cast<int>(x), static_cast<int>(y)));
+}
+
+void buildElevationMap(const Scene& scene, const GroundFrame& frame, const DepthNoise& noise,
+                       const ElevationMapOptions& options, ElevationMap& map, const PinholeModel& camera) {
+    map.width = map.height = 0;
+    map.noise = noise;
+    map.resolution_m = options.resolution_m;
+    map.points_used = map.points_dropped = 0;
+    const std::size_t n = scene.points.size();
+    if (!frame.valid || n == 0 || !(options.resolution_m > 0) || !(noise.focal_baseline_pxm > 0)) {
+        map.count.clear();
+        return;
+    }
+    const double res = options.resolution_m;
+
+    // The extent from a sample: percentiles, so that a wild point cannot stretch it.
+    std::vector<double> us, vs;
+    const std::size_t stride = std::max<std::size_t>(1, n / kSamples);
+    us.reserve(std::min(n, kSamples + 1));
+    vs.reserve(us.capacity());
+    for (std::size_t k = 0; k < n; k += stride) {
+        const Point& p = scene.points[k];
+        if (!usable(p)) continue;
+        const Eigen::Vector3d x(p.x, p.y, p.z);
+        if (frame.heightOf(x) > options.max_height_m) continue;
+        const Eigen::Vector2d g = frame.toGround(x);
+        if (!std::isfinite(g.x()) || !std::isfinite(g.y())) continue;
+        us.push_back(g.x());
+        vs.push_back(g.y());
+    }
+    if (us.empty()) {
+        map.count.clear();
+        return;
+    }
+    auto range = [&](std::vector<double>& values) {
+        const auto [smallest, largest] = std::minmax_element(values.begin(), values.end());
+        const double lo_sample = *smallest, hi_sample = *largest;
+        const double q_lo = quantile(values, 0.01), q_hi = quantile(values, 0.99);
+        const double pad = 0.25 * (q_hi - q_lo) + 2 * res;
+        return std::pair{std::max(q_lo - pad, lo_sample - 2 * res), std::min(q_hi + pad, hi_sample + 2 * res)};
+    };
+    auto [u0, u1] = range(us);
+    auto [v0, v1] = range(vs);
+    auto cells = [&](double lo, double hi) { return std::max(1, static_cast<int>(std::ceil((hi - lo) / res)) + 1); };
+    int w = cells(u0, u1), h = cells(v0, v1);
+    // Too wide a view for the map: keep max_side cells about the middle of the points.
+    if (w > options.max_side) {
+        u0 = quantile(us, 0.5) - 0.5 * options.max_side * res;
+        w = options.max_side;
+    }
+    if (h > options.max_side) {
+        v0 = quantile(vs, 0.5) - 0.5 * options.max_side * res;
+        h = options.max_side;
+    }
+    map.width = w;
+    map.height = h;
+    map.origin = Eigen::Vector2d(u0, v0);
+
+    static thread_local std::vector<ColumnSums> sums;
+    sums.assign(map.size(), ColumnSums{});
+    const double inv_res = 1.0 / res;
+    const double noise_scale = noise.disparity_sigma_px / noise.focal_baseline_pxm;
+    std::size_t used = 0;
+    for (const Point& p : scene.points) {
+        if (!usable(p)) continue;
+        const Eigen::Vector3d x(p.x, p.y, p.z);
+        const double height = frame.heightOf(x);
+        if (!(height <= options.max_height_m)) continue;
+        const Eigen::Vector2d g = frame.toGround(x);
+        const double fx = std::floor((g.x() - u0) * inv_res + 0.5), fy = std::floor((g.y() - v0) * inv_res + 0.5);
+        if (!(fx >= 0 && fy >= 0 && fx < w && fy < h)) continue;
+        ColumnSums& s = sums[static_cast<std::size_t>(fy) * w + static_cast<std::size_t>(fx)];
+        const double sigma = static_cast<double>(p.z) * p.z * noise_scale;
+        const double weight = 1.0 / (sigma * sigma);
+        const float hf = static_cast<float>(height);
+        if (s.n == 0) {
+            s.lo = s.hi = s.second = hf;
+        } else {
+            s.lo = std::min(s.lo, hf);
+            if (hf > s.hi) {
+                s.second = s.hi;
+                s.hi = hf;
+            } else if (s.n == 1 || hf > s.second) {
+                s.second = hf;
+            }
+        }
+        s.w += weight;
+        s.wh += weight * height;
+        s.whh += weight * height * height;
+        ++s.n;
+        ++used;
+    }
+    map.points_used = used;
+    map.points_dropped = n - used;
+
+    const std::size_t size = map.size();
+    map.count.assign(size, 0);
+    map.mean_m.assign(size, kNaN);
+    map.mean_sigma_m.assign(size, kNaN);
+    map.point_sigma_m.assign(size, kNaN);
+    map.spread_m.assign(size, kNaN);
+    map.min_m.assign(size, kNaN);
+    map.max_m.assign(size, kNaN);
+    map.second_m.assign(size, kNaN);
+    map.filled.assign(size, 0);
+    map.in_view.assign(size, 1);
+    for (std::size_t k = 0; k < size; ++k) {
+        const ColumnSums& s = sums[k];
+        if (s.n == 0) continue;
+        const double mean = s.wh / s.w;
+        const double spread2 = std::max(0.0, s.whh / s.w - mean * mean);
+        map.count[k] = s.n;
+        map.mean_m[k] = static_cast<float>(mean);
+        map.mean_sigma_m[k] = static_cast<float>(std::sqrt(std::max(1.0 / s.w, spread2 / s.n)));
+        map.point_sigma_m[k] = static_cast<float>(std::sqrt(s.n / s.w));
+        map.spread_m[k] = static_cast<float>(std::sqrt(spread2));
+        map.min_m[k] = s.lo;
+        map.max_m[k] = s.hi;
+        map.second_m[k] = s.second;
+    }
+    // One-cell gaps between known cells along a row or a column take their neighbours' mean; the
+    // sigma of a neighbour's mean, doubled, stands for not having looked there.
+    auto fill = [&](std::size_t k, std::size_t a, std::size_t b) {
+        map.filled[k] = 1;
+        map.mean_m[k] = 0.5f * (map.mean_m[a] + map.mean_m[b]);
+        map.mean_sigma_m[k] = 2.0f * std::max(map.mean_sigma_m[a], map.mean_sigma_m[b]);
+        map.point_sigma_m[k] = std::max(map.point_sigma_m[a], map.point_sigma_m[b]);
+        map.spread_m[k] = std::max(map.spread_m[a], map.spread_m[b]);
+        map.min_m[k] = std::min(map.min_m[a], map.min_m[b]);
+        map.max_m[k] = std::max(map.max_m[a], map.max_m[b]);
+        map.second_m[k] = std::max(map.second_m[a], map.second_m[b]);
+    };
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const std::size_t k = map.index(x, y);
+            if (map.count[k] > 0) continue;
+            if (x > 0 && x + 1 < w && map.count[k - 1] > 0 && map.count[k + 1] > 0) {
+                fill(k, k - 1, k + 1);
+            } else if (y > 0 && y + 1 < h && map.count[k - static_cast<std::size_t>(w)] > 0 &&
+                       map.count[k + static_cast<std::size_t>(w)] > 0) {
+                fill(k, k - static_cast<std::size_t>(w), k + static_cast<std::size_t>(w));
+            }
+        }
+    if (camera.valid && scene.width() > 0 && scene.height() > 0) markInView(map, frame, camera, scene.width(), scene.height());
+}
+
+ElevationMap buildElevationMap(const Scene& scene, const GroundFrame& frame, const DepthNoise& noise,
+                               const ElevationMapOptions& options, const PinholeModel& camera) {
+    ElevationMap map;
+    buildElevationMap(scene, frame, noise, options, map, camera);
+    return map;
+}
+
+}  // namespace landsite

@@ -1,0 +1,442 @@
+#include "landsite/analysis/FootprintMap.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <deque>
+#include <limits>
+#include <string>
+
+#include "landsite/analysis/LandingSites.h"
+
+namespace landsite {
+namespace {
+
+constexpr double kDegreesPerRadian = 57.295779513082320876798;
+constexpr float kInfinity = std::numeric_limits<float>::infinity();
+// log P for a cell that cannot be under a site (unknown): far below any confidence.
+constexpr double kLogImpossible = -50.0;
+
+// The moments of the known cells: 1, x, y, xx, xy, yy, h, xh, yh, hh (x, y in cells).
+constexpr int kMoments = 10;
+using Moments = std::array<double, kMoments>;
+
+// Summed-area table of the moments of the cells in `use`, (width + 1) x (height + 1), row-major,
+// zero first row and column.
+void summedMoments(const ElevationMap& map, const std::vector<std::uint8_t>& use, std::vector<Moments>& table) {
+    const int w = map.width, h = map.height;
+    table.assign(static_cast<std::size_t>(w + 1) * (h + 1), Moments{});
+    for (int y = 0; y < h; ++y) {
+        Moments row{};
+        for (int x = 0; x < w; ++x) {
+            const std::size_t k = map.index(x, y);
+            if (use[k]) {
+                const double hh = map.mean_m[k];
+                const double xs = x, ys = y;
+                const Moments m{1, xs, ys, xs * xs, xs * ys, ys * ys, hh, xs * hh, ys * hh, hh * hh};
+                for (int i = 0; i < kMoments; ++i) row[static_cast<std::size_t>(i)] += m[static_cast<std::size_t>(i)];
+            }
+            Moments& out = table[static_cast<std::size_t>(y + 1) * (w + 1) + (x + 1)];
+            const Moments& above = table[static_cast<std::size_t>(y) * (w + 1) + (x + 1)];
+            for (int i = 0; i < kMoments; ++i)
+                out[static_cast<std::size_t>(i)] = above[static_cast<std::size_t>(i)] + row[static_cast<std::size_t>(i)];
+        }
+    }
+}
+
+Moments windowSum(const std::vector<Moments>& table, int w, int x0, int y0, int x1, int y1) {
+    auto at = [&](int x, int y) -> const Moments& { return table[static_cast<std::size_t>(y) * (w + 1) + x]; };
+    const Moments &a = at(x1 + 1, y1 + 1), &b = at(x0, y1 + 1), &c = at(x1 + 1, y0), &d = at(x0, y0);
+    Moments s;
+    for (std::size_t i = 0; i < kMoments; ++i) s[i] = a[i] - b[i] - c[i] + d[i];
+    return s;
+}
+
+struct WindowPlane {
+    bool ok = false;
+    double height = 0, height_var = 0;  // at the centre
+    double gx = 0, gy = 0;              // dh per cell along x, y
+    Eigen::Matrix2d gradient_cov = Eigen::Matrix2d::Zero();
+    double rms = 0;
+};
+
+// Least squares h = c + gx (x - mx) + gy (y - my) over the square's known cells, each counting once;
+// the residual variance s^2 = RSS / (n - 3) makes the covariance, so a rough footprint is uncertain.
+WindowPlane fitWindow(const Moments& s, double cx, double cy, double min_cells) {
+    WindowPlane p;
+    const double n = s[0];
+    if (n < std::max(min_cells, 6.0)) return p;
+    const double mx = s[1] / n, my = s[2] / n, mh = s[6] / n;
+    const double cxx = s[3] / n - mx * mx, cxy = s[4] / n - mx * my, cyy = s[5] / n - my * my;
+    const double cxh = s[7] / n - mx * mh, cyh = s[8] / n - my * mh, chh = s[9] / n - mh * mh;
+    const double det = cxx * cyy - cxy * cxy;
+    if (!(det > 1e-9)) return p;
+    p.gx = (cyy * cxh - cxy * cyh) / det;
+    p.gy = (cxx * cyh - cxy * cxh) / det;
+    const double rss = std::max(0.0, n * (chh - p.gx * cxh - p.gy * cyh));
+    const double s2 = rss / std::max(1.0, n - 3);
+    p.rms = std::sqrt(rss / n);
+    // cov(g) = s^2 (n C)^-1.
+    Eigen::Matrix2d inv;
+    inv << cyy, -cxy, -cxy, cxx;
+    p.gradient_cov = (s2 / (n * det)) * inv;
+    const Eigen::Vector2d d(cx - mx, cy - my);
+    p.height = mh + p.gx * d.x() + p.gy * d.y();
+    p.height_var = s2 / n + d.dot(p.gradient_cov * d);
+    p.ok = true;
+    return p;
+}
+
+// The plane's tilt and its standard error by the delta method; where the tilt is within its own
+// noise of zero its direction is unknown, and the RMS error of the gradient stands in.
+std::pair<double, double> slopeOf(const WindowPlane& p, double resolution) {
+    const double gx = p.gx / resolution, gy = p.gy / resolution;
+    const Eigen::Matrix2d cov = p.gradient_cov / (resolution * resolution);
+    const double g = std::hypot(gx, gy);
+    const double rms = std::sqrt(0.5 * cov.trace());
+    double sigma_g = rms;
+    if (g > rms) {
+        const Eigen::Vector2d dir(gx / g, gy / g);
+        sigma_g = std::sqrt(std::max(0.0, dir.dot(cov * dir)));
+    }
+    return {std::atan(g) * kDegreesPerRadian, sigma_g / (1 + g * g) * kDegreesPerRadian};
+}
+
+// Sums of a layer over the disc of `radius` cells about any cell, from row-wise prefix sums: O(rows).
+class DiscSums {
+public:
+    DiscSums(int w, int h, const std::vector<double>& values, double radius) : w_(w), h_(h) {
+        prefix_.assign(static_cast<std::size_t>(w + 1) * h, 0.0);
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x)
+                prefix_[row(y) + x + 1] = prefix_[row(y) + x] + values[static_cast<std::size_t>(y) * w + x];
+        reach_ = static_cast<int>(std::floor(radius + 1e-9));
+        for (int dy = -reach_; dy <= reach_; ++dy)
+            half_width_.push_back(static_cast<int>(std::floor(std::sqrt(std::max(0.0, radius * radius - double(dy) * dy)) + 1e-9)));
+    }
+    // `off_map` is added once for each row of the disc that leaves the map, at either end.
+    double sum(int x, int y, double off_map) const {
+        double total = 0;
+        for (int dy = -reach_; dy <= reach_; ++dy) {
+            const int hw = half_width_[static_cast<std::size_t>(dy + reach_)], yy = y + dy;
+            if (yy < 0 || yy >= h_) {
+                total += off_map;
+                continue;
+            }
+            const int x0 = x - hw, x1 = x + hw;
+            if (x0 < 0 || x1 >= w_) total += off_map;
+            total += prefix_[row(yy) + static_cast<std::size_t>(std::min(w_ - 1, x1) + 1)] -
+                     prefix_[row(yy) + static_cast<std::size_t>(std::max(0, x0))];
+        }
+        return total;
+    }
+
+private:
+    std::size_t row(int y) const { return static_cast<std::size_t>(y) * (w_ + 1); }
+    int w_, h_, reach_ = 0;
+    std::vector<double> prefix_;
+    std::vector<int> half_width_;
+};
+
+}  // namespace
+
+std::vector<std::string> mapReasonNames(std::uint8_t reasons) {
+    static constexpr const char* kNames[] = {"unknown", "no_plane", "obstruction", "uneven", "off_ground", "steep"};
+    std::vector<std::string> names;
+    for (std::uint32_t bit = 0; bit < std::size(kNames); ++bit)
+        if (reasons & (1u << bit)) names.emplace_back(kNames[bit]);
+    return names;
+}
+
+double secondHighestQuantile(std::uint32_t n, double alpha) {
+    if (n <= 1) return -normalQuantile(alpha);
+    const double pairs = 0.5 * static_cast<double>(n) * static_cast<double>(n - 1);
+    return -normalQuantile(std::sqrt(alpha / pairs));
+}
+
+void evaluateFootprints(const ElevationMap& map, const AnalysisOptions& options, FootprintMap& out) {
+    const int w = map.width, h = map.height;
+    out.width = w;
+    out.height = h;
+    out.resolution_m = map.resolution_m;
+    const std::size_t n = map.size();
+    out.has_plane.assign(n, 0);
+    out.plane_height_m.assign(n, 0.0f);
+    out.plane_sigma_m.assign(n, 0.0f);
+    out.slope_deg.assign(n, 0.0f);
+    out.slope_sigma_deg.assign(n, 0.0f);
+    out.roughness_m.assign(n, 0.0f);
+    out.gradient_u.assign(n, 0.0f);
+    out.gradient_v.assign(n, 0.0f);
+    out.rise_m.assign(n, 0.0f);
+    out.deviation_m.assign(n, 0.0f);
+    out.deviation_sigma_m.assign(n, 0.0f);
+    out.reasons.assign(n, 0);
+    out.p_safe.assign(n, 0.0f);
+    out.clearance_m.assign(n, 0.0f);
+    out.obstacle_distance_m.assign(n, kInfinity);
+    if (n == 0 || !(map.resolution_m > 0)) return;
+
+    const double res = map.resolution_m;
+    const double radius_cells = options.vehicle_radius_m / res;
+    const int k = std::max(1, static_cast<int>(std::ceil(radius_cells - 1e-9)));
+    out.window = k;
+    // A quarter of the square: a disc at the edge of the view still has its own half of it.
+    const double min_cells = 0.25 * (2 * k + 1) * (2 * k + 1);
+    const double obstacle = options.max_obstacle_m, uneven = 0.5 * options.max_step_m;
+
+    // The plane about each cell, made robust by refitting without the cells that the last fit put
+    // too far from it, the limit halving from max_obstacle to max_step / 2 (never under three of
+    // the cell's sigmas): an obstacle in the square would otherwise tilt and lift the plane, and
+    // the ground beside it would seem uneven. A cell left without a plane is tried again.
+    std::vector<std::uint8_t> inlier(n);
+    for (std::size_t c = 0; c < n; ++c) inlier[c] = map.known(c) ? 1 : 0;
+    std::vector<Moments> table;
+    std::vector<WindowPlane> planes(n);
+    std::vector<double> limits;
+    for (double limit = obstacle; limit > uneven; limit *= 0.5) limits.push_back(limit);
+    limits.push_back(uneven);
+    limits.push_back(uneven);  // once more at the last limit: the plane has moved since
+    for (std::size_t pass = 0;; ++pass) {
+        summedMoments(map, inlier, table);
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                const int x0 = std::max(0, x - k), x1 = std::min(w - 1, x + k);
+                const int y0 = std::max(0, y - k), y1 = std::min(h - 1, y + k);
+                planes[map.index(x, y)] = fitWindow(windowSum(table, w, x0, y0, x1, y1), x, y, min_cells);
+            }
+        if (pass == limits.size()) break;
+        for (std::size_t c = 0; c < n; ++c) {
+            if (!map.known(c)) continue;
+            if (!planes[c].ok) {
+                inlier[c] = 1;
+                continue;
+            }
+            const double e = map.mean_m[c] - planes[c].height;
+            const double sigma = std::sqrt(double(map.mean_sigma_m[c]) * map.mean_sigma_m[c] + planes[c].height_var);
+            inlier[c] = std::abs(e) <= std::max(limits[pass], 3.0 * sigma) ? 1 : 0;
+        }
+    }
+
+    // The plane, and each known cell's deviation from it with the model's sigma.
+    for (std::size_t at = 0; at < n; ++at) {
+        const WindowPlane& plane = planes[at];
+        if (plane.ok) {
+            out.has_plane[at] = 1;
+            out.plane_height_m[at] = static_cast<float>(plane.height);
+            out.plane_sigma_m[at] = static_cast<float>(std::sqrt(plane.height_var));
+            const auto [slope, sigma] = slopeOf(plane, res);
+            out.slope_deg[at] = static_cast<float>(slope);
+            out.slope_sigma_deg[at] = static_cast<float>(sigma);
+            out.roughness_m[at] = static_cast<float>(plane.rms);
+            out.gradient_u[at] = static_cast<float>(plane.gx / res);
+            out.gradient_v[at] = static_cast<float>(plane.gy / res);
+        }
+        if (!map.known(at)) continue;
+        // Without a plane of its own the cell is still judged for obstructions, against the
+        // ground frame's plane (height 0).
+        out.deviation_m[at] = static_cast<float>(map.mean_m[at] - (plane.ok ? plane.height : 0.0));
+        out.deviation_sigma_m[at] = static_cast<float>(
+            std::sqrt(double(map.mean_sigma_m[at]) * map.mean_sigma_m[at] + (plane.ok ? plane.height_var : 0.0)));
+    }
+    // The model's sigma checked against the scene: a real matcher's errors are larger than its
+    // subpixel sigma and correlated from pixel to pixel (SGBM's streaks), so a cell's mean does not
+    // average them down by sqrt(n). The deviations of the cells the robust fit kept, divided by
+    // their sigmas, should have a median of 0.674 (a standard normal's); where it is larger every
+    // sigma is scaled up by that ratio, never down.
+    out.noise_scale = 1.0;
+    {
+        std::vector<double> z;
+        for (std::size_t c = 0; c < n; ++c)
+            if (map.known(c) && out.has_plane[c] && inlier[c] && out.deviation_sigma_m[c] > 0)
+                z.push_back(std::abs(out.deviation_m[c]) / out.deviation_sigma_m[c]);
+        if (z.size() >= 16) {
+            const auto mid = z.begin() + static_cast<std::ptrdiff_t>(z.size() / 2);
+            std::nth_element(z.begin(), mid, z.end());
+            out.noise_scale = std::max(1.0, *mid / 0.6744897501960817);
+        }
+    }
+
+    std::vector<double> log_clear(n, kLogImpossible);
+    for (std::size_t at = 0; at < n; ++at) {
+        std::uint8_t reasons = 0;
+        if (!out.has_plane[at]) reasons |= kMapNoPlane;
+        else if (out.slope_deg[at] > options.max_slope_deg) reasons |= kMapSteep;
+        if (!map.known(at)) {
+            out.reasons[at] = reasons | kMapUnknown;
+            continue;
+        }
+        out.deviation_sigma_m[at] = static_cast<float>(out.deviation_sigma_m[at] * out.noise_scale);
+        const double e = out.deviation_m[at], sigma_e = out.deviation_sigma_m[at];
+        const double base = map.mean_m[at] - e;
+        // A thin pole or an overhang shows in the column's top, not its mean: one stray point
+        // never decides (the second highest is judged), and noise passes the test with
+        // probability at most kColumnFalseAlarm.
+        const double top = map.second_m[at] - base;
+        const double top_noise =
+            map.point_sigma_m[at] * secondHighestQuantile(std::max<std::uint32_t>(1, map.count[at]), kColumnFalseAlarm);
+        // A surface rising across the cell (a barrel's flank) spreads its heights beyond the
+        // noise: uniform over the cell, its highest part stands sqrt(3) of that excess spread
+        // above the mean, which must stay under the limit too. Only an excess beyond twice the
+        // sampling noise of a variance of n points (sigma^2 sqrt(2 / (n - 1))) counts.
+        const double noise2 = double(map.point_sigma_m[at]) * map.point_sigma_m[at];
+        const double chance = map.count[at] > 1 ? 2.0 * noise2 * std::sqrt(2.0 / (map.count[at] - 1.0)) : 0.0;
+        const double excess = std::sqrt(std::max(0.0, double(map.spread_m[at]) * map.spread_m[at] - noise2 - chance));
+        const double rise = std::max(e + std::sqrt(3.0) * excess, top - top_noise);
+        out.rise_m[at] = static_cast<float>(rise);
+        if (rise > obstacle) reasons |= kMapObstruction;
+        // Uneven: beyond max_step / 2 by more than kUnevenSigmas of the deviation's sigma, so a
+        // cell is not called uneven by its noise alone (p_safe still counts it).
+        if (std::abs(e) - kUnevenSigmas * sigma_e > uneven || top - top_noise > options.max_step_m)
+            reasons |= kMapUneven;
+        out.reasons[at] = reasons;
+        log_clear[at] = std::log(std::max(1e-300, normalCdf((obstacle - std::abs(e)) / std::max(sigma_e, 1e-9))));
+    }
+
+    // Ground reached from the ground found: flood from cells on the frame's plane through even
+    // neighbours whose means differ by at most max_step (beyond twice their noise). A plateau, a box
+    // top or a table top is not ground the vehicle's margin can be judged on; the cells along its
+    // edge are uneven (they hold both heights), so the flood cannot climb it by them.
+    std::vector<std::uint8_t> reached(n, 0);
+    std::deque<std::size_t> queue;
+    for (std::size_t c = 0; c < n; ++c)
+        if (map.known(c) && !(out.reasons[c] & (kMapObstruction | kMapUneven)) &&
+            std::abs(map.mean_m[c]) <= obstacle + 2.0 * map.mean_sigma_m[c]) {
+            reached[c] = 1;
+            queue.push_back(c);
+        }
+    while (!queue.empty()) {
+        const std::size_t c = queue.front();
+        queue.pop_front();
+        const int x = static_cast<int>(c % static_cast<std::size_t>(w)), y = static_cast<int>(c / static_cast<std::size_t>(w));
+        const int dx[] = {1, -1, 0, 0}, dy[] = {0, 0, 1, -1};
+        for (int d = 0; d < 4; ++d) {
+            const int nx = x + dx[d], ny = y + dy[d];
+            if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+            const std::size_t m = map.index(nx, ny);
+            if (reached[m] || !map.known(m) || (out.reasons[m] & (kMapObstruction | kMapUneven))) continue;
+            const double sigma = std::hypot(map.mean_sigma_m[c], map.mean_sigma_m[m]);
+            if (std::abs(map.mean_m[m] - map.mean_m[c]) > options.max_step_m + 2.0 * sigma) continue;
+            reached[m] = 1;
+            queue.push_back(m);
+        }
+    }
+    for (std::size_t c = 0; c < n; ++c)
+        if (map.known(c) && !reached[c]) out.reasons[c] |= kMapOffGround;
+
+    // Ground the view's edge cuts is not wholly seen.
+    for (std::size_t c = 0; c < n; ++c)
+        if (!map.in_view[c]) out.reasons[c] |= kMapUnknown;
+
+    // Distances: to unknown ground (the map's edge counts), to any other reason, to obstructions.
+    std::vector<std::uint8_t> blocked(n);
+    for (std::size_t c = 0; c < n; ++c) blocked[c] = (out.reasons[c] & kMapUnknown) != 0;
+    const std::vector<double> to_unknown = squaredDistancesToBlocked(blocked, h, w, true);
+    for (std::size_t c = 0; c < n; ++c) blocked[c] = (out.reasons[c] & ~kMapUnknown) != 0;
+    const std::vector<double> to_blocked = squaredDistancesToBlocked(blocked, h, w, true);
+    bool any_obstruction = false;
+    // Distances to the near side of the blocked cell; checkSite looks a half cell's diagonal
+    // further, since a hazard can reach into a cell whose mean does not show it.
+    for (std::size_t c = 0; c < n; ++c) {
+        const double room = std::min(std::sqrt(to_unknown[c]), std::sqrt(to_blocked[c])) - 0.5;
+        out.clearance_m[c] = out.reasons[c] ? 0.0f : static_cast<float>(std::max(0.0, room) * res);
+        any_obstruction |= (blocked[c] = (out.reasons[c] & kMapObstruction) != 0) != 0;
+    }
+    if (any_obstruction) {
+        const std::vector<double> to_obstruction = squaredDistancesToBlocked(blocked, h, w, false);
+        for (std::size_t c = 0; c < n; ++c)
+            out.obstacle_distance_m[c] =
+                blocked[c] ? 0.0f : static_cast<float>(std::max(0.0, std::sqrt(to_obstruction[c]) - 0.5) * res);
+    }
+
+    // p_safe: the disc's cells must be clear both ways (|deviation|); sums of log P(clear) over
+    // the disc, read in O(rows) from row-wise prefix sums. A disc reaching off the map is
+    // impossible. (findMapSites checks a site's margin against the site's own plane.)
+    const DiscSums disc(w, h, log_clear, radius_cells);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const std::size_t at = map.index(x, y);
+            if (!out.has_plane[at]) continue;
+            const double log_p = disc.sum(x, y, kLogImpossible);
+            const double p_slope = normalCdf((options.max_slope_deg - out.slope_deg[at]) /
+                                             std::max(1e-6, double(out.slope_sigma_deg[at])));
+            out.p_safe[at] = static_cast<float>(p_slope * std::exp(std::max(log_p, -700.0)));
+        }
+}
+
+SiteCheck checkSite(const ElevationMap& map, const FootprintMap& f, int x, int y, const AnalysisOptions& options) {
+    SiteCheck check;
+    const std::size_t at = map.index(x, y);
+    if (!f.has_plane[at]) {
+        check.reasons = kMapNoPlane;
+        return check;
+    }
+    const double res = map.resolution_m;
+    // A hazard may reach into a cell whose mean does not show it: the disc's hazards and the
+    // margin's obstructions are looked for half a cell's diagonal beyond their radii.
+    constexpr double kReach = 0.7071;
+    const double radius = options.vehicle_radius_m / res;
+    const double outer = (options.vehicle_radius_m + options.margin_m) / res + kReach;
+    const double hazard_radius = radius + kReach;
+    const int reach = static_cast<int>(std::ceil(outer));
+    const double height = f.plane_height_m[at], gu = f.gradient_u[at] * res, gv = f.gradient_v[at] * res;
+    const double obstacle = options.max_obstacle_m, uneven = 0.5 * options.max_step_m;
+    double log_p = 0;
+    int cells = 0, unknown = 0;
+    for (int dy = -reach; dy <= reach; ++dy)
+        for (int dx = -reach; dx <= reach; ++dx) {
+            const double d2 = double(dx) * dx + double(dy) * dy;
+            if (d2 > outer * outer) continue;
+            ++cells;
+            const bool in_disc = d2 <= radius * radius;
+            const int xx = x + dx, yy = y + dy;
+            const bool on_map = xx >= 0 && yy >= 0 && xx < map.width && yy < map.height;
+            const std::size_t k = on_map ? map.index(xx, yy) : 0;
+            // A cell whose sigma is half the obstacle limit or more cannot tell ground from an
+            // obstacle: over the margin it counts as unseen, in the disc its p_safe tells.
+            const bool seen = on_map && map.known(k) && map.in_view[k];
+            if (!seen || (!in_disc && f.deviation_sigma_m[k] >= 0.5 * obstacle)) {
+                ++unknown;
+                if (in_disc) check.reasons |= kMapUnknown;
+                continue;
+            }
+            if (d2 <= hazard_radius * hazard_radius)
+                check.reasons |= f.reasons[k] & (kMapUneven | kMapSteep | kMapOffGround | kMapObstruction);
+            // The cell's figures were taken against its own plane (or the ground frame's): move them
+            // onto the site's.
+            const double own = f.has_plane[k] ? f.plane_height_m[k] : 0.0;
+            const double shift = own - (height + gu * dx + gv * dy);
+            const double sigma = f.deviation_sigma_m[k];
+            // Within the margin nothing may stand over max_obstacle above the site's plane, within
+            // kMarginSigmas of the cell's sigma: where the noise is large (SGBM at altitude, a
+            // blurred pallet edge) what might be an obstacle is taken for one.
+            if (f.rise_m[k] + shift + kMarginSigmas * sigma > obstacle) check.reasons |= kMapObstruction;
+            if (!in_disc) continue;
+            const double e = f.deviation_m[k] + shift;
+            if (std::abs(e) - kUnevenSigmas * sigma > uneven) check.reasons |= kMapUneven;
+            // Ground whose points are each noisier than a step the vehicle cannot stand on is not
+            // known to be flat, however many points average it: a matcher smooths away what its
+            // depth resolution cannot show (SGBM's small stones at 4 m).
+            if (map.point_sigma_m[k] > kFlatPointSigma * options.max_step_m) check.reasons |= kMapUnknown;
+            if (std::abs(e) > check.deviation_m) {
+                check.deviation_m = std::abs(e);
+                check.deviation_sigma_m = sigma;
+            }
+            // The disc's cells must be clear both ways.
+            log_p += std::log(std::max(1e-300, normalCdf((obstacle - std::abs(e)) / std::max(sigma, 1e-9))));
+        }
+    check.unknown_share = cells > 0 ? double(unknown) / cells : 1.0;
+    const double p_slope =
+        normalCdf((options.max_slope_deg - f.slope_deg[at]) / std::max(1e-6, double(f.slope_sigma_deg[at])));
+    check.p_safe = p_slope * std::exp(std::max(log_p, -700.0));
+    check.ok = check.reasons == 0 && check.p_safe >= options.confidence;
+    return check;
+}
+
+FootprintMap evaluateFootprints(const ElevationMap& map, const AnalysisOptions& options) {
+    FootprintMap out;
+    evaluateFootprints(map, options, out);
+    return out;
+}
+
+}  // namespace landsite
