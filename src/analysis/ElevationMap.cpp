@@ -84,7 +84,8 @@ double normalQuantile(double p) {
     return x - u / (1 + 0.5 * x * u);
 }
 
-DepthNoise estimateDepthNoise(const Scene& scene, double disparity_sigma_px, double given_focal_baseline_pxm) {
+DepthNoise estimateDepthNoise(const Scene& scene, double disparity_sigma_px, double given_focal_baseline_pxm,
+                              const PinholeModel& camera) {
     DepthNoise noise;
     noise.disparity_sigma_px = disparity_sigma_px;
     const std::size_t n = scene.points.size();
@@ -93,14 +94,18 @@ DepthNoise estimateDepthNoise(const Scene& scene, double disparity_sigma_px, dou
     products.reserve(std::min(n, kSamples + 1));
     for (std::size_t k = 0; k < n; k += stride) {
         const Point& p = scene.points[k];
-        if (p.d > 0 && usable(p)) products.push_back(static_cast<double>(p.z) * p.d / kDisparityUnits);
+        if (p.d > 0 && usable(p)) products.push_back(static_cast<double>(p.z) * p.d);
     }
     if (products.size() >= 16) {
         const double median = quantile(products, 0.5);
         const double q1 = quantile(products, 0.25), q3 = quantile(products, 0.75);
         // Stereo points all share one f B; a file whose disparities do not follow 1/z has none to give.
         if (median > 0 && std::isfinite(median) && q1 >= 0.95 * median && q3 <= 1.05 * median) {
-            noise.focal_baseline_pxm = median;
+            const double focal = camera.valid ? 0.5 * (camera.fx + camera.fy) : 0.0;
+            auto plausible = [&](double fb) { return focal <= 0 || (fb / focal >= 0.02 && fb / focal <= 2.0); };
+            double fb = median / kDisparityUnits;
+            if (!plausible(fb) && plausible(median)) fb = median;
+            noise.focal_baseline_pxm = fb;
             noise.from_data = true;
             return noise;
         }

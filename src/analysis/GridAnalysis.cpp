@@ -388,7 +388,8 @@ void analyzeScene(const Scene& scene, AnalysisOptions options, GridAnalysis& ana
     const double finest = options.criteria == Criteria::Thesis ? 0.0 : 0.1 * options.vehicle_radius_m;
     // The landing decision on the elevation map; the thesis's criteria keep the cells' raster.
     if (options.criteria == Criteria::Landsite && analysis.ground.valid) {
-        const DepthNoise noise = estimateDepthNoise(scene, options.disparity_noise_px, options.focal_baseline_pxm);
+        const DepthNoise noise =
+            estimateDepthNoise(scene, options.disparity_noise_px, options.focal_baseline_pxm, analysis.camera);
         ElevationMapOptions map_options;
         map_options.resolution_m = kMapCellsPerRadius > 0 ? options.vehicle_radius_m / kMapCellsPerRadius : 0.0;
         map_options.max_height_m = analysis.ground.camera_height_m;

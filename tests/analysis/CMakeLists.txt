@@ -6,6 +6,8 @@ landsite_add_test(landsite_analysis_tests
     CellMetrics_test.cpp
     LandingSites_test.cpp
     GridAnalysis_test.cpp
+    ElevationMap_test.cpp
+    FootprintMap_test.cpp
   LIBS landsite_analysis)
 landsite_add_test(landsite_ground_memory_tests
   SOURCES GroundMemory_test.cpp

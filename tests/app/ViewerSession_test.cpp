@@ -319,11 +319,15 @@ TEST_F(ViewerSessionTest, LiveFramesShowTheMemorysSites) {
     const Scene first = test::makeRampScene(200, 150, 1215000001, 7);
     Scene second = test::makeRampScene(200, 150, 1215000002, 8);
     std::erase_if(second.points, [](const Point& p) { return p.j < 40 && p.i >= 60 && p.i < 90; });
+    // The memory fuses the cells' rasters (GridAnalysis::map), so its sites are compared with
+    // the sites on each frame's raster alone.
     const GridAnalysis first_alone = analyzeScene(first, fiveByFive());
     const GridAnalysis second_alone = analyzeScene(second, fiveByFive());
-    ASSERT_FALSE(first_alone.sites.empty());
-    ASSERT_FALSE(second_alone.sites.empty());
-    ASSERT_GT((second_alone.sites[0].ground - first_alone.sites[0].ground).norm(), 0.3);
+    const std::vector<LandingSite> first_raster = findLandingSites(first_alone.map, fiveByFive());
+    const std::vector<LandingSite> second_raster = findLandingSites(second_alone.map, fiveByFive());
+    ASSERT_FALSE(first_raster.empty());
+    ASSERT_FALSE(second_raster.empty());
+    ASSERT_GT((second_raster[0].ground - first_raster[0].ground).norm(), 0.3);
 
     const auto replay = folder.path() / "descent";
     std::filesystem::create_directory(replay);
@@ -345,7 +349,7 @@ TEST_F(ViewerSessionTest, LiveFramesShowTheMemorysSites) {
     ASSERT_FALSE(session.analysis()->sites.empty());
     // The memory still holds that cell as safe: the first frame's choice stands.
     const LandingSite& shown = session.analysis()->sites[0];
-    EXPECT_LT((shown.ground - first_alone.sites[0].ground).norm(), 0.05);
+    EXPECT_LT((shown.ground - first_raster[0].ground).norm(), 0.05);
     EXPECT_EQ(shown.rank, 1);
     EXPECT_GE(shown.row, 0);
     settle(session);  // the replay has ended: live mode goes off

@@ -47,7 +47,11 @@ TEST_F(AnalyzeCommand, SummaryOfTheBundledScene) {
 TEST_F(AnalyzeCommand, TheDefaultVehicleFindsNoRoomOnTheModelAndSaysSo) {
     const CommandRun run = landsite("analyze " + kScene + " --grid 15x15");
     ASSERT_EQ(run.status, 0) << run.out;
-    EXPECT_NE(run.out.find("no landing site: no disc of 0.50 m radius"), std::string::npos) << run.out;
+    // The map has room for the disc, but none that keeps the margin clear: the summary says so.
+    EXPECT_NE(run.out.find("no landing site: every disc of 0.50 m radius with clear ground has an obstruction "
+                           "within the margin"),
+              std::string::npos)
+        << run.out;
 }
 
 TEST_F(AnalyzeCommand, VehicleAndCriteriaFlagsAreCheckedAndReported) {

@@ -54,6 +54,49 @@ TEST(SceneScore, NoSiteReachesOutOfTheView) {
     EXPECT_EQ(checked, 2);
 }
 
+// Issue 9: the fixed limits of image cells went blind at altitude, where depth noise grows with z^2;
+// the elevation map averages it down. Level grass from 4.0 and 4.5 m has truly clear sites.
+TEST(SceneScore, SitesAtAltitudeAreFoundAndTrulyClear) {
+    for (const double height : {4.0, 4.5}) {
+        SynthSpec spec = test::flatGround(2);
+        spec.camera_height_m = height;
+        const SyntheticScene s = makeScene(spec);
+        AnalysisOptions options;
+        options.up = s.truth.up;
+        const GridAnalysis a = analyzeScene(s.scene, options);
+        const SceneScore score = SceneJudge(s.scene, s.truth, TruthLimits::of(options)).score(a);
+        ASSERT_TRUE(score.clear_disc_exists) << height;
+        ASSERT_FALSE(score.sites.empty()) << height;
+        EXPECT_EQ(score.falseSafeSites(), 0) << height;
+        EXPECT_TRUE(score.chosenClear()) << height;
+        EXPECT_GE(a.sites.front().p_safe, options.confidence);
+        // The noise model at this height: 4.1 cm a point at 4 m (f B from the points' disparities).
+        EXPECT_TRUE(a.elevation.noise.from_data);
+        EXPECT_NEAR(a.elevation.noise.sigmaAt(4.0), 16 * 0.15 / (493 * 0.12), 1e-3);
+    }
+}
+
+// One point line with x = 1e6, a valid line of the data set, used to stretch the map until every
+// site was gone. The map's extent comes from percentiles: no site moves.
+TEST(SceneScore, OneWildPointChangesNoSite) {
+    SynthSpec spec = test::flatGround(3);
+    spec.camera_height_m = 3.2;
+    SyntheticScene s = makeScene(spec);
+    AnalysisOptions options;
+    options.up = s.truth.up;
+    const GridAnalysis before = analyzeScene(s.scene, options);
+    ASSERT_FALSE(before.sites.empty());
+    Point wild = s.scene.points[s.scene.points.size() / 2];
+    wild.x = 1e6f;
+    s.scene.points.push_back(wild);
+    const GridAnalysis after = analyzeScene(s.scene, options);
+    ASSERT_EQ(after.sites.size(), before.sites.size());
+    for (std::size_t k = 0; k < before.sites.size(); ++k)
+        EXPECT_LT((after.sites[k].ground - before.sites[k].ground).norm(), 1e-6) << k;
+    EXPECT_EQ(after.elevation.width, before.elevation.width);
+    EXPECT_EQ(after.elevation.height, before.elevation.height);
+}
+
 TEST(SceneScore, SiteOnAnObstacleIsFalseSafe) {
     SynthSpec spec;
     spec.scene = SynthSceneKind::Obstacles;

@@ -149,8 +149,10 @@ TEST(Report, CsvHasAHeaderAndOneLinePerCell) {
 TEST(Report, SummaryNamesCountsAndTopSite) {
     const std::string text = formatSummary(smallScene(), twoByTwo(), {3.0, 0.5}, "scene.ppm");
     EXPECT_NE(text.find("1 safe, 1 unsafe, 2 unknown"), std::string::npos) << text;
-    EXPECT_NE(text.find("1. (+0.25, -0.50), 0.56 m away, clear radius 0.35 m, slope 1.5 deg"), std::string::npos)
+    EXPECT_NE(text.find("1. (+0.25, -0.50), 0.56 m away, clear radius 0.35 m, slope 1.5 +- 0.0 deg"),
+              std::string::npos)
         << text;
+    EXPECT_NE(text.find("p_safe 1.0000"), std::string::npos) << text;
     EXPECT_NE(text.find("ground: camera 2.44 m above it, tilted 0.0 deg"), std::string::npos) << text;
     EXPECT_NE(text.find("2008-11-17"), std::string::npos) << text;
 }

@@ -28,10 +28,13 @@ struct DepthNoise {
 // The thesis's camera (Bumblebee2: f 493 px, B 0.12 m), assumed when nothing gives f B.
 inline constexpr double kAssumedFocalBaselinePxm = 493.0 * 0.12;
 
-// f B from the points' own disparities: the median of z * d / 256 (Point.d counts 1/256 pixel, as
-// Triclops, synth and landsite's stereo write it) over points with d > 0, when those agree (their
-// middle half within 5 % of the median); else `given` when > 0, else the assumed camera's.
-DepthNoise estimateDepthNoise(const Scene& scene, double disparity_sigma_px, double given_focal_baseline_pxm = 0);
+// f B from the points' own disparities: the median of z * d over points with d > 0, when those
+// agree (their middle half within 5 % of the median). Point.d counts 1/256 pixel in Triclops',
+// synth's and landsite's stereo files, whole pixels in others: the unit taken is the one that
+// gives, with the camera's focal length, a baseline B of 2 cm to 2 m (1/256 when both do, or
+// without a camera). Else `given` when > 0, else the assumed camera's.
+DepthNoise estimateDepthNoise(const Scene& scene, double disparity_sigma_px, double given_focal_baseline_pxm = 0,
+                              const PinholeModel& camera = {});
 
 struct ElevationMapOptions {
     double resolution_m = 0.0625;  // the analysis uses an eighth of the vehicle's radius
