@@ -23,9 +23,13 @@ double quantile(std::vector<double>& values, double q) {
 
 bool usable(const Point& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && p.z > 0; }
 
+// Empty: lo +inf, hi and second -inf, so that every point goes in without a branch (second stays
+// -inf while the column holds one point).
 struct ColumnSums {
     double w = 0, wh = 0, whh = 0;
-    float lo = 0, hi = 0, second = 0;
+    float lo = std::numeric_limits<float>::infinity();
+    float hi = -std::numeric_limits<float>::infinity();
+    float second = -std::numeric_limits<float>::infinity();
     std::uint32_t n = 0;
 };
 
@@ -131,6 +135,9 @@ void buildElevationMap(const Scene& scene, const GroundFrame& frame, const Depth
                        const ElevationMapOptions& options, ElevationMap& map, const PinholeModel& camera) {
     map.width = map.height = 0;
     map.noise = noise;
+    map.camera = camera;
+    map.image_width = scene.width();
+    map.image_height = scene.height();
     map.resolution_m = options.resolution_m;
     map.points_used = map.points_dropped = 0;
     const std::size_t n = scene.points.size();
@@ -187,6 +194,7 @@ void buildElevationMap(const Scene& scene, const GroundFrame& frame, const Depth
     sums.assign(map.size(), ColumnSums{});
     const double inv_res = 1.0 / res;
     const double noise_scale = noise.disparity_sigma_px / noise.focal_baseline_pxm;
+    const double inv_scale2 = 1.0 / (noise_scale * noise_scale);
     std::size_t used = 0;
     for (const Point& p : scene.points) {
         if (!usable(p)) continue;
@@ -194,27 +202,21 @@ void buildElevationMap(const Scene& scene, const GroundFrame& frame, const Depth
         const double height = frame.heightOf(x);
         if (!(height <= options.max_height_m)) continue;
         const Eigen::Vector2d g = frame.toGround(x);
-        const double fx = std::floor((g.x() - u0) * inv_res + 0.5), fy = std::floor((g.y() - v0) * inv_res + 0.5);
+        // Rounded to the nearest cell by truncation once known non-negative (no call to floor).
+        const double fx = (g.x() - u0) * inv_res + 0.5, fy = (g.y() - v0) * inv_res + 0.5;
         if (!(fx >= 0 && fy >= 0 && fx < w && fy < h)) continue;
-        ColumnSums& s = sums[static_cast<std::size_t>(fy) * w + static_cast<std::size_t>(fx)];
-        const double sigma = static_cast<double>(p.z) * p.z * noise_scale;
-        const double weight = 1.0 / (sigma * sigma);
+        ColumnSums& s = sums[static_cast<std::size_t>(static_cast<int>(fy)) * w + static_cast<int>(fx)];
+        // w = 1 / sigma_z^2 with sigma_z = z^2 sigma_d / (f B).
+        const double z2 = static_cast<double>(p.z) * p.z;
+        const double weight = inv_scale2 / (z2 * z2);
         const float hf = static_cast<float>(height);
-        if (s.n == 0) {
-            s.lo = s.hi = s.second = hf;
-        } else {
-            s.lo = std::min(s.lo, hf);
-            if (hf > s.hi) {
-                s.second = s.hi;
-                s.hi = hf;
-            } else if (s.n == 1 || hf > s.second) {
-                s.second = hf;
-            }
-        }
+        s.lo = std::min(s.lo, hf);
+        s.second = std::max(s.second, std::min(s.hi, hf));
+        s.hi = std::max(s.hi, hf);
+        ++s.n;
         s.w += weight;
         s.wh += weight * height;
         s.whh += weight * height * height;
-        ++s.n;
         ++used;
     }
     map.points_used = used;
@@ -243,7 +245,7 @@ void buildElevationMap(const Scene& scene, const GroundFrame& frame, const Depth
         map.spread_m[k] = static_cast<float>(std::sqrt(spread2));
         map.min_m[k] = s.lo;
         map.max_m[k] = s.hi;
-        map.second_m[k] = s.second;
+        map.second_m[k] = s.n > 1 ? s.second : s.hi;
     }
     // One-cell gaps between known cells along a row or a column take their neighbours' mean; the
     // sigma of a neighbour's mean, doubled, stands for not having looked there.

@@ -327,6 +327,28 @@ void evaluateFootprints(const ElevationMap& map, const AnalysisOptions& options,
     // Ground the view's edge cuts is not wholly seen.
     for (std::size_t c = 0; c < n; ++c)
         if (!map.in_view[c]) out.reasons[c] |= kMapUnknown;
+    // Unknown ground next to an obstruction may hide more of it (a pallet's edge in a patch stereo
+    // could not match): the obstruction is carried through the unknown cells it touches.
+    {
+        std::deque<std::size_t> hidden;
+        for (std::size_t c = 0; c < n; ++c)
+            if ((out.reasons[c] & kMapObstruction) && !(out.reasons[c] & kMapUnknown)) hidden.push_back(c);
+        while (!hidden.empty()) {
+            const std::size_t c = hidden.front();
+            hidden.pop_front();
+            const int x = static_cast<int>(c % static_cast<std::size_t>(w)), y = static_cast<int>(c / static_cast<std::size_t>(w));
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) {
+                    const int nx = x + dx, ny = y + dy;
+                    if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+                    std::uint8_t& r = out.reasons[map.index(nx, ny)];
+                    if ((r & kMapUnknown) && !(r & kMapObstruction)) {
+                        r |= kMapObstruction;
+                        hidden.push_back(map.index(nx, ny));
+                    }
+                }
+        }
+    }
 
     // Distances: to unknown ground (the map's edge counts), to any other reason, to obstructions.
     std::vector<std::uint8_t> blocked(n);
@@ -338,7 +360,9 @@ void evaluateFootprints(const ElevationMap& map, const AnalysisOptions& options,
     // Distances to the near side of the blocked cell; checkSite looks a half cell's diagonal
     // further, since a hazard can reach into a cell whose mean does not show it.
     for (std::size_t c = 0; c < n; ++c) {
-        const double room = std::min(std::sqrt(to_unknown[c]), std::sqrt(to_blocked[c])) - 0.5;
+        // The last known cell before unknown ground (the depth limit, a hole) may hold points on
+        // only part of it: a further quarter cell is kept from unknown ground.
+        const double room = std::min(std::sqrt(to_unknown[c]) - 0.25, std::sqrt(to_blocked[c])) - 0.5;
         out.clearance_m[c] = out.reasons[c] ? 0.0f : static_cast<float>(std::max(0.0, room) * res);
         any_obstruction |= (blocked[c] = (out.reasons[c] & kMapObstruction) != 0) != 0;
     }
@@ -398,6 +422,7 @@ SiteCheck checkSite(const ElevationMap& map, const FootprintMap& f, int x, int y
             if (!seen || (!in_disc && f.deviation_sigma_m[k] >= 0.5 * obstacle)) {
                 ++unknown;
                 if (in_disc) check.reasons |= kMapUnknown;
+                if (on_map) check.reasons |= f.reasons[k] & kMapObstruction;  // it may hide one
                 continue;
             }
             if (d2 <= hazard_radius * hazard_radius)
@@ -411,6 +436,7 @@ SiteCheck checkSite(const ElevationMap& map, const FootprintMap& f, int x, int y
             // kMarginSigmas of the cell's sigma: where the noise is large (SGBM at altitude, a
             // blurred pallet edge) what might be an obstacle is taken for one.
             if (f.rise_m[k] + shift + kMarginSigmas * sigma > obstacle) check.reasons |= kMapObstruction;
+            if (check.reasons) return check;  // a candidate fails at its first hazard
             if (!in_disc) continue;
             const double e = f.deviation_m[k] + shift;
             if (std::abs(e) - kUnevenSigmas * sigma > uneven) check.reasons |= kMapUneven;

@@ -20,7 +20,7 @@ using Eigen::Vector3d;
 // Below this many points per thread, starting a thread costs more than it saves.
 constexpr std::size_t kPointsPerThread = 20000;
 
-// The elevation map's cell is an eighth of the vehicle's radius: the footprint spans 16 cells, as
+// The elevation map's cell is a tenth of the vehicle's radius: the footprint spans 20 cells, as
 // planetary hazard detection spans a lander with a few to ten or more, whatever the height.
 constexpr double kMapCellsPerRadius = 10.0;
 
@@ -283,8 +283,8 @@ void markMapHazards(const Scene& scene, const GridBinning& binning, const Ground
         if (cell < 0 || cells[static_cast<std::size_t>(cell)].verdict != Verdict::Safe) continue;
         const Point& p = scene.points[k];
         const Eigen::Vector2d g = frame.toGround(Vector3d(p.x, p.y, p.z));
-        const double fx = std::floor((g.x() - map.origin.x()) * inv_res + 0.5);
-        const double fy = std::floor((g.y() - map.origin.y()) * inv_res + 0.5);
+        const double fx = (g.x() - map.origin.x()) * inv_res + 0.5;  // truncated below, once non-negative
+        const double fy = (g.y() - map.origin.y()) * inv_res + 0.5;
         if (!(fx >= 0 && fy >= 0 && fx < map.width && fy < map.height)) continue;
         const std::uint8_t reasons = footprints.reasons[map.index(static_cast<int>(fx), static_cast<int>(fy))];
         if (reasons & (kMapObstruction | kMapUneven)) {

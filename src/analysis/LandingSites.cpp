@@ -111,6 +111,26 @@ std::vector<float> safeSquareMax(const GroundMap& map, const std::vector<float>&
     return out;
 }
 
+// The disc's rim, at the height of its centre, seen inside the image with a pixel to spare: the
+// view's edge exactly, where the map's cells only know it to a cell (a disc 4.5 m out in a tilted
+// view reached 0.4 pixel past it).
+bool discInView(const ElevationMap& map, const GroundFrame& frame, const Eigen::Vector3d& centre_point,
+                const Eigen::Vector2d& centre, double radius) {
+    if (!map.camera.valid || map.image_width <= 0 || !frame.valid) return true;
+    const double height = frame.heightOf(centre_point);
+    constexpr int kRim = 32;
+    constexpr double kTwoPi = 6.283185307179586;
+    for (int k = 0; k < kRim; ++k) {
+        const double a = kTwoPi * k / kRim;
+        const auto pixel =
+            map.camera.project(frame.fromGround(centre + radius * Eigen::Vector2d(std::cos(a), std::sin(a)), height));
+        if (!pixel || pixel->x() < 0.5 || pixel->y() < 0.5 || pixel->x() > map.image_height - 1.5 ||
+            pixel->y() > map.image_width - 1.5)
+            return false;
+    }
+    return true;
+}
+
 }  // namespace
 
 std::vector<double> squaredDistancesToBlocked(std::span<const std::uint8_t> blocked, int rows, int cols,
@@ -263,7 +283,7 @@ void findMapSites(const ElevationMap& map, const FootprintMap& footprints, const
         site.roughness_m = footprints.roughness_m[k];
         site.score = candidate.score;
         const SiteCheck check = checkSite(map, footprints, x, y, options);
-        if (!check.ok) continue;
+        if (!check.ok || !discInView(map, frame, site.centroid, centre, radius)) continue;
         site.p_safe = check.p_safe;
         site.deviation_m = check.deviation_m;
         site.deviation_sigma_m = check.deviation_sigma_m;

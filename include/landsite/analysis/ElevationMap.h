@@ -37,7 +37,7 @@ DepthNoise estimateDepthNoise(const Scene& scene, double disparity_sigma_px, dou
                               const PinholeModel& camera = {});
 
 struct ElevationMapOptions {
-    double resolution_m = 0.0625;  // the analysis uses an eighth of the vehicle's radius
+    double resolution_m = 0.05;  // the analysis uses a tenth of the vehicle's radius
     // The extent: the points' 1st to 99th percentiles along u and v, widened by a quarter of that
     // span each way and clipped to the points' own extremes, so a few wild points cannot stretch
     // the map; then at most max_side cells along each axis about the middle.
@@ -63,6 +63,9 @@ struct ElevationMap {
     // 1 where the whole cell, at its height, lies inside the image (every cell when no camera was
     // given): a cell the view's edge cuts holds points, but not of all of its ground.
     std::vector<std::uint8_t> in_view;
+    // The camera and image the map was seen with (camera.valid false when none was given).
+    PinholeModel camera;
+    int image_width = 0, image_height = 0;
     std::size_t points_used = 0;       // points that fell on the map
     std::size_t points_dropped = 0;    // points off it (beyond its extent, or above max_height)
 

@@ -30,7 +30,7 @@ struct GridAnalysis {
     GroundFrame estimated_ground;
     PinholeModel camera;            // estimated from the points: how the ground maps to pixels
     GroundMap map;                  // the cells' verdicts on the ground, with clearances in metres
-    // The landing decision (landsite's criteria): the points on a map of the ground at an eighth of
+    // The landing decision (landsite's criteria): the points on a map of the ground at a tenth of
     // the vehicle's radius, and the vehicle's footprint tried at every position of it.
     ElevationMap elevation;
     FootprintMap footprints;
