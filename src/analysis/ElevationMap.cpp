@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "landsite/analysis/GroundMap.h"
 #include "landsite/core/Point.h"
 
 namespace landsite {
@@ -124,11 +125,7 @@ DepthNoise estimateDepthNoise(const Scene& scene, double disparity_sigma_px, dou
 }
 
 std::ptrdiff_t ElevationMap::indexAt(const Eigen::Vector2d& g) const {
-    if (width <= 0 || !(resolution_m > 0)) return -1;
-    const Eigen::Vector2d p = (g - origin) / resolution_m;
-    const double x = std::floor(p.x() + 0.5), y = std::floor(p.y() + 0.5);
-    if (!(x >= 0 && y >= 0 && x < width && y < height)) return -1;
-    return static_cast<std::ptrdiff_t>(index(static_cast<int>(x), static_cast<int>(y)));
+    return rasterIndexAt(origin, resolution_m, width, height, g);
 }
 
 void buildElevationMap(const Scene& scene, const GroundFrame& frame, const DepthNoise& noise,

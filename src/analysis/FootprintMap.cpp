@@ -328,24 +328,31 @@ void evaluateFootprints(const ElevationMap& map, const AnalysisOptions& options,
     for (std::size_t c = 0; c < n; ++c)
         if (!map.in_view[c]) out.reasons[c] |= kMapUnknown;
     // Unknown ground next to an obstruction may hide more of it (a pallet's edge in a patch stereo
-    // could not match): the obstruction is carried through the unknown cells it touches.
+    // could not match): the obstruction is carried through the unknown cells it touches, as far as
+    // the margin is wide (further, it could not reach into a site's margin unseen).
     {
+        const int reach = std::max(1, static_cast<int>(std::ceil(options.margin_m / res)));
+        std::vector<std::int16_t> steps(n, -1);
         std::deque<std::size_t> hidden;
         for (std::size_t c = 0; c < n; ++c)
-            if ((out.reasons[c] & kMapObstruction) && !(out.reasons[c] & kMapUnknown)) hidden.push_back(c);
+            if ((out.reasons[c] & kMapObstruction) && !(out.reasons[c] & kMapUnknown)) {
+                steps[c] = 0;
+                hidden.push_back(c);
+            }
         while (!hidden.empty()) {
             const std::size_t c = hidden.front();
             hidden.pop_front();
+            if (steps[c] >= reach) continue;
             const int x = static_cast<int>(c % static_cast<std::size_t>(w)), y = static_cast<int>(c / static_cast<std::size_t>(w));
             for (int dy = -1; dy <= 1; ++dy)
                 for (int dx = -1; dx <= 1; ++dx) {
                     const int nx = x + dx, ny = y + dy;
                     if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
-                    std::uint8_t& r = out.reasons[map.index(nx, ny)];
-                    if ((r & kMapUnknown) && !(r & kMapObstruction)) {
-                        r |= kMapObstruction;
-                        hidden.push_back(map.index(nx, ny));
-                    }
+                    const std::size_t m = map.index(nx, ny);
+                    if (!(out.reasons[m] & kMapUnknown) || steps[m] >= 0) continue;
+                    out.reasons[m] |= kMapObstruction;
+                    steps[m] = static_cast<std::int16_t>(steps[c] + 1);
+                    hidden.push_back(m);
                 }
         }
     }

@@ -17,6 +17,12 @@
 
 namespace landsite {
 
+// The row-major index of the cell of a width x height raster (cell (0, 0)'s centre at `origin`,
+// cells `resolution` a side) that holds ground point g, or -1 when g is off it. The ground map's
+// and the elevation map's indexAt.
+std::ptrdiff_t rasterIndexAt(const Eigen::Vector2d& origin, double resolution, int width, int height,
+                             const Eigen::Vector2d& g);
+
 enum class GroundState : std::uint8_t {
     Outside = 0,  // not in the camera's view
     Unknown = 1,  // seen, but its cell has too few points or no plane
