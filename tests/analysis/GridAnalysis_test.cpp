@@ -198,6 +198,29 @@ TEST(GridAnalysis, AutoUpJudgesAgainstTheGroundPlane) {
     EXPECT_FALSE(a.sites.empty());
 }
 
+// Issue 9: the vertical is said. With the default vertical, ground seen 57 degrees off is all too
+// steep and the analysis says why; under --up auto a ground leaning past --max-tilt is flagged.
+TEST(GridAnalysis, WarningsSayWhatTheVerticalIs) {
+    std::mt19937 rng(9);
+    Scene scene = test::emptyScene(kCam);
+    const Vector3d n = test::tiltedNormal(Vector3d(0, 0, 1), 57.0, 0.0);
+    test::addPlane(scene, kCam, n, 3.0 * n.z(), kWholeImage, 1e-4, rng);
+    AnalysisOptions o = coarse();
+    const GridAnalysis given = analyzeScene(scene, o);
+    EXPECT_EQ(given.count(Verdict::Safe), 0);
+    ASSERT_FALSE(given.warnings.empty());
+    EXPECT_NE(given.warnings.front().find("try --up auto"), std::string::npos) << given.warnings.front();
+    o.up_auto = true;
+    const GridAnalysis level = analyzeScene(scene, o);
+    for (const std::string& w : level.warnings) EXPECT_EQ(w.find("--up auto"), std::string::npos) << w;
+    EXPECT_NEAR(level.ground.camera_tilt_deg, 57.0, 0.5);
+    EXPECT_GT(level.ground_support, 0.9);
+    o.max_tilt_deg = 45.0;
+    const GridAnalysis flagged = analyzeScene(scene, o);
+    ASSERT_FALSE(flagged.warnings.empty());
+    EXPECT_NE(flagged.warnings.front().find("over --max-tilt 45"), std::string::npos) << flagged.warnings.front();
+}
+
 TEST(GridAnalysis, SteepGroundIsTooSteep) {
     std::mt19937 rng(3);
     Scene scene = test::emptyScene(kCam);

@@ -54,6 +54,24 @@ TEST_F(AnalyzeCommand, TheDefaultVehicleFindsNoRoomOnTheModelAndSaysSo) {
         << run.out;
 }
 
+// Issue 9's new flags are checked like the others, and the JSON says where the noise model's f B
+// came from (the bundled scene's disparities).
+TEST_F(AnalyzeCommand, MapFlagsAreCheckedAndTheNoiseModelReported) {
+    for (const char* bad : {"--confidence 1", "--confidence 0", "--disparity-noise -1", "--focal-baseline -3",
+                            "--max-tilt 0"}) {
+        const CommandRun run = landsite("analyze " + kScene + " " + bad);
+        EXPECT_EQ(run.status, 1) << bad << ": " << run.out;
+        EXPECT_EQ(std::count(run.out.begin(), run.out.end(), '\n'), 1) << bad << ": " << run.out;
+    }
+    const CommandRun run = landsite("analyze " + kScene + " --grid 15x15 --vehicle-radius 0.25 --margin 0.1 --json -");
+    ASSERT_EQ(run.status, 0) << run.out;
+    const auto report = nlohmann::json::parse(run.out);
+    EXPECT_EQ(report["elevation_map"]["focal_baseline_source"], "data");
+    EXPECT_NEAR(report["elevation_map"]["resolution_m"].get<double>(), 0.025, 1e-12);
+    ASSERT_FALSE(report["sites"].empty());
+    for (const auto& site : report["sites"]) EXPECT_GE(site["p_safe"].get<double>(), 0.99);
+}
+
 TEST_F(AnalyzeCommand, VehicleAndCriteriaFlagsAreCheckedAndReported) {
     CommandRun run = landsite("analyze " + kScene + " --grid 15x15 --up auto --criteria thesis --max-kurtosis 4 --json -");
     ASSERT_EQ(run.status, 0) << run.out;

@@ -81,6 +81,15 @@ TEST(Report, HoldsTheFieldsOfTheSchema) {
     const GridAnalysis a = twoByTwo();
     const auto j = makeReport(smallScene(), a, {12.5, 1.25}, "scene.ppm");
     EXPECT_EQ(j["format"], "landsite.report/2");
+    // Format 2's additions: the vertical, the elevation map, each site's probability and figures.
+    EXPECT_TRUE(j["vertical"].contains("tilt_deg"));
+    EXPECT_TRUE(j["vertical"]["warnings"].is_array());
+    EXPECT_EQ(j["vertical"]["source"], "given");
+    EXPECT_TRUE(j["elevation_map"].contains("resolution_m"));
+    EXPECT_DOUBLE_EQ(j["criteria"]["confidence"].get<double>(), 0.99);
+    ASSERT_FALSE(j["sites"].empty());
+    for (const char* key : {"p_safe", "slope_sigma_deg", "deviation_m", "deviation_sigma_m", "unknown_share"})
+        EXPECT_TRUE(j["sites"][0].contains(key)) << key;
     EXPECT_EQ(j["scene"]["points"], 7);
     EXPECT_EQ(j["scene"]["width"], 20);
     EXPECT_EQ(j["scene"]["height"], 16);
