@@ -331,7 +331,7 @@ void evaluateFootprints(const ElevationMap& map, const AnalysisOptions& options,
     // could not match): the obstruction is carried through the unknown cells it touches, as far as
     // the margin is wide (further, it could not reach into a site's margin unseen).
     {
-        const int reach = std::max(1, static_cast<int>(std::ceil(options.margin_m / res)));
+        const int reach = std::clamp(static_cast<int>(std::ceil(std::min(options.margin_m / res, 3e4))), 1, 30000);
         std::vector<std::int16_t> steps(n, -1);
         std::deque<std::size_t> hidden;
         for (std::size_t c = 0; c < n; ++c)
