@@ -181,13 +181,21 @@ TEST(GridAnalysis, KurtosisIsATestOnlyWhenAsked) {
     EXPECT_EQ(cells[3 * 16 + 4].verdict, Verdict::Safe);
 }
 
+// Level ground filling the view of a camera 3 m away along the ground's normal, tilted `tilt_deg`
+// off it: the ground's normal in the camera frame is `n`.
+Scene tiltedGround(double tilt_deg, unsigned seed, Vector3d& n) {
+    std::mt19937 rng(seed);
+    Scene scene = test::emptyScene(kCam);
+    n = test::tiltedNormal(Vector3d(0, 0, 1), tilt_deg, 0.0);
+    test::addPlane(scene, kCam, n, 3.0 * n.z(), kWholeImage, 1e-4, rng);
+    return scene;
+}
+
 TEST(GridAnalysis, AutoUpJudgesAgainstTheGroundPlane) {
     // Ground tilted 30 degrees to the camera: too steep against the optical axis, level against
     // the ground it finds.
-    std::mt19937 rng(5);
-    Scene scene = test::emptyScene(kCam);
-    const Vector3d n = test::tiltedNormal(Vector3d(0, 0, 1), 30.0, 0.0);
-    test::addPlane(scene, kCam, n, 3.0 * n.z(), kWholeImage, 1e-4, rng);
+    Vector3d n;
+    const Scene scene = tiltedGround(30.0, 5, n);
     AnalysisOptions o = coarse();
     EXPECT_EQ(analyzeScene(scene, o).count(Verdict::Safe), 0);
     o.up_auto = true;
@@ -201,10 +209,8 @@ TEST(GridAnalysis, AutoUpJudgesAgainstTheGroundPlane) {
 // Issue 9: the vertical is said. With the default vertical, ground seen 57 degrees off is all too
 // steep and the analysis says why; under --up auto a ground leaning past --max-tilt is flagged.
 TEST(GridAnalysis, WarningsSayWhatTheVerticalIs) {
-    std::mt19937 rng(9);
-    Scene scene = test::emptyScene(kCam);
-    const Vector3d n = test::tiltedNormal(Vector3d(0, 0, 1), 57.0, 0.0);
-    test::addPlane(scene, kCam, n, 3.0 * n.z(), kWholeImage, 1e-4, rng);
+    Vector3d n;
+    const Scene scene = tiltedGround(57.0, 9, n);
     AnalysisOptions o = coarse();
     const GridAnalysis given = analyzeScene(scene, o);
     EXPECT_EQ(given.count(Verdict::Safe), 0);
