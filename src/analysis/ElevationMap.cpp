@@ -125,7 +125,8 @@ DepthNoise estimateDepthNoise(const Scene& scene, double disparity_sigma_px, dou
 }
 
 std::ptrdiff_t ElevationMap::indexAt(const Eigen::Vector2d& g) const {
-    return rasterIndexAt(origin, resolution_m, width, height, g);
+    if (width <= 0 || !(resolution_m > 0)) return -1;
+    return rasterIndexAt(origin, 1.0 / resolution_m, width, height, g);
 }
 
 void buildElevationMap(const Scene& scene, const GroundFrame& frame, const DepthNoise& noise,
@@ -189,6 +190,7 @@ void buildElevationMap(const Scene& scene, const GroundFrame& frame, const Depth
 
     static thread_local std::vector<ColumnSums> sums;
     sums.assign(map.size(), ColumnSums{});
+    const Eigen::Vector2d origin = map.origin;
     const double inv_res = 1.0 / res;
     const double noise_scale = noise.disparity_sigma_px / noise.focal_baseline_pxm;
     const double inv_scale2 = 1.0 / (noise_scale * noise_scale);
@@ -198,11 +200,9 @@ void buildElevationMap(const Scene& scene, const GroundFrame& frame, const Depth
         const Eigen::Vector3d x(p.x, p.y, p.z);
         const double height = frame.heightOf(x);
         if (!(height <= options.max_height_m)) continue;
-        const Eigen::Vector2d g = frame.toGround(x);
-        // Rounded to the nearest cell by truncation once known non-negative (no call to floor).
-        const double fx = (g.x() - u0) * inv_res + 0.5, fy = (g.y() - v0) * inv_res + 0.5;
-        if (!(fx >= 0 && fy >= 0 && fx < w && fy < h)) continue;
-        ColumnSums& s = sums[static_cast<std::size_t>(static_cast<int>(fy)) * w + static_cast<int>(fx)];
+        const std::ptrdiff_t k = rasterIndexAt(origin, inv_res, w, h, frame.toGround(x));
+        if (k < 0) continue;
+        ColumnSums& s = sums[static_cast<std::size_t>(k)];
         // w = 1 / sigma_z^2 with sigma_z = z^2 sigma_d / (f B).
         const double z2 = static_cast<double>(p.z) * p.z;
         const double weight = inv_scale2 / (z2 * z2);

@@ -138,6 +138,11 @@ private:
     std::vector<int> half_width_;
 };
 
+// log P(|true deviation| <= limit) for a deviation e measured with sigma; floored, never -inf.
+double logClear(double limit, double e, double sigma) {
+    return std::log(std::max(1e-300, normalCdf((limit - std::abs(e)) / std::max(sigma, 1e-9))));
+}
+
 }  // namespace
 
 std::vector<std::string> mapReasonNames(std::uint8_t reasons) {
@@ -290,7 +295,7 @@ void evaluateFootprints(const ElevationMap& map, const AnalysisOptions& options,
         if (std::abs(e) - kUnevenSigmas * sigma_e > uneven || top - top_noise > options.max_step_m)
             reasons |= kMapUneven;
         out.reasons[at] = reasons;
-        log_clear[at] = std::log(std::max(1e-300, normalCdf((obstacle - std::abs(e)) / std::max(sigma_e, 1e-9))));
+        log_clear[at] = logClear(obstacle, e, sigma_e);
     }
 
     // Ground reached from the ground found: flood from cells on the frame's plane through even
@@ -456,7 +461,7 @@ SiteCheck checkSite(const ElevationMap& map, const FootprintMap& f, int x, int y
                 check.deviation_sigma_m = sigma;
             }
             // The disc's cells must be clear both ways.
-            log_p += std::log(std::max(1e-300, normalCdf((obstacle - std::abs(e)) / std::max(sigma, 1e-9))));
+            log_p += logClear(obstacle, e, sigma);
         }
     check.unknown_share = cells > 0 ? double(unknown) / cells : 1.0;
     const double p_slope =

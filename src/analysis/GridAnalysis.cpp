@@ -277,16 +277,16 @@ void measureSteps(std::vector<CellResult>& cells, const AnalysisOptions& options
 void markMapHazards(const Scene& scene, const GridBinning& binning, const GroundFrame& frame, const ElevationMap& map,
                     const FootprintMap& footprints, std::vector<CellResult>& cells) {
     if (map.size() == 0 || footprints.size() != map.size()) return;
+    const Eigen::Vector2d origin = map.origin;
     const double inv_res = 1.0 / map.resolution_m;
     for (std::size_t k = 0; k < scene.points.size(); ++k) {
         const int cell = binning.cellIndexOf(k);
         if (cell < 0 || cells[static_cast<std::size_t>(cell)].verdict != Verdict::Safe) continue;
         const Point& p = scene.points[k];
-        const Eigen::Vector2d g = frame.toGround(Vector3d(p.x, p.y, p.z));
-        const double fx = (g.x() - map.origin.x()) * inv_res + 0.5;  // truncated below, once non-negative
-        const double fy = (g.y() - map.origin.y()) * inv_res + 0.5;
-        if (!(fx >= 0 && fy >= 0 && fx < map.width && fy < map.height)) continue;
-        const std::uint8_t reasons = footprints.reasons[map.index(static_cast<int>(fx), static_cast<int>(fy))];
+        const std::ptrdiff_t at =
+            rasterIndexAt(origin, inv_res, map.width, map.height, frame.toGround(Vector3d(p.x, p.y, p.z)));
+        if (at < 0) continue;
+        const std::uint8_t reasons = footprints.reasons[static_cast<std::size_t>(at)];
         if (reasons & (kMapObstruction | kMapUneven)) {
             CellResult& c = cells[static_cast<std::size_t>(cell)];
             c.verdict = Verdict::Unsafe;
@@ -391,7 +391,7 @@ void analyzeScene(const Scene& scene, AnalysisOptions options, GridAnalysis& ana
         const DepthNoise noise =
             estimateDepthNoise(scene, options.disparity_noise_px, options.focal_baseline_pxm, analysis.camera);
         ElevationMapOptions map_options;
-        map_options.resolution_m = kMapCellsPerRadius > 0 ? options.vehicle_radius_m / kMapCellsPerRadius : 0.0;
+        map_options.resolution_m = options.vehicle_radius_m / kMapCellsPerRadius;
         map_options.max_height_m = analysis.ground.camera_height_m;
         buildElevationMap(scene, analysis.ground, noise, map_options, analysis.elevation, analysis.camera);
         evaluateFootprints(analysis.elevation, options, analysis.footprints);

@@ -70,17 +70,9 @@ double median(std::vector<double> values) {
 
 }  // namespace
 
-std::ptrdiff_t rasterIndexAt(const Eigen::Vector2d& origin, double resolution, int width, int height,
-                             const Eigen::Vector2d& g) {
-    if (width <= 0 || !(resolution > 0)) return -1;
-    const Eigen::Vector2d p = (g - origin) / resolution;
-    const double x = std::floor(p.x() + 0.5), y = std::floor(p.y() + 0.5);
-    if (!(x >= 0 && y >= 0 && x < width && y < height)) return -1;
-    return static_cast<std::ptrdiff_t>(y) * width + static_cast<std::ptrdiff_t>(x);
-}
-
 std::ptrdiff_t GroundMap::indexAt(const Eigen::Vector2d& g) const {
-    return rasterIndexAt(origin, resolution_m, width, height, g);
+    if (width <= 0 || !(resolution_m > 0)) return -1;
+    return rasterIndexAt(origin, 1.0 / resolution_m, width, height, g);
 }
 
 void GroundMap::resize(int w, int h) {

@@ -270,11 +270,14 @@ void findMapSites(const ElevationMap& map, const FootprintMap& footprints, const
         if (std::any_of(sites.begin(), sites.end(),
                         [&](const LandingSite& s) { return (s.ground - centre).norm() < 2.0 * radius; }))
             continue;
+        const Eigen::Vector3d centroid = frame.fromGround(centre, footprints.plane_height_m[k]);
+        const SiteCheck check = checkSite(map, footprints, x, y, options);
+        if (!check.ok || !discInView(map, frame, centroid, centre, radius)) continue;
         LandingSite site;
         site.rank = static_cast<int>(sites.size()) + 1;
         site.row = site.col = -1;
         site.ground = centre;
-        site.centroid = frame.fromGround(centre, footprints.plane_height_m[k]);
+        site.centroid = centroid;
         site.clearance_m = footprints.clearance_m[k];
         site.obstacle_distance_m = footprints.obstacle_distance_m[k];
         site.distance_m = centre.norm();
@@ -282,8 +285,6 @@ void findMapSites(const ElevationMap& map, const FootprintMap& footprints, const
         site.slope_sigma_deg = footprints.slope_sigma_deg[k];
         site.roughness_m = footprints.roughness_m[k];
         site.score = candidate.score;
-        const SiteCheck check = checkSite(map, footprints, x, y, options);
-        if (!check.ok || !discInView(map, frame, site.centroid, centre, radius)) continue;
         site.p_safe = check.p_safe;
         site.deviation_m = check.deviation_m;
         site.deviation_sigma_m = check.deviation_sigma_m;

@@ -74,6 +74,14 @@ json groundJson(const GroundFrame& used, const GroundFrame& estimated) {
     return j;
 }
 
+// How many map cells each MapReason blocks.
+std::map<std::string, std::size_t> cellsByReason(const FootprintMap& f) {
+    std::map<std::string, std::size_t> blocked;
+    for (const std::uint8_t r : f.reasons)
+        for (const std::string& name : mapReasonNames(r)) ++blocked[name];
+    return blocked;
+}
+
 // Why the footprint map gave no site, for the operator: what blocks the roomiest place.
 std::string explainNoSite(const GridAnalysis& a) {
     const AnalysisOptions& o = a.options;
@@ -85,11 +93,8 @@ std::string explainNoSite(const GridAnalysis& a) {
     for (std::size_t k = 1; k < f.size(); ++k)
         if (f.clearance_m[k] > f.clearance_m[roomiest]) roomiest = k;
     if (f.clearance_m[roomiest] < o.vehicle_radius_m) {
-        std::map<std::string, std::size_t> blocked;
-        for (const std::uint8_t r : f.reasons)
-            for (const std::string& name : mapReasonNames(r)) ++blocked[name];
         std::vector<std::pair<std::size_t, std::string>> order;
-        for (const auto& [name, count] : blocked) order.emplace_back(count, name);
+        for (const auto& [name, count] : cellsByReason(f)) order.emplace_back(count, name);
         std::sort(order.rbegin(), order.rend());
         std::string why;
         for (const auto& [count, name] : order) {
@@ -167,12 +172,7 @@ json makeReport(const Scene& scene, const GridAnalysis& analysis, const ReportTi
                       {"focal_baseline_pxm", number(em.noise.focal_baseline_pxm)},
                       {"focal_baseline_source", em.noise.from_data ? "data" : em.noise.assumed ? "assumed" : "option"},
                       {"disparity_noise_px", number(em.noise.disparity_sigma_px)}};
-    if (em.size() > 0) {
-        std::map<std::string, std::size_t> blocked;
-        for (const std::uint8_t r : analysis.footprints.reasons)
-            for (const std::string& name : mapReasonNames(r)) ++blocked[name];
-        elevation["cells_by_reason"] = blocked;
-    }
+    if (em.size() > 0) elevation["cells_by_reason"] = cellsByReason(analysis.footprints);
     return {
         {"format", kReportFormat},
         {"scene",

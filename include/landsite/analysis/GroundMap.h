@@ -18,10 +18,15 @@
 namespace landsite {
 
 // The row-major index of the cell of a width x height raster (cell (0, 0)'s centre at `origin`,
-// cells `resolution` a side) that holds ground point g, or -1 when g is off it. The ground map's
-// and the elevation map's indexAt.
-std::ptrdiff_t rasterIndexAt(const Eigen::Vector2d& origin, double resolution, int width, int height,
-                             const Eigen::Vector2d& g);
+// 1 / inv_resolution a side) that holds ground point g, or -1 when g is off it (or not finite).
+// The ground map's and the elevation map's indexAt, and the elevation map's per-point passes,
+// which hoist the reciprocal: inline, rounded by truncation once known non-negative.
+inline std::ptrdiff_t rasterIndexAt(const Eigen::Vector2d& origin, double inv_resolution, int width, int height,
+                                    const Eigen::Vector2d& g) {
+    const double x = (g.x() - origin.x()) * inv_resolution + 0.5, y = (g.y() - origin.y()) * inv_resolution + 0.5;
+    if (!(x >= 0 && y >= 0 && x < width && y < height)) return -1;
+    return static_cast<std::ptrdiff_t>(static_cast<int>(y)) * width + static_cast<int>(x);
+}
 
 enum class GroundState : std::uint8_t {
     Outside = 0,  // not in the camera's view
