@@ -173,15 +173,20 @@ void buildElevationMap(const Scene& scene, const GroundFrame& frame, const Depth
     };
     auto [u0, u1] = range(us);
     auto [v0, v1] = range(vs);
+    // Cell centres on the lattice of the ground frame (multiples of the resolution), so that the
+    // maps of a descent's frames line up cell on cell (GroundMemory.h).
+    auto onLattice = [&](double lo) { return res * std::floor(lo / res); };
+    u0 = onLattice(u0);
+    v0 = onLattice(v0);
     auto cells = [&](double lo, double hi) { return std::max(1, static_cast<int>(std::ceil((hi - lo) / res)) + 1); };
     int w = cells(u0, u1), h = cells(v0, v1);
     // Too wide a view for the map: keep max_side cells about the middle of the points.
     if (w > options.max_side) {
-        u0 = quantile(us, 0.5) - 0.5 * options.max_side * res;
+        u0 = onLattice(quantile(us, 0.5) - 0.5 * options.max_side * res);
         w = options.max_side;
     }
     if (h > options.max_side) {
-        v0 = quantile(vs, 0.5) - 0.5 * options.max_side * res;
+        v0 = onLattice(quantile(vs, 0.5) - 0.5 * options.max_side * res);
         h = options.max_side;
     }
     map.width = w;

@@ -295,9 +295,6 @@ void markMapHazards(const Scene& scene, const GridBinning& binning, const Ground
     }
 }
 
-namespace {
-
-// Where each site's centre is seen: the grid cell of its pixel (-1 when out of the image).
 void locateSites(std::span<LandingSite> sites, const PinholeModel& camera, const GridBinning& binning) {
     for (LandingSite& s : sites) {
         s.row = s.col = -1;
@@ -310,6 +307,8 @@ void locateSites(std::span<LandingSite> sites, const PinholeModel& camera, const
         s.col = binning.cellColOf(static_cast<int>(j));
     }
 }
+
+namespace {
 
 std::string percentText(double share) { return std::to_string(static_cast<int>(std::lround(100 * share))) + " %"; }
 

@@ -24,7 +24,7 @@ constexpr std::size_t kMaxMessages = 200;
 // view draws and selects sites by their cells), ranked afresh.
 std::shared_ptr<const GridAnalysis> withRememberedSites(const GridAnalysis& frame, const GroundMemory& memory) {
     auto analysis = std::make_shared<GridAnalysis>(frame);
-    analysis->sites = rememberedSites(memory, frame.cells, frame.ground, Eigen::Vector2d::Zero(), frame.options);
+    analysis->sites = rememberedSites(memory, frame, Eigen::Vector2d::Zero());
     std::erase_if(analysis->sites, [](const LandingSite& site) { return site.row < 0; });
     for (std::size_t k = 0; k < analysis->sites.size(); ++k) analysis->sites[k].rank = static_cast<int>(k) + 1;
     return analysis;
@@ -254,8 +254,10 @@ void ViewerSession::acceptCapture(LatestJobRunner<Captured>::Finished& finished,
         last_live_frame_ = now;
         live_fitted_ = true;
     }
-    if (live_ && c.options_version == options_version_) {
-        memory_.add(c.analysis->map);
+    // The memory fuses elevation maps, which the thesis's criteria do not build: under them a live
+    // frame shows its own sites.
+    if (live_ && c.options_version == options_version_ && c.analysis->options.criteria == Criteria::Landsite) {
+        memory_.add(c.analysis->elevation);
         c.analysis = withRememberedSites(*c.analysis, memory_);
     }
     scene_path_ = c.name;

@@ -34,6 +34,7 @@ struct AnalyzeArgs {
     std::string sequence, poses;
     AnalysisFlags flags;
     MemoryOptions memory;
+    std::string memory_threshold;  // a flag of landsite.sequence/1's memory, refused
     std::string json, csv, overlay, overlay_ppm;
     bool force = false;
     bool quiet = false;
@@ -109,6 +110,12 @@ void runSequence(const AnalyzeArgs& a) {
     const AnalysisOptions options = a.flags.resolve();
     if (!a.csv.empty() || !a.overlay.empty() || !a.overlay_ppm.empty())
         throw OptionsError("--csv and --overlay are for one scene; with --sequence only --json is written");
+    if (!a.memory_threshold.empty())
+        throw OptionsError("--memory-threshold is gone: the memory fuses heights now, and a remembered site, like a "
+                           "frame's, needs p_safe of at least --confidence");
+    if (options.criteria != Criteria::Landsite)
+        throw OptionsError("--sequence needs landsite's criteria: its memory fuses elevation maps, which --criteria "
+                           "thesis does not build");
     GroundMemory memory(a.memory);  // checks the memory flags
     const std::vector<fs::path> files = listSequence(a.sequence);
     const std::vector<Eigen::Vector2d> offsets =
@@ -127,14 +134,13 @@ void runSequence(const AnalyzeArgs& a) {
     for (std::size_t k = 0; k < files.size(); ++k) {
         const Scene scene = readDataSet(files[k]);
         analyzeScene(scene, options, analysis);
-        memory.add(analysis.map, offsets[k]);
+        memory.add(analysis.elevation, offsets[k]);
         SequenceFrame frame;
         frame.file = files[k].filename().string();
         frame.offset = offsets[k];
         frame.ground = analysis.ground;
         frame.sites_without = bestOf(analysis.sites, settings.sites_per_frame);
-        frame.sites_with = bestOf(rememberedSites(memory, analysis.cells, analysis.ground, offsets[k], options),
-                                  settings.sites_per_frame);
+        frame.sites_with = bestOf(rememberedSites(memory, analysis, offsets[k]), settings.sites_per_frame);
         frames.push_back(std::move(frame));
         if (print) {
             const std::string line = formatSequenceFrame(frames, k);
@@ -195,12 +201,11 @@ void addAnalyzeCommand(CLI::App& app) {
                     "coordinates (m); default: straight down, all zero");
     cmd->add_option("--memory-decay", args->memory.decay, "with --sequence: weight of the memory against a new frame")
         ->capture_default_str();
-    cmd->add_option("--memory-threshold", args->memory.safe_belief,
-                    "with --sequence: belief at which remembered ground is safe")
-        ->capture_default_str();
+    // Gone with landsite.sequence/1's beliefs; refused with a reason rather than as unknown.
+    cmd->add_option("--memory-threshold", args->memory_threshold)->group("");
     addAnalysisFlags(cmd, args->flags);
     cmd->add_option("--json", args->json,
-                    "write the landsite.report/2 JSON here, landsite.sequence/1 with --sequence (- for stdout)");
+                    "write the landsite.report/2 JSON here, landsite.sequence/2 with --sequence (- for stdout)");
     cmd->add_option("--csv", args->csv, "write one line per cell here (- for stdout)");
     cmd->add_option("--overlay", args->overlay, "write the image with safe cells boxed and top sites marked (PNG)");
     cmd->add_option("--overlay-ppm", args->overlay_ppm, "the same picture as the thesis's Overlay.ppm");

@@ -27,6 +27,7 @@ json sitesJson(const std::vector<LandingSite>& sites, const Eigen::Vector2d& off
                        {"ground", json::array({g.x(), g.y()})},
                        {"radius_m", number(s.radius_m())},
                        {"score", number(s.score)},
+                       {"p_safe", number(s.p_safe)},
                        {"in_view", s.row >= 0}});
     }
     return out;
@@ -122,7 +123,7 @@ json makeSequenceReport(std::span<const SequenceFrame> frames, const SequenceSet
     return {{"format", kSequenceFormat},
             {"directory", settings.directory},
             {"poses", settings.poses.empty() ? json(nullptr) : json(settings.poses)},
-            {"memory", {{"decay", settings.memory.decay}, {"threshold", settings.memory.safe_belief}}},
+            {"memory", {{"decay", settings.memory.decay}, {"agree_sigmas", kMemoryAgreeSigmas}}},
             {"vehicle_radius_m", radius},
             {"frames", std::move(out_frames)},
             {"summary",
@@ -152,8 +153,7 @@ std::string formatSequenceSummary(std::span<const SequenceFrame> frames, const S
                   "%.2f m):\n",
                   frames.size(), radius);
     char memory[64];
-    std::snprintf(memory, sizeof memory, "  with memory (decay %.2f, threshold %.2f): ", settings.memory.decay,
-                  settings.memory.safe_belief);
+    std::snprintf(memory, sizeof memory, "  with memory (decay %.2f): ", settings.memory.decay);
     return std::string(head) + "  without memory: " + describeStability(measureStability(frames, false, radius)) +
            "\n" + memory + describeStability(measureStability(frames, true, radius)) + "\n";
 }

@@ -75,9 +75,12 @@ TEST(ElevationMap, MeansAndTheirSigmasFollowThePointsNoise) {
     options.resolution_m = 0.05;
     const ElevationMap map = buildElevationMap(scene, levelFrame(), noise, options, estimatePinhole(scene));
     ASSERT_GT(map.width, 0);
-    // The view is 3.84 x 2.88 m; the map spans it and no more than a few cells besides.
-    EXPECT_NEAR(map.width * map.resolution_m, 3.84, 0.3);
-    EXPECT_NEAR(map.height * map.resolution_m, 2.88, 0.3);
+    // The view is 3.84 x 2.88 m; the map spans it and no more than a few cells besides (two each
+    // way, and one to put the cells on the lattice).
+    EXPECT_NEAR(map.width * map.resolution_m, 3.84, 0.35);
+    EXPECT_NEAR(map.height * map.resolution_m, 2.88, 0.35);
+    EXPECT_NEAR(std::remainder(map.origin.x(), map.resolution_m), 0.0, 1e-9);
+    EXPECT_NEAR(std::remainder(map.origin.y(), map.resolution_m), 0.0, 1e-9);
     EXPECT_EQ(map.points_used, scene.points.size());
     double z2 = 0;
     int cells = 0;

@@ -272,10 +272,10 @@ TEST(GridAnalysis, FewPointsAreNeverSafe) {
     EXPECT_EQ(four.reasons, static_cast<std::uint32_t>(kTooFewPoints | kNoPlane));
     EXPECT_EQ(a.count(Verdict::Unknown), 3);
     EXPECT_EQ(a.count(Verdict::Safe), 12 * 16 - 3);
-    for (const LandingSite& s : a.sites) {
-        EXPECT_GT(std::max(std::abs(s.row - 3), std::abs(s.col - 4)), 1);
-        EXPECT_GT(std::max(std::abs(s.row - 8), std::abs(s.col - 10)), 1);
-    }
+    // The landing decision is the elevation map's: the empty cell's ground is unknown and keeps
+    // every site away; the sparse cell's points, every 8 pixels on flat ground, may leave no gap
+    // wider than one map cell, and then its ground is known.
+    for (const LandingSite& s : a.sites) EXPECT_GT(std::max(std::abs(s.row - 8), std::abs(s.col - 10)), 1);
 }
 
 TEST(GridAnalysis, ALineOfPointsHasNoPlane) {

@@ -314,20 +314,20 @@ TEST_F(ViewerSessionTest, LiveModeDeliversSuccessiveFramesWithStageTimes) {
 }
 
 TEST_F(ViewerSessionTest, LiveFramesShowTheMemorysSites) {
-    // Two frames of the same ground; in the second the cell under the first frame's best site, the
-    // middle of the left column, has no points (unknown), which moves that frame's own best site.
+    // Two frames of the same ground; in the second the ground under the first frame's best site
+    // has no points (unknown), which moves that frame's own best site.
     const Scene first = test::makeRampScene(200, 150, 1215000001, 7);
-    Scene second = test::makeRampScene(200, 150, 1215000002, 8);
-    std::erase_if(second.points, [](const Point& p) { return p.j < 40 && p.i >= 60 && p.i < 90; });
-    // The memory fuses the cells' rasters (GridAnalysis::map), so its sites are compared with
-    // the sites on each frame's raster alone.
     const GridAnalysis first_alone = analyzeScene(first, fiveByFive());
+    ASSERT_FALSE(first_alone.sites.empty());
+    const auto seen_at = first_alone.camera.project(first_alone.sites[0].centroid);
+    ASSERT_TRUE(seen_at.has_value());
+    Scene second = test::makeRampScene(200, 150, 1215000002, 8);
+    std::erase_if(second.points, [&](const Point& p) {
+        return std::abs(p.i - seen_at->x()) < 12 && std::abs(p.j - seen_at->y()) < 12;
+    });
     const GridAnalysis second_alone = analyzeScene(second, fiveByFive());
-    const std::vector<LandingSite> first_raster = findLandingSites(first_alone.map, fiveByFive());
-    const std::vector<LandingSite> second_raster = findLandingSites(second_alone.map, fiveByFive());
-    ASSERT_FALSE(first_raster.empty());
-    ASSERT_FALSE(second_raster.empty());
-    ASSERT_GT((second_raster[0].ground - first_raster[0].ground).norm(), 0.3);
+    for (const LandingSite& site : second_alone.sites)
+        ASSERT_GT((site.ground - first_alone.sites[0].ground).norm(), 0.3);
 
     const auto replay = folder.path() / "descent";
     std::filesystem::create_directory(replay);
@@ -347,9 +347,9 @@ TEST_F(ViewerSessionTest, LiveFramesShowTheMemorysSites) {
     EXPECT_EQ(session.memory().frames(), 2);
     ASSERT_NE(session.analysis(), nullptr);
     ASSERT_FALSE(session.analysis()->sites.empty());
-    // The memory still holds that cell as safe: the first frame's choice stands.
+    // The memory still holds the first frame's heights there: the first frame's choice stands.
     const LandingSite& shown = session.analysis()->sites[0];
-    EXPECT_LT((shown.ground - first_raster[0].ground).norm(), 0.05);
+    EXPECT_LT((shown.ground - first_alone.sites[0].ground).norm(), 0.05);
     EXPECT_EQ(shown.rank, 1);
     EXPECT_GE(shown.row, 0);
     settle(session);  // the replay has ended: live mode goes off

@@ -1,9 +1,10 @@
 // landsite analyze --sequence DIR over a descent that landsite capture made with the sim rig: the
-// per-frame lines, the landsite.sequence/1 report, and one-line errors for a bad folder.
+// per-frame lines, the landsite.sequence/2 report, and one-line errors for a bad folder.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -53,11 +54,11 @@ TEST_F(SequenceCommand, ReportsEveryFrameWithoutAndWithMemory) {
     EXPECT_NE(run.out.find("frame 1 "), std::string::npos) << run.out;
     EXPECT_NE(run.out.find("frame 3 "), std::string::npos) << run.out;
     EXPECT_NE(run.out.find("without memory: a site in"), std::string::npos) << run.out;
-    EXPECT_NE(run.out.find("with memory (decay 0.90, threshold 0.50)"), std::string::npos) << run.out;
+    EXPECT_NE(run.out.find("with memory (decay 0.90)"), std::string::npos) << run.out;
 
     std::ifstream in(json);
     const auto report = nlohmann::json::parse(in);
-    EXPECT_EQ(report["format"], "landsite.sequence/1");
+    EXPECT_EQ(report["format"], "landsite.sequence/2");
     EXPECT_DOUBLE_EQ(report["memory"]["decay"].get<double>(), 0.9);
     EXPECT_DOUBLE_EQ(report["vehicle_radius_m"].get<double>(), 0.25);
     ASSERT_EQ(report["frames"].size(), 3u);
@@ -77,15 +78,23 @@ TEST_F(SequenceCommand, ReportsEveryFrameWithoutAndWithMemory) {
             for (const auto& site : frame[list]) {
                 EXPECT_GE(site["radius_m"].get<double>(), 0.25) << list;
                 EXPECT_GT(site["score"].get<double>(), 0.0) << list;
+                EXPECT_GE(site["p_safe"].get<double>(), 0.99) << list;
                 EXPECT_EQ(site["ground"].size(), 2u);
             }
     }
-    // The first frame's memory is that frame alone; the memory fuses the cells' rasters while a
-    // frame's own sites come from its elevation map, so both find sites on the first frame but
-    // need not agree on where.
+    // The first frame's memory is that frame alone, seen without its camera (which only the frame
+    // itself checks its discs against): the frame's best site is the memory's, or one of the
+    // memory's lies within two radii of it, better placed on ground the view's edge cuts.
     const auto& first = report["frames"][0];
-    EXPECT_FALSE(first["sites_with"].empty());
-    EXPECT_FALSE(first["sites_without"].empty());
+    ASSERT_FALSE(first["sites_without"].empty());
+    ASSERT_FALSE(first["sites_with"].empty());
+    auto apart = [](const nlohmann::json& a, const nlohmann::json& b) {
+        return std::hypot(a["ground"][0].get<double>() - b["ground"][0].get<double>(),
+                          a["ground"][1].get<double>() - b["ground"][1].get<double>());
+    };
+    double nearest = 1e9;
+    for (const auto& site : first["sites_with"]) nearest = std::min(nearest, apart(site, first["sites_without"][0]));
+    EXPECT_LT(nearest, 0.5) << first;
     EXPECT_TRUE(first["jump_with_m"].is_null());
     const auto& summary = report["summary"];
     EXPECT_EQ(summary["frames"], 3);
@@ -128,7 +137,8 @@ TEST_F(SequenceCommand, BadFoldersAndFlagsGiveOneLineAndExitOne) {
         "analyze --sequence " + empty.string(),
         "analyze --sequence " + broken.string() + " --grid 15x15 -q",
         "analyze --sequence " + descentDir() + " --memory-decay 1",
-        "analyze --sequence " + descentDir() + " --memory-threshold 0",
+        "analyze --sequence " + descentDir() + " --memory-threshold 0.5",
+        "analyze --sequence " + descentDir() + " --criteria thesis",
         "analyze --sequence " + descentDir() + " --poses " + (folder_ / "none.txt").string(),
         "analyze --sequence " + descentDir() + " --csv -",
         "analyze --sequence " + descentDir() + " " + (descent_->path() / descent_->names()[0]).string(),
@@ -143,6 +153,8 @@ TEST_F(SequenceCommand, BadFoldersAndFlagsGiveOneLineAndExitOne) {
     EXPECT_NE(landsite("analyze --sequence " + empty.string()).out.find("no data sets"), std::string::npos);
     EXPECT_NE(landsite("analyze --sequence " + broken.string() + " -q").out.find("2.ppm"), std::string::npos);
     EXPECT_NE(landsite("analyze --sequence " + descentDir() + " --memory-decay 1").out.find("--memory-decay"),
+              std::string::npos);
+    EXPECT_NE(landsite("analyze --sequence " + descentDir() + " --memory-threshold 0.5").out.find("--confidence"),
               std::string::npos);
 }
 

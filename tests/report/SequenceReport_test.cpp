@@ -75,11 +75,12 @@ TEST(SequenceReport, JsonHoldsEveryFrameTheTopSitesAndTheSummary) {
     settings.directory = "descent";
     settings.memory.decay = 0.8;
     const nlohmann::json j = makeSequenceReport(frames, settings);
-    EXPECT_EQ(j["format"], "landsite.sequence/1");
+    EXPECT_EQ(j["format"], "landsite.sequence/2");
     EXPECT_EQ(j["directory"], "descent");
     EXPECT_TRUE(j["poses"].is_null());
     EXPECT_DOUBLE_EQ(j["memory"]["decay"].get<double>(), 0.8);
-    EXPECT_DOUBLE_EQ(j["memory"]["threshold"].get<double>(), 0.5);
+    EXPECT_DOUBLE_EQ(j["memory"]["agree_sigmas"].get<double>(), kMemoryAgreeSigmas);
+    EXPECT_FALSE(j["memory"].contains("threshold"));
     ASSERT_EQ(j["frames"].size(), 5u);
     const auto& first = j["frames"][0];
     EXPECT_EQ(first["file"], "a.ppm");
@@ -135,7 +136,7 @@ TEST(SequenceReport, TextNamesEachFramesChosenSiteAndTheJumps) {
     EXPECT_NE(summary.find("without memory: a site in 4 of 5 frames, jump mean 0.400 m, max 0.900 m, 1 change of place"),
               std::string::npos)
         << summary;
-    EXPECT_NE(summary.find("with memory (decay 0.90, threshold 0.50): a site in 5 of 5 frames"), std::string::npos)
+    EXPECT_NE(summary.find("with memory (decay 0.90): a site in 5 of 5 frames"), std::string::npos)
         << summary;
 }
 

@@ -47,7 +47,8 @@ struct ElevationMapOptions {
 
 struct ElevationMap {
     double resolution_m = 0;
-    Eigen::Vector2d origin = Eigen::Vector2d::Zero();  // ground (u, v) of cell (0, 0)'s centre
+    // Ground (u, v) of cell (0, 0)'s centre; built maps put every centre on multiples of the resolution.
+    Eigen::Vector2d origin = Eigen::Vector2d::Zero();
     int width = 0, height = 0;                          // cells along u, along v
     DepthNoise noise;
     // Row-major, cell (x, y) at y * width + x. Heights in metres above the ground frame's plane.

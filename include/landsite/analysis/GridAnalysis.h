@@ -2,6 +2,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -65,13 +66,17 @@ void analyzeScene(const Scene& scene, AnalysisOptions options, GridAnalysis& ana
 // Steps (measureSteps) must be measured first for the step test to see them.
 void judgeCells(std::vector<CellResult>& cells, const AnalysisOptions& options);
 
-// step_m, obstacle_height_m and obstruction of every cell, heights along `up` (unit, pointing from
-// the ground at the camera). Row-major, options.rows x options.cols.
 // Marks a safe cell unsafe (kMapHazard) where some of its points lie in an elevation-map column that
 // is an obstruction or uneven: an edge or a bump that the cell's one plane averages over.
 void markMapHazards(const Scene& scene, const GridBinning& binning, const GroundFrame& frame, const ElevationMap& map,
                     const FootprintMap& footprints, std::vector<CellResult>& cells);
 
+// Where each site's centre is seen: row and col of the grid cell of its pixel under `camera`,
+// -1 where it falls outside the image (or there is no camera).
+void locateSites(std::span<LandingSite> sites, const PinholeModel& camera, const GridBinning& binning);
+
+// step_m, obstacle_height_m and obstruction of every cell, heights along `up` (unit, pointing from
+// the ground at the camera). Row-major, options.rows x options.cols.
 void measureSteps(std::vector<CellResult>& cells, const AnalysisOptions& options, const Eigen::Vector3d& up);
 
 }  // namespace landsite

@@ -2,7 +2,7 @@
 // What `landsite analyze --sequence DIR` says about a descent (docs/descent.md): for every frame
 // the landing sites without the memory (the frame's own analysis) and with it (GroundMemory.h),
 // and how far the chosen site moves on the ground from one frame to the next. The JSON is
-// landsite.sequence/1.
+// landsite.sequence/2.
 #include <optional>
 #include <span>
 #include <string>
@@ -18,7 +18,8 @@
 
 namespace landsite {
 
-inline constexpr const char* kSequenceFormat = "landsite.sequence/1";
+// Format 2: the memory fuses elevation maps (no belief threshold), sites carry p_safe.
+inline constexpr const char* kSequenceFormat = "landsite.sequence/2";
 
 // One frame of a descent. Sites are ranked, best first, with `ground` in the frame's own ground
 // coordinates; `offset` takes them to the first frame's, where positions are compared. A site
