@@ -297,6 +297,29 @@ void evaluateFootprints(const ElevationMap& map, const AnalysisOptions& options,
         out.reasons[at] = reasons;
         log_clear[at] = logClear(obstacle, e, sigma_e);
     }
+    // An obstruction's edge may cover only a sliver of the next cell: too few of its points for
+    // the column's second highest to show it, but enough to raise the cell's mean. A neighbour of
+    // an obstruction that stands above its plane by more than kUnevenSigmas of its sigma holds part
+    // of it (a pallet's low side; tested by the suite's false safe sites).
+    {
+        std::vector<std::size_t> edges;
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                const std::size_t at = map.index(x, y);
+                if (!map.known(at) || (out.reasons[at] & kMapObstruction) ||
+                    !(out.deviation_m[at] > kUnevenSigmas * out.deviation_sigma_m[at]))
+                    continue;
+                bool touches = false;
+                for (int dy = -1; dy <= 1 && !touches; ++dy)
+                    for (int dx = -1; dx <= 1 && !touches; ++dx) {
+                        const int nx = x + dx, ny = y + dy;
+                        touches = nx >= 0 && ny >= 0 && nx < w && ny < h &&
+                                  (out.reasons[map.index(nx, ny)] & kMapObstruction) != 0;
+                    }
+                if (touches) edges.push_back(at);
+            }
+        for (const std::size_t at : edges) out.reasons[at] |= kMapObstruction;
+    }
 
     // Ground reached from the ground found: flood from cells on the frame's plane through even
     // neighbours whose means differ by at most max_step (beyond twice their noise). A plateau, a box
@@ -360,6 +383,30 @@ void evaluateFootprints(const ElevationMap& map, const AnalysisOptions& options,
                     hidden.push_back(m);
                 }
         }
+    }
+
+    // A cell holding far fewer points than a neighbour (under a quarter), or none but filled, is
+    // only partly seen: next to an obstruction its unseen part may hold some of it (a pallet's edge
+    // in a patch where stereo found little). It counts as part of the obstruction.
+    {
+        std::vector<std::size_t> partly;
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                const std::size_t at = map.index(x, y);
+                if ((out.reasons[at] & (kMapObstruction | kMapUnknown)) || !map.known(at)) continue;
+                std::uint32_t most = 0;
+                bool touches = false;
+                for (int dy = -1; dy <= 1; ++dy)
+                    for (int dx = -1; dx <= 1; ++dx) {
+                        const int nx = x + dx, ny = y + dy;
+                        if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+                        const std::size_t m = map.index(nx, ny);
+                        most = std::max(most, map.count[m]);
+                        touches = touches || (out.reasons[m] & kMapObstruction) != 0;
+                    }
+                if (touches && 4 * std::uint64_t(map.count[at]) < most) partly.push_back(at);
+            }
+        for (const std::size_t at : partly) out.reasons[at] |= kMapObstruction;
     }
 
     // Distances: to unknown ground (the map's edge counts), to any other reason, to obstructions.

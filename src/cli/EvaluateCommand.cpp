@@ -120,6 +120,7 @@ json totalsJson(const ScoreTotals& t) {
             {"cells", t.cells},
             {"safe_cells", t.safe_cells},
             {"false_safe_cells", t.false_safe_cells},
+            {"safe_cells_at_edges", t.safe_cells_at_edges},
             {"false_safe_cell_rate", t.falseSafeCellRate()},
             {"hazardous_cells", t.hazardous_cells},
             {"clear_cells", t.clear_cells},
@@ -150,6 +151,7 @@ json sceneScoreJson(const SceneScore& s, const GroundTruth& truth) {
                          {"obstacle_height_m", site.truth.obstacle_height_m},
                          {"why_not", site.truth.describe(truth)}});
     json out = {{"safe_cells", s.safe_cells},     {"false_safe_cells", s.false_safe_cells},
+                {"safe_cells_at_edges", s.safe_cells_at_edges},
                 {"hazardous_cells", s.hazardous_cells}, {"clear_cells", s.clear_cells},
                 {"clear_found", s.clear_found},   {"false_safe_sites", s.falseSafeSites()},
                 {"sites", sites}};
@@ -171,8 +173,8 @@ json sceneScoreJson(const SceneScore& s, const GroundTruth& truth) {
 
 // One row of the table.
 void printRow(const char* criteria, const std::string& family, const ScoreTotals& t) {
-    std::printf("%-9s %-10s %6d %8d %17s %8d %17s %6d %15s %13s %7d %10d %9d\n", criteria, family.c_str(), t.scenes,
-                t.safe_cells, countShare(t.false_safe_cells, t.safe_cells).c_str(), t.clear_cells,
+    std::printf("%-9s %-10s %6d %8d %17s %7d %8d %17s %6d %15s %13s %7d %10d %9d\n", criteria, family.c_str(), t.scenes,
+                t.safe_cells, countShare(t.false_safe_cells, t.safe_cells).c_str(), t.safe_cells_at_edges, t.clear_cells,
                 countShare(t.clear_found, t.clear_cells).c_str(), t.sites,
                 countShare(t.false_safe_sites, t.sites).c_str(),
                 (std::to_string(t.chosen_clear) + "/" + std::to_string(t.scenes_with_site)).c_str(),
@@ -254,8 +256,8 @@ void printSuite(const EvaluateArgs& a, const AnalysisOptions& base, const TruthL
                 static_cast<unsigned long long>(a.first_seed + a.seeds - 1), base.rows, base.cols,
                 limits.vehicle_radius_m, limits.margin_m, limits.max_obstacle_m, limits.max_step_m,
                 limits.max_slope_deg, limits.ground_only ? "the ground" : "any level surface", run.seconds);
-    std::printf("%-9s %-10s %6s %8s %17s %8s %17s %6s %15s %13s %7s %10s %9s\n", "criteria", "scenes", "count",
-                "safe", "false safe", "clear", "clear found", "sites", "false safe", "chosen clear", "no site",
+    std::printf("%-9s %-10s %6s %8s %17s %7s %8s %17s %6s %15s %13s %7s %10s %9s\n", "criteria", "scenes", "count",
+                "safe", "false safe", "at edge", "clear", "clear found", "sites", "false safe", "chosen clear", "no site",
                 "clear disc", "missed");
     for (int k = 0; k < 2; ++k) {
         for (const auto& [family, t] : run.totals[k])

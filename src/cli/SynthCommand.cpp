@@ -29,6 +29,10 @@ struct SynthArgs {
     double tilt = 15.89;
     double noise = 0.15;
     double ground_tilt = 0.0;
+    double camera_pitch = 0.0;
+    double baseline = 0.12;
+    double focal = 0.0;
+    double max_depth = 5.0;
     std::int64_t points = 0;
     std::string size;
     std::vector<std::string> holes;
@@ -72,6 +76,10 @@ SynthSpec specFrom(const SynthArgs& a) {
     spec.tilt_deg = a.tilt;
     spec.noise_px = a.noise;
     spec.ground_tilt_deg = a.ground_tilt;
+    spec.camera_pitch_deg = a.camera_pitch;
+    spec.baseline_m = a.baseline;
+    spec.focal_px = a.focal;
+    spec.max_depth_m = a.max_depth;
     spec.points = a.points;
     if (spec.scene == SynthSceneKind::Large && spec.points == 0) spec.points = kLargestThesisScene;
     if (!a.size.empty()) std::tie(spec.width, spec.height) = parseSize(a.size);
@@ -126,12 +134,21 @@ void runSynth(const SynthArgs& a) {
 void addSynthCommand(CLI::App& app) {
     auto args = std::make_shared<SynthArgs>();
     CLI::App* cmd = app.add_subcommand("synth", "make a synthetic scene with ground truth (docs/synth.md)");
-    cmd->add_option("--scene", args->scene, "pallet | obstacles | holes | large")->capture_default_str();
+    cmd->add_option("--scene", args->scene, "pallet | obstacles | holes | large | overhang | road")
+        ->capture_default_str();
     cmd->add_option("--seed", args->seed, "random seed; the same seed gives the same scene")->capture_default_str();
     cmd->add_option("--height", args->height, "camera height above the ground, metres")->capture_default_str();
     cmd->add_option("--tilt", args->tilt, "pallet tilt, degrees")->capture_default_str();
     cmd->add_option("--noise", args->noise, "disparity noise sigma, pixels")->capture_default_str();
     cmd->add_option("--ground-tilt", args->ground_tilt, "tilt of the ground plane, degrees")->capture_default_str();
+    cmd->add_option("--camera-pitch", args->camera_pitch,
+                    "the camera turned up from straight down, degrees (90: looking ahead)")
+        ->capture_default_str();
+    cmd->add_option("--baseline", args->baseline, "stereo baseline, metres")->capture_default_str();
+    cmd->add_option("--focal", args->focal, "focal length, pixels (0: the Bumblebee2's 493 at 640 wide)")
+        ->capture_default_str();
+    cmd->add_option("--max-depth", args->max_depth, "depth limit, metres: no point at or beyond it")
+        ->capture_default_str();
     cmd->add_option("--points", args->points,
                     "exactly this many points (large: default 214971; the image grows at 4:3 when needed)");
     cmd->add_option("--size", args->size, "image size WIDTHxHEIGHT (default 640x480)");

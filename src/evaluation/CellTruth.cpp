@@ -58,6 +58,35 @@ bool cellAllHole(const GroundTruth& t, const GridBinning::PixelBounds& b) {
     return true;
 }
 
+bool holdsAnEdge(const Scene& scene, const GroundTruth& t, std::span<const std::uint32_t> point_indices,
+                 double distance_m, double step_m) {
+    const double f = t.camera.focal_px;
+    const double d2 = distance_m * distance_m;
+    for (const std::uint32_t k : point_indices) {
+        const Point& p = scene.points[k];
+        const std::size_t pixel = t.index(p.i, p.j);
+        if (t.object_ids[pixel] < 0) continue;
+        const Eigen::Vector3d q = t.point(p.i, p.j);
+        const double h = t.heightAboveGround(q);
+        // A pixel spans at least z / f on the ground: the window reaches distance_m, at most 8 pixels.
+        const int reach = std::clamp(static_cast<int>(std::ceil(distance_m * f / std::max(1e-3, double(t.depth[pixel])))), 1, 8);
+        for (int di = -reach; di <= reach; ++di)
+            for (int dj = -reach; dj <= reach; ++dj) {
+                const int i = p.i + di, j = p.j + dj;
+                if (i < 0 || j < 0 || i >= t.height() || j >= t.width() || t.object_ids[t.index(i, j)] < 0) continue;
+                const Eigen::Vector3d r = t.point(i, j);
+                const double dh = t.heightAboveGround(r) - h;
+                if (std::abs(dh) <= step_m) continue;
+                // Next to it in the image, a jump is an edge however far apart the two lie on the
+                // ground: the ground between them is hidden behind the higher one.
+                if (std::abs(di) <= 1 && std::abs(dj) <= 1) return true;
+                const Eigen::Vector3d along = (r - q) - t.up.dot(r - q) * t.up;
+                if (along.squaredNorm() <= d2) return true;
+            }
+    }
+    return false;
+}
+
 CellHazard cellHazard(const Scene& scene, const GroundTruth& t, std::span<const std::uint32_t> point_indices,
                       double max_slope_deg) {
     CellHazard h;

@@ -18,6 +18,7 @@ struct FamilyName {
 constexpr FamilyName kFamilyNames[] = {
     {SuiteFamily::Obstacles, "obstacles"}, {SuiteFamily::Pallet, "pallet"},  {SuiteFamily::Holes, "holes"},
     {SuiteFamily::SlopedGround, "sloped"}, {SuiteFamily::TiltedCamera, "tilted"}, {SuiteFamily::SimRig, "sim"},
+    {SuiteFamily::WideBaseline, "wide"},   {SuiteFamily::Overhang, "overhang"},   {SuiteFamily::Road, "road"},
 };
 
 // Pallet places, metres on the ground from the point below the camera: below it, and off toward
@@ -49,7 +50,7 @@ SuiteFamily parseSuiteFamily(const std::string& text) {
     for (const FamilyName& f : kFamilyNames)
         if (text == f.name) return f.family;
     throw OptionsError("--scenes: unknown scene family '" + text +
-                       "'; expected obstacles, pallet, holes, sloped, tilted, sim or all");
+                       "'; expected obstacles, pallet, holes, sloped, tilted, sim, wide, overhang, road or all");
 }
 
 std::vector<SuiteFamily> allSuiteFamilies() {
@@ -120,6 +121,32 @@ std::vector<SuiteCase> makeSuite(const SuiteOptions& o) {
                     cases.push_back(c);
                 }
                 continue;
+            case SuiteFamily::WideBaseline:
+                c.spec.scene = SynthSceneKind::Obstacles;
+                c.spec.baseline_m = 0.30;
+                c.spec.focal_px = 1000.0;
+                c.spec.max_depth_m = 20.0;
+                for (const double h : kWideBaselineHeights) {
+                    c.spec.camera_height_m = h;
+                    c.name = caseName(name, "", h, seed);
+                    cases.push_back(c);
+                }
+                continue;
+            case SuiteFamily::Overhang:
+                c.spec.scene = SynthSceneKind::Overhang;
+                c.spec.camera_height_m = o.heights[k % heights];
+                c.spec.camera_pitch_deg = 35.0 + 10.0 * static_cast<double>(k % 3);
+                c.spec.max_depth_m = 10.0;
+                c.name = caseName(name, degreesText(c.spec.camera_pitch_deg), c.spec.camera_height_m, seed);
+                break;
+            case SuiteFamily::Road:
+                c.spec.scene = SynthSceneKind::Road;
+                c.spec.camera_height_m = 1.4 + 0.2 * static_cast<double>(k % 3);
+                c.spec.camera_pitch_deg = 78.0 + 3.0 * static_cast<double>(k % 3);
+                c.spec.baseline_m = 0.54;
+                c.spec.max_depth_m = 20.0;
+                c.name = caseName(name, degreesText(c.spec.camera_pitch_deg), c.spec.camera_height_m, seed);
+                break;
             case SuiteFamily::TiltedCamera:
                 c.spec.scene = SynthSceneKind::Holes;
                 c.spec.camera_height_m = o.heights[k % heights];

@@ -140,6 +140,9 @@ std::string DiscAnalysis::describe() const {
     return text;
 }
 
+// How near a height change a safe cell's point may lie (issue 9's measure of cells across edges).
+constexpr double kEdgeDistance = 0.02;
+
 SceneScore SceneJudge::score(const GridAnalysis& analysis) const {
     SceneScore out;
     const int rows = analysis.rows(), cols = analysis.cols();
@@ -154,6 +157,8 @@ SceneScore SceneJudge::score(const GridAnalysis& analysis) const {
             out.safe_cells += safe;
             out.hazardous_cells += hazardous;
             out.false_safe_cells += safe && hazardous;
+            out.safe_cells_at_edges +=
+                safe && holdsAnEdge(scene_, truth_, analysis.binning.cell(r, c), kEdgeDistance, limits_.max_step_m);
             if (clear[static_cast<std::size_t>(r) * cols + c]) {
                 ++out.clear_cells;
                 out.clear_found += safe;
@@ -181,6 +186,7 @@ void ScoreTotals::add(const SceneScore& s) {
     cells += s.cells;
     safe_cells += s.safe_cells;
     false_safe_cells += s.false_safe_cells;
+    safe_cells_at_edges += s.safe_cells_at_edges;
     hazardous_cells += s.hazardous_cells;
     clear_cells += s.clear_cells;
     clear_found += s.clear_found;

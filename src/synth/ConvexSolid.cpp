@@ -80,4 +80,13 @@ PixelRect ConvexSolid::pixelRect(const StereoCamera& camera) const {
             clampCol(std::floor(j_min) - 1), clampCol(std::ceil(j_max) + 1)};
 }
 
+void ConvexSolid::rotate(const Eigen::Matrix3d& r) {
+    for (HalfSpace& p : planes_) p.normal = r * p.normal;  // n . x is unchanged for turned n and x
+    if (cylinder_) {
+        cylinder_->origin = r * cylinder_->origin;
+        cylinder_->axis = r * cylinder_->axis;
+    }
+    for (Eigen::Vector3d& p : hull_) p = r * p;
+}
+
 }  // namespace landsite::synth

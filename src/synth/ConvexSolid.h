@@ -43,6 +43,8 @@ public:
                 std::vector<Eigen::Vector3d> hull = {});
 
     int objectId() const { return object_id_; }
+    // Turns the solid by `r` about the camera centre.
+    void rotate(const Eigen::Matrix3d& r);
     // The entry of the ray from the camera centre along `direction` (z = 1), if it hits.
     std::optional<RayHit> intersect(const Eigen::Vector3d& direction) const;
     // Pixels that can see the solid: the projection of its hull points, or the whole image when

@@ -140,10 +140,33 @@ public:
     SceneLayout take() {
         for (const HoleRegion& h : spec_.holes) layout_.holes.push_back(h);
         layout_.up = up_;
+        if (spec_.camera_pitch_deg > 0) pitchCamera(radians(spec_.camera_pitch_deg));
         return std::move(layout_);
     }
 
+    // The ground position where the optical axis of the pitched camera meets the level ground
+    // (straight ahead at 6 camera heights when it looks at the horizon or above).
+    double aheadY() const {
+        const double pitch = std::min(radians(spec_.camera_pitch_deg), std::atan(6.0));
+        return -spec_.camera_height_m * std::tan(pitch);
+    }
+
 private:
+    // Turning the camera up by `pitch` about its x axis turns the world the other way about the
+    // camera centre: every solid, object and direction is rotated, nothing else changes (a plane's
+    // offset n . x is the same for the turned n and x).
+    void pitchCamera(double pitch) {
+        const Eigen::Matrix3d r = Eigen::AngleAxisd(-pitch, Eigen::Vector3d::UnitX()).toRotationMatrix();
+        for (ConvexSolid& s : layout_.solids) s.rotate(r);
+        for (SceneObject& o : layout_.objects) {
+            o.centre = r * o.centre;
+            o.axes = r * o.axes;
+            o.top_normal = r * o.top_normal;
+        }
+        layout_.up = r * layout_.up;
+        layout_.ground_normal = r * layout_.ground_normal;
+    }
+
     SceneObject object(SurfaceLabel label, const std::string& shape, const std::string& name) const {
         SceneObject o;
         o.id = static_cast<int>(layout_.objects.size());
@@ -229,6 +252,51 @@ void buildObstacles(LayoutBuilder& b, const SynthSpec& spec) {
     b.addClearArea("left", -1.55, -0.35, -0.75, 0.25);
 }
 
+// A table (1.4 x 0.9 m top at 0.72 m on four legs) and a footbridge (a 2.4 x 1.0 m deck 1.1 m up
+// on two walls) over open grass around where the camera looks, turned by the seed: ground is seen
+// under both from an oblique camera, and a vehicle coming down there would meet the top.
+void buildOverhang(LayoutBuilder& b, const SynthSpec& spec) {
+    SynthRandom random(spec.seed, RandomStream::Layout);
+    const double cy = b.aheadY();
+    const double yaw = random.uniform(-30.0, 30.0);
+    const Eigen::Vector3d along = LayoutBuilder::horizontal(yaw), across = LayoutBuilder::horizontal(yaw + 90.0);
+    const Eigen::Vector2d table(random.uniform(-0.4, 0.0), cy + random.uniform(-0.3, 0.3));
+    b.addBox(SurfaceLabel::Box, "table top", table.x(), table.y(), 1.4, 0.9, 0.04, yaw, 0.68);
+    for (const double u : {-0.65, 0.65})
+        for (const double v : {-0.4, 0.4}) {
+            const Eigen::Vector3d leg = u * along + v * across;
+            b.addBox(SurfaceLabel::Box, "table leg", table.x() + leg.x(), table.y() + leg.y(), 0.05, 0.05, 0.68, yaw);
+        }
+    const Eigen::Vector2d bridge(table.x() + 2.2, cy + random.uniform(-0.5, 0.5));
+    b.addBox(SurfaceLabel::Box, "bridge deck", bridge.x(), bridge.y(), 1.0, 2.4, 0.12, yaw, 1.1);
+    for (const double v : {-1.1, 1.1}) {
+        const Eigen::Vector3d wall = v * across;
+        b.addBox(SurfaceLabel::Box, "bridge wall", bridge.x() + wall.x(), bridge.y() + wall.y(), 1.0, 0.2, 1.1, yaw);
+    }
+    b.addClearArea("beside the table", table.x() - 2.2, table.y() - 0.9, table.x() - 1.2, table.y() + 0.9);
+}
+
+// A road 7 m wide running straight ahead (along -y) with 0.15 m kerbs, pavements beyond them and
+// cars parked on it, placed by the seed: what a forward-looking camera over a street sees.
+void buildRoad(LayoutBuilder& b, const SynthSpec& spec) {
+    SynthRandom random(spec.seed, RandomStream::Layout);
+    constexpr double kHalfWidth = 3.5, kLength = 40.0;
+    for (const double side : {-1.0, 1.0}) {
+        b.addBox(SurfaceLabel::Step, "kerb", side * (kHalfWidth + 0.075), -0.5 * kLength, 0.15, kLength, 0.15, 0.0);
+        b.addBox(SurfaceLabel::Step, "pavement", side * (kHalfWidth + 1.65), -0.5 * kLength, 3.0, kLength, 0.15, 0.0);
+    }
+    // Cars: 4.3 x 1.8 x 1.45 m, parked along either kerb, one to three of them, and one ahead in the lane.
+    const int parked = 1 + static_cast<int>(random.below(3));
+    for (int k = 0; k < parked; ++k) {
+        const double side = random.uniform() < 0.5 ? -1.0 : 1.0;
+        const double y = -random.uniform(5.0, 16.0);
+        b.addBox(SurfaceLabel::Box, "parked car", side * (kHalfWidth - 1.1), y, 1.8, 4.3, 1.45, 0.0);
+    }
+    b.addBox(SurfaceLabel::Box, "car ahead", random.uniform(-1.0, 1.0), -random.uniform(11.0, 18.0), 1.8, 4.3, 1.45,
+             random.uniform(-5.0, 5.0));
+    b.addClearArea("near lane", -1.5, -7.0, 1.5, -3.0);
+}
+
 void buildHoles(LayoutBuilder& b) {
     b.addHole(0.30, 0.35, 0.10);
     b.addHole(0.72, 0.30, 0.06);
@@ -246,6 +314,8 @@ SceneLayout buildLayout(const SynthSpec& spec) {
         case SynthSceneKind::Obstacles:
         case SynthSceneKind::Large: buildObstacles(b, spec); break;
         case SynthSceneKind::Holes: buildHoles(b); break;
+        case SynthSceneKind::Overhang: buildOverhang(b, spec); break;
+        case SynthSceneKind::Road: buildRoad(b, spec); break;
     }
     return b.take();
 }

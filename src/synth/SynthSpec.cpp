@@ -21,15 +21,17 @@ const char* toString(SynthSceneKind kind) {
         case SynthSceneKind::Obstacles: return "obstacles";
         case SynthSceneKind::Holes: return "holes";
         case SynthSceneKind::Large: return "large";
+        case SynthSceneKind::Overhang: return "overhang";
+        case SynthSceneKind::Road: return "road";
     }
     return "unknown";
 }
 
 SynthSceneKind parseSynthSceneKind(const std::string& text) {
     for (SynthSceneKind k : {SynthSceneKind::Pallet, SynthSceneKind::Obstacles, SynthSceneKind::Holes,
-                             SynthSceneKind::Large})
+                             SynthSceneKind::Large, SynthSceneKind::Overhang, SynthSceneKind::Road})
         if (text == toString(k)) return k;
-    throw OptionsError("unknown scene '" + text + "' (expected pallet, obstacles, holes or large)");
+    throw OptionsError("unknown scene '" + text + "' (expected pallet, obstacles, holes, large, overhang or road)");
 }
 
 void SynthSpec::check() const {
@@ -57,6 +59,8 @@ void SynthSpec::check() const {
     require(finite(ground_tilt_deg) && ground_tilt_deg >= 0.0 && ground_tilt_deg < 80.0,
             "ground tilt must be in [0, 80) degrees");
     require(finite(ground_tilt_axis_deg), "ground tilt axis must be finite");
+    require(finite(camera_pitch_deg) && camera_pitch_deg >= 0.0 && camera_pitch_deg <= 90.0,
+            "camera pitch must be in [0, 90] degrees (0: straight down, 90: straight ahead)");
     for (const HoleRegion& h : holes)
         require(finite(h.u) && finite(h.v) && finite(h.radius) && h.radius > 0.0,
                 "a hole needs a finite centre and a positive radius");

@@ -62,6 +62,27 @@ TEST(CellTruth, BoxTopIsOneFaceAndItsEdgeIsAHazard) {
     EXPECT_TRUE(across.hazardous(0.05, 25.0));
 }
 
+// A cell holds part of an edge when one of its points lies within 2 cm of a true height change over
+// 5 cm: the cell across box 2's edge does, the middle of its top and open ground do not, and a
+// cell of ground points only a few centimetres from the box's foot does once the reach covers it.
+TEST(CellTruth, ACellHoldsAnEdgeWhenAPointLiesNearAHeightChange) {
+    SynthSpec spec;
+    spec.scene = SynthSceneKind::Obstacles;
+    const SyntheticScene s = makeScene(spec);
+    const GridBinning binning(s.scene, 30, 30);
+    const SceneObject& box = named(s.truth, "box 2");
+    const Eigen::Vector3d edge = topCentre(box) + 0.5 * box.size.x() * box.axes.col(0);
+    const CellAt at_edge = cellAt(s.truth, edge);
+    EXPECT_TRUE(holdsAnEdge(s.scene, s.truth, binning.cell(at_edge.row, at_edge.col), 0.02, 0.05));
+    const CellAt top = cellAt(s.truth, topCentre(box));
+    EXPECT_FALSE(holdsAnEdge(s.scene, s.truth, binning.cell(top.row, top.col), 0.02, 0.05));
+    // The clear area "centre" holds nothing: its middle cell is open ground.
+    const CellAt open = cellAt(s.truth, Eigen::Vector3d(0.0, 0.0, spec.camera_height_m));
+    EXPECT_FALSE(holdsAnEdge(s.scene, s.truth, binning.cell(open.row, open.col), 0.02, 0.05));
+    // A step over the limit counts, one under it does not: the box's edge is 0.45 m.
+    EXPECT_FALSE(holdsAnEdge(s.scene, s.truth, binning.cell(at_edge.row, at_edge.col), 0.02, 0.5));
+}
+
 TEST(CellTruth, TiltedPalletTopHasNoReliefButItsSlope) {
     SynthSpec spec;
     spec.scene = SynthSceneKind::Pallet;

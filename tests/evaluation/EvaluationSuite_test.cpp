@@ -20,8 +20,8 @@ TEST(EvaluationSuite, CasesPerFamilyAndSeed) {
     o.seeds = 2;
     o.families = allSuiteFamilies();
     const std::vector<SuiteCase> cases = makeSuite(o);
-    // Per seed: 3 obstacle heights, 1 pallet, 1 holes, 2 sloped, 1 tilted, 1 sim.
-    EXPECT_EQ(cases.size(), 2u * 9u);
+    // Per seed: 3 obstacle heights, 1 pallet, 1 holes, 2 sloped, 1 tilted, 1 sim, 3 wide, 1 overhang, 1 road.
+    EXPECT_EQ(cases.size(), 2u * 14u);
     std::set<std::string> names;
     for (const SuiteCase& c : cases) names.insert(c.name);
     EXPECT_EQ(names.size(), cases.size());
@@ -34,6 +34,20 @@ TEST(EvaluationSuite, CasesPerFamilyAndSeed) {
     EXPECT_EQ(tilted, 2);
     EXPECT_EQ(obstacles, 6);
     EXPECT_EQ(cases.front().name, "obstacles h2.44 s1");
+    int wide = 0;
+    for (const SuiteCase& c : cases) {
+        if (c.family == SuiteFamily::WideBaseline) {
+            ++wide;
+            EXPECT_DOUBLE_EQ(c.spec.baseline_m, 0.30);
+            EXPECT_DOUBLE_EQ(c.spec.focal_px, 1000.0);
+            EXPECT_DOUBLE_EQ(c.spec.max_depth_m, 20.0);
+            EXPECT_DOUBLE_EQ(c.spec.camera_height_m, kWideBaselineHeights[(wide - 1) % 3]);
+        }
+        if (c.family == SuiteFamily::Overhang) EXPECT_GE(c.spec.camera_pitch_deg, 35.0) << c.name;
+        if (c.family == SuiteFamily::Road) EXPECT_GE(c.spec.camera_pitch_deg, 78.0) << c.name;
+    }
+    EXPECT_EQ(wide, 6);
+    for (const char* name : {"wide", "overhang", "road"}) EXPECT_STREQ(toString(parseSuiteFamily(name)), name);
 }
 
 TEST(EvaluationSuite, BadOptionsNameTheFlag) {

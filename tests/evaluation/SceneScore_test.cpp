@@ -161,5 +161,53 @@ TEST(SceneScore, TotalsCountScenesWithoutSites) {
     EXPECT_DOUBLE_EQ(t.falseSafeSiteRate(), 0.0);
 }
 
+// A table and a footbridge seen obliquely, the ground under them in view: no site's disc reaches
+// under either top (a vehicle coming down there meets it), yet the open grass beside them is found.
+TEST(SceneScore, NoSiteUnderTheOverhangSeenObliquely) {
+    SuiteOptions o;
+    o.seeds = 3;
+    o.families = {SuiteFamily::Overhang};
+    int found = 0;
+    for (const SuiteCase& c : makeSuite(o)) {
+        const CaseScene s = makeCaseScene(c);
+        AnalysisOptions options;
+        options.up = s.truth.up;
+        const GridAnalysis a = analyzeScene(s.scene, options);
+        const SceneScore score = SceneJudge(s.scene, s.truth, TruthLimits::of(options)).score(a);
+        EXPECT_EQ(score.falseSafeSites(), 0) << c.name;
+        found += !a.sites.empty();
+        for (const SceneObject& top : s.truth.objects) {
+            if (top.name != "table top" && top.name != "bridge deck") continue;
+            for (const LandingSite& site : a.sites) {
+                const Eigen::Vector3d rel = site.centroid - top.centre;
+                const Eigen::Vector3d flat = rel - s.truth.up.dot(rel) * s.truth.up;
+                const bool under = std::abs(flat.dot(top.axes.col(0))) < 0.5 * top.size.x() + options.vehicle_radius_m &&
+                                   std::abs(flat.dot(top.axes.col(1))) < 0.5 * top.size.y() + options.vehicle_radius_m;
+                EXPECT_FALSE(under) << c.name << ": site " << site.rank << " under the " << top.name;
+            }
+        }
+    }
+    EXPECT_EQ(found, 3);
+}
+
+// A forward-looking camera over a road: sites on the near lane, none on a kerb, a pavement or a car.
+TEST(SceneScore, AForwardCameraFindsTheRoadAndNothingElse) {
+    SuiteOptions o;
+    o.seeds = 3;
+    o.families = {SuiteFamily::Road};
+    for (const SuiteCase& c : makeSuite(o)) {
+        const CaseScene s = makeCaseScene(c);
+        AnalysisOptions options;
+        options.up = s.truth.up;
+        const GridAnalysis a = analyzeScene(s.scene, options);
+        const SceneScore score = SceneJudge(s.scene, s.truth, TruthLimits::of(options)).score(a);
+        ASSERT_FALSE(a.sites.empty()) << c.name;
+        EXPECT_EQ(score.falseSafeSites(), 0) << c.name;
+        EXPECT_TRUE(score.chosenClear()) << c.name;
+        // The road lies between the kerbs, 3.5 m either side of the camera.
+        for (const LandingSite& site : a.sites) EXPECT_LT(std::abs(site.centroid.x()), 3.5) << c.name;
+    }
+}
+
 }  // namespace
 }  // namespace landsite

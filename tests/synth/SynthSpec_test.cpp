@@ -41,6 +41,8 @@ TEST(SynthSpec, CheckNamesWhatIsWrong) {
         {[](SynthSpec& s) { s.pallet_width_m = 0.0; }, "pallet size"},
         {[](SynthSpec& s) { s.holes.push_back({0.5, 0.5, 0.0}); }, "hole"},
         {[](SynthSpec& s) { s.ground_tilt_deg = 85.0; }, "ground tilt"},
+        {[](SynthSpec& s) { s.camera_pitch_deg = 91.0; }, "camera pitch"},
+        {[](SynthSpec& s) { s.camera_pitch_deg = -1.0; }, "camera pitch"},
     };
     for (const auto& [change, words] : bad) {
         SynthSpec spec;
@@ -56,8 +58,10 @@ TEST(SynthSpec, CheckNamesWhatIsWrong) {
 
 TEST(SynthSpec, SceneNamesRoundTrip) {
     for (SynthSceneKind k : {SynthSceneKind::Pallet, SynthSceneKind::Obstacles, SynthSceneKind::Holes,
-                             SynthSceneKind::Large})
+                             SynthSceneKind::Large, SynthSceneKind::Overhang, SynthSceneKind::Road})
         EXPECT_EQ(parseSynthSceneKind(toString(k)), k);
+    EXPECT_STREQ(toString(SynthSceneKind::Overhang), "overhang");
+    EXPECT_STREQ(toString(SynthSceneKind::Road), "road");
     EXPECT_THROW(parseSynthSceneKind("palette"), OptionsError);
 }
 

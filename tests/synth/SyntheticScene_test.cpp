@@ -387,5 +387,83 @@ TEST(SyntheticScene, TiltedGroundHasTheAskedSlope) {
     EXPECT_NEAR(s.truth.depth[s.truth.index(240, 320)], 2.44, 0.01);
 }
 
+// A pitched camera sees the same level ground: every noise-free ground point lies on the plane
+// up . p = -H of the turned vertical, and the vertical turns by the pitch about the camera's x.
+TEST(SyntheticScene, APitchedCameraSeesLevelGroundUnderTheTurnedVertical) {
+    for (const double pitch : {40.0, 80.0}) {
+        SynthSpec spec = noiseFree(SynthSceneKind::Overhang);
+        spec.camera_pitch_deg = pitch;
+        spec.max_depth_m = 20.0;
+        const SyntheticScene s = makeScene(spec);
+        const Eigen::Vector3d up = s.truth.up;
+        EXPECT_NEAR(angleDeg(up, Eigen::Vector3d(0, 0, -1)), pitch, 1e-9);
+        EXPECT_NEAR(up.x(), 0.0, 1e-12);
+        EXPECT_LT(up.y(), 0.0);  // the image's top is toward the sky
+        int ground = 0;
+        for (const Point& p : s.scene.points) {
+            if (s.truth.label(p.i, p.j) != SurfaceLabel::Ground) continue;
+            ++ground;
+            ASSERT_NEAR(s.truth.heightAboveGround(Eigen::Vector3d(p.x, p.y, p.z)), 0.0, 1e-4);
+        }
+        EXPECT_GT(ground, 30000) << pitch;
+    }
+}
+
+// The table's top stands 0.68 to 0.72 m above open ground that the oblique camera sees under it.
+TEST(SyntheticScene, TheOverhangsTableTopStandsOverGroundSeenUnderIt) {
+    SynthSpec spec = noiseFree(SynthSceneKind::Overhang);
+    spec.camera_pitch_deg = 45.0;
+    spec.max_depth_m = 10.0;
+    const SyntheticScene s = makeScene(spec);
+    const SceneObject* top = nullptr;
+    for (const SceneObject& o : s.truth.objects)
+        if (o.name == "table top") top = &o;
+    ASSERT_NE(top, nullptr);
+    EXPECT_NEAR(top->height_m, 0.72, 1e-6);
+    // Ground points whose horizontal position lies within the top's footprint: seen under it.
+    const Eigen::Vector3d up = s.truth.up;
+    int under = 0, on_top = 0;
+    for (const Point& p : s.scene.points) {
+        const Eigen::Vector3d x(p.x, p.y, p.z);
+        const Eigen::Vector3d rel = x - top->centre;
+        const Eigen::Vector3d flat = rel - up.dot(rel) * up;  // along the ground
+        if (std::abs(flat.dot(top->axes.col(0))) > 0.6 || std::abs(flat.dot(top->axes.col(1))) > 0.35) continue;
+        const double h = s.truth.heightAboveGround(x);
+        under += s.truth.label(p.i, p.j) == SurfaceLabel::Ground && h < 0.01;
+        on_top += h > 0.67;
+    }
+    EXPECT_GT(under, 500);
+    EXPECT_GT(on_top, 500);
+}
+
+// The road: level ground between 0.15 m kerbs, cars standing on it, nothing beyond the depth limit.
+TEST(SyntheticScene, TheRoadHasKerbsCarsAndADepthLimit) {
+    SynthSpec spec = noiseFree(SynthSceneKind::Road);
+    spec.camera_height_m = 1.6;
+    spec.camera_pitch_deg = 80.0;
+    spec.baseline_m = 0.54;
+    spec.max_depth_m = 20.0;
+    const SyntheticScene s = makeScene(spec);
+    int kerb = 0, car = 0;
+    for (const Point& p : s.scene.points) {
+        ASSERT_LT(p.z, 20.0f);
+        const int id = s.truth.object_ids[s.truth.index(p.i, p.j)];
+        ASSERT_GE(id, 0);
+        const SceneObject& o = s.truth.objects[static_cast<std::size_t>(id)];
+        const double h = s.truth.heightAboveGround(Eigen::Vector3d(p.x, p.y, p.z));
+        if (o.name == "kerb") {
+            ++kerb;
+            EXPECT_LE(h, 0.15 + 1e-4);
+        } else if (o.name == "parked car" || o.name == "car ahead") {
+            ++car;
+            EXPECT_LE(h, 1.45 + 1e-4);
+        }
+    }
+    EXPECT_GT(kerb, 100);
+    EXPECT_GT(car, 1000);
+    // The sky: the image's top rows see nothing.
+    for (int j = 0; j < s.truth.width(); j += 40) EXPECT_EQ(s.truth.object_ids[s.truth.index(0, j)], -1);
+}
+
 }  // namespace
 }  // namespace landsite

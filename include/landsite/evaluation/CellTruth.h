@@ -51,6 +51,13 @@ struct CellHazard {
 };
 
 // The hazard under `point_indices` (indices into scene.points, e.g. GridBinning::cell(r, c)).
+// Whether a point of `point_indices` lies within `distance_m` (along the ground) of a true height
+// change over `step_m`, or next to one in the image (an occluding edge hides the ground between):
+// the cell holds part of an edge, even where its points do not span it
+// (issue 9's measure: "a quarter of their pixels within 2 cm of a height change over 5 cm").
+bool holdsAnEdge(const Scene& scene, const GroundTruth& truth, std::span<const std::uint32_t> point_indices,
+                 double distance_m, double step_m);
+
 CellHazard cellHazard(const Scene& scene, const GroundTruth& truth, std::span<const std::uint32_t> point_indices,
                       double max_slope_deg);
 

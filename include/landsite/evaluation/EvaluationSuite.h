@@ -20,10 +20,14 @@ enum class SuiteFamily {
     SlopedGround,  // grass sloping at 12 degrees (landable) and at 32 (too steep everywhere)
     TiltedCamera,  // level grass seen by a camera tilted 35 or 57 degrees off straight down
     SimRig,        // the sim rig's two views (pallet, barrels, debris) through the stereo pipeline
+    WideBaseline,  // the obstacle field from 6, 10 and 15 m by a camera with B 0.30 m, f 1000 px, depth to 20 m
+    Overhang,      // a table and a footbridge over grass, seen 35 to 55 degrees off straight down
+    Road,          // a road with kerbs and cars ahead of a forward-looking camera (B 0.54 m, depth to 20 m)
 };
 const char* toString(SuiteFamily family);
 SuiteFamily parseSuiteFamily(const std::string& text);  // the names above, lower case: "obstacles",
-                                                        // "pallet", "holes", "sloped", "tilted", "sim"
+                                                        // "pallet", "holes", "sloped", "tilted", "sim",
+                                                        // "wide", "overhang", "road"
 std::vector<SuiteFamily> allSuiteFamilies();
 
 // The thesis's Table 7 (degrees): the pallet's true tilts as the table prints them (its Figure 44
@@ -51,7 +55,9 @@ struct SuiteOptions {
 };
 
 // The cases, family by family, seed by seed: per seed one obstacle field per height, one pallet,
-// one holes scene, two sloped grounds, one tilted camera, one sim-rig frame.
+// one holes scene, two sloped grounds, one tilted camera, one sim-rig frame, three wide-baseline
+// obstacle fields (kWideBaselineHeights), one overhang, one road.
+inline constexpr double kWideBaselineHeights[] = {6.0, 10.0, 15.0};
 std::vector<SuiteCase> makeSuite(const SuiteOptions& options);
 
 struct CaseScene {

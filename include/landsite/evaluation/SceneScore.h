@@ -47,6 +47,7 @@ struct SceneScore {
     int cells = 0;
     int safe_cells = 0;
     int false_safe_cells = 0;  // called safe; the true surface under their points is hazardous (CellTruth.h)
+    int safe_cells_at_edges = 0;  // called safe; a point within 2 cm of a true height change over max_step
     int hazardous_cells = 0;   // truly hazardous under their points, whatever the verdict
     int clear_cells = 0;       // truly clear (trulyClearCells)
     int clear_found = 0;       // of those, called safe
@@ -92,6 +93,7 @@ private:
 struct ScoreTotals {
     int scenes = 0;
     int cells = 0, safe_cells = 0, false_safe_cells = 0, hazardous_cells = 0, clear_cells = 0, clear_found = 0;
+    int safe_cells_at_edges = 0;
     int sites = 0, false_safe_sites = 0;
     int scenes_with_site = 0;
     int scenes_with_false_safe_site = 0;

@@ -11,6 +11,8 @@ enum class SynthSceneKind {
     Obstacles,  // boxes, half barrels, a steep ramp, a step, debris and clear flat areas
     Holes,      // flat ground with regions that have no points
     Large,      // the obstacle field with exactly `points` points
+    Overhang,   // a table and a footbridge over open ground, to be seen obliquely (camera_pitch_deg)
+    Road,       // a road with kerbs, pavements and parked cars ahead, for a forward-looking camera
 };
 const char* toString(SynthSceneKind kind);
 SynthSceneKind parseSynthSceneKind(const std::string& text);  // throws OptionsError
@@ -38,6 +40,11 @@ struct SynthSpec {
     double baseline_m = 0.12;
     double camera_height_m = 2.44;  // above the ground, looking straight down
     double max_depth_m = 5.0;       // the thesis's depth limit: points at z >= this are dropped
+    // The camera turned up from looking straight down by this much about its x axis, toward the
+    // ground's -y: at 90 it looks ahead along the ground with the sky at the image's top. The
+    // scene is laid out on level ground as at 0 (the overhang and the road around the place where
+    // the optical axis meets the ground, or straight ahead) and the true vertical turns with it.
+    double camera_pitch_deg = 0.0;
 
     // Stereo noise and dropout.
     double noise_px = 0.15;              // Gaussian sigma of the disparity
