@@ -277,6 +277,17 @@ void measureSteps(std::vector<CellResult>& cells, const AnalysisOptions& options
 void markMapHazards(const Scene& scene, const GridBinning& binning, const GroundFrame& frame, const ElevationMap& map,
                     const FootprintMap& footprints, std::vector<CellResult>& cells) {
     if (map.size() == 0 || footprints.size() != map.size()) return;
+    // The hazard's map cells and their neighbours: an edge may run along a map cell's side, and
+    // a point a centimetre from it then lies in the next cell, which the cell's plane averages over.
+    static thread_local std::vector<std::uint8_t> near_hazard;
+    near_hazard.assign(map.size(), 0);
+    const int w = map.width, h = map.height;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            if (!(footprints.reasons[map.index(x, y)] & (kMapObstruction | kMapUneven))) continue;
+            for (int yy = std::max(0, y - 1); yy <= std::min(h - 1, y + 1); ++yy)
+                for (int xx = std::max(0, x - 1); xx <= std::min(w - 1, x + 1); ++xx) near_hazard[map.index(xx, yy)] = 1;
+        }
     const Eigen::Vector2d origin = map.origin;
     const double inv_res = 1.0 / map.resolution_m;
     for (std::size_t k = 0; k < scene.points.size(); ++k) {
@@ -286,8 +297,7 @@ void markMapHazards(const Scene& scene, const GridBinning& binning, const Ground
         const std::ptrdiff_t at =
             rasterIndexAt(origin, inv_res, map.width, map.height, frame.toGround(Vector3d(p.x, p.y, p.z)));
         if (at < 0) continue;
-        const std::uint8_t reasons = footprints.reasons[static_cast<std::size_t>(at)];
-        if (reasons & (kMapObstruction | kMapUneven)) {
+        if (near_hazard[static_cast<std::size_t>(at)]) {
             CellResult& c = cells[static_cast<std::size_t>(cell)];
             c.verdict = Verdict::Unsafe;
             c.reasons |= kMapHazard;

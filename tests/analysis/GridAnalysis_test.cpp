@@ -496,5 +496,61 @@ TEST(GridAnalysis, NamesOfVerdictsAndReasons) {
     EXPECT_TRUE(reasonNames(0).empty());
 }
 
+// markMapHazards: a safe cell with a point in an obstructed or uneven map cell, or in one of its 8
+// neighbours, is unsafe (map_hazard); cells further away keep their verdict.
+TEST(GridAnalysis, MapHazardsMarkTheCellsOverAHazardAndBesideIt) {
+    // 40 x 40 pixels, one point each on level ground 2 m down: x = (j - 20) cm, y = (i - 20) cm.
+    Scene scene;
+    scene.image = Image(40, 40);
+    for (int i = 0; i < 40; ++i)
+        for (int j = 0; j < 40; ++j) {
+            Point p;
+            p.i = i;
+            p.j = j;
+            p.x = 0.01f * static_cast<float>(j - 20);
+            p.y = 0.01f * static_cast<float>(i - 20);
+            p.z = 2.0f;
+            scene.points.push_back(p);
+        }
+    const GridBinning binning(scene, 4, 4);  // cells of 10 x 10 pixels, 0.1 m
+    GroundFrame frame;
+    frame.valid = true;
+    frame.up = {0, 0, -1};
+    frame.offset = -2.0;
+    frame.origin = {0, 0, 2.0};
+    frame.axis_u = {1, 0, 0};
+    frame.axis_v = {0, 1, 0};
+    frame.camera_height_m = 2.0;
+    // A map of 8 x 8 cells of 5 cm, centres at -0.2 + 0.05 k; one obstruction at cell (3, 3),
+    // ground u, v in [-0.075, -0.025).
+    ElevationMap map;
+    map.resolution_m = 0.05;
+    map.origin = {-0.2, -0.2};
+    map.width = map.height = 8;
+    FootprintMap footprints;
+    footprints.width = footprints.height = 8;
+    footprints.reasons.assign(64, 0);
+    footprints.reasons[map.index(3, 3)] = kMapObstruction;
+    std::vector<CellResult> cells(16);
+    for (CellResult& c : cells) c.verdict = Verdict::Safe;
+    markMapHazards(scene, binning, frame, map, footprints, cells);
+    // The hazard's cell and its ring span u, v in [-0.125, 0.025): grid rows and columns 0 to 2.
+    for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) {
+            const CellResult& cell = cells[static_cast<std::size_t>(r) * 4 + c];
+            const bool near = r <= 2 && c <= 2;
+            EXPECT_EQ(cell.verdict, near ? Verdict::Unsafe : Verdict::Safe) << r << "," << c;
+            EXPECT_EQ((cell.reasons & kMapHazard) != 0, near) << r << "," << c;
+        }
+    // An uneven map cell counts too; other reasons (unknown ground) do not.
+    std::fill(footprints.reasons.begin(), footprints.reasons.end(), 0);
+    footprints.reasons[map.index(7, 7)] = kMapUneven;
+    footprints.reasons[map.index(0, 0)] = kMapUnknown;
+    for (CellResult& c : cells) c = CellResult{}, c.verdict = Verdict::Safe;
+    markMapHazards(scene, binning, frame, map, footprints, cells);
+    EXPECT_EQ(cells[15].verdict, Verdict::Unsafe);  // u, v 0.1 to 0.19 holds map cells 6 and 7
+    EXPECT_EQ(cells[0].verdict, Verdict::Safe);
+}
+
 }  // namespace
 }  // namespace landsite

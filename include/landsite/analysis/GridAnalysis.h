@@ -67,7 +67,8 @@ void analyzeScene(const Scene& scene, AnalysisOptions options, GridAnalysis& ana
 void judgeCells(std::vector<CellResult>& cells, const AnalysisOptions& options);
 
 // Marks a safe cell unsafe (kMapHazard) where some of its points lie in an elevation-map column that
-// is an obstruction or uneven: an edge or a bump that the cell's one plane averages over.
+// is an obstruction or uneven, or next to one (of 8): an edge or a bump that the cell's one plane
+// averages over.
 void markMapHazards(const Scene& scene, const GridBinning& binning, const GroundFrame& frame, const ElevationMap& map,
                     const FootprintMap& footprints, std::vector<CellResult>& cells);
 
