@@ -439,7 +439,8 @@ void addEvaluateCommand(CLI::App& app) {
         "analysis is given the scene's true vertical (--up is ignored) unless --up auto");
     cmd->add_option("--seeds", a->seeds, "seeds per scene family")->capture_default_str();
     cmd->add_option("--first-seed", a->first_seed, "the first seed")->capture_default_str();
-    cmd->add_option("--scenes", a->scenes, "scene families: obstacles, pallet, holes, sloped, tilted, sim, or all")
+    cmd->add_option("--scenes", a->scenes,
+                    "scene families: obstacles, pallet, holes, sloped, tilted, sim, wide, overhang, road, or all")
         ->capture_default_str();
     cmd->add_option("--heights", a->heights, "camera heights, metres, cycled by the seed (--table7: the first)")
         ->capture_default_str();

@@ -28,6 +28,7 @@ nlohmann::json truthToJson(const GroundTruth& truth) {
                    {"cx", cam.cx},              {"cy", cam.cy},
                    {"hfov_deg", cam.horizontalFovDeg()}};
     j["camera_height_m"] = spec.camera_height_m;
+    j["camera_pitch_deg"] = spec.camera_pitch_deg;
     j["max_depth_m"] = spec.max_depth_m;
     j["noise"] = {{"disparity_sigma_px", spec.noise_px},
                   {"dropout", spec.dropout},

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -145,6 +146,27 @@ TEST_F(AnalyzeCommand, WhatItWritesReadsBack) {
     EXPECT_NO_THROW((void)landsite::readDataSet(scene));
     run = landsite("analyze " + scene + " --grid 15x15 -q");
     EXPECT_EQ(run.status, 0) << run.out;
+}
+
+// synth's camera flags reach the scene (its truth file says what was made) and are checked.
+TEST_F(AnalyzeCommand, SynthTakesTheCameraFlagsAndChecksThem) {
+    const std::string scene = (dir_ / "road.ppm").string();
+    CommandRun run = landsite("synth --scene road --height 1.6 --camera-pitch 80 --baseline 0.54 --focal 400 "
+                              "--max-depth 20 --size 320x240 -o " + scene);
+    ASSERT_EQ(run.status, 0) << run.out;
+    std::ifstream in(dir_ / "road.truth.json");
+    const auto truth = nlohmann::json::parse(in);
+    EXPECT_DOUBLE_EQ(truth["camera_pitch_deg"].get<double>(), 80.0);
+    EXPECT_DOUBLE_EQ(truth["camera"]["baseline_m"].get<double>(), 0.54);
+    EXPECT_DOUBLE_EQ(truth["camera"]["focal_px"].get<double>(), 400.0);
+    EXPECT_DOUBLE_EQ(truth["max_depth_m"].get<double>(), 20.0);
+    EXPECT_NEAR(truth["up"][1].get<double>(), -std::sin(80.0 * 3.14159265358979 / 180), 1e-9);
+    for (const char* bad : {"--camera-pitch 95", "--baseline 0", "--focal -1", "--max-depth 0", "--scene bridge"}) {
+        run = landsite(std::string("synth ") + bad + " -o " + (dir_ / "x.ppm").string());
+        EXPECT_EQ(run.status, 1) << bad << "\n" << run.out;
+        EXPECT_EQ(run.out.rfind("landsite: error: ", 0), 0u) << bad << "\n" << run.out;
+        EXPECT_EQ(std::count(run.out.begin(), run.out.end(), '\n'), 1) << bad << "\n" << run.out;
+    }
 }
 
 TEST_F(AnalyzeCommand, BadInputGivesOneLineAndExitOne) {
