@@ -8,7 +8,7 @@ packages=(
   libeigen3-dev libglm-dev libcli11-dev nlohmann-json3-dev libfast-float-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libopencv-dev libusb-1.0-0-dev libuvc-dev
-  libglfw3-dev libepoxy-dev libimgui-dev libegl-dev libgl1-mesa-dri libegl1
+  libglfw3-dev libepoxy-dev libimgui-dev libstb-dev libegl-dev libgl1-mesa-dri libegl1
   xvfb xdotool x11-apps
   clang libclang-rt-14-dev
 )

@@ -20,4 +20,4 @@ target_include_directories(landsite_app PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(landsite_app
   PUBLIC landsite_render landsite_capture landsite_analysis landsite_io landsite_core nlohmann_json::nlohmann_json
          Threads::Threads PkgConfig::GLFW3
-  PRIVATE PkgConfig::IMGUI PkgConfig::EPOXY opencv_core opencv_imgproc opencv_imgcodecs ${CMAKE_DL_LIBS})
+  PRIVATE PkgConfig::IMGUI PkgConfig::EPOXY opencv_core opencv_imgproc ${CMAKE_DL_LIBS})

@@ -5,12 +5,9 @@
 #include <string>
 #include <string_view>
 
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-
 #include "landsite/core/Error.h"
 #include "landsite/io/AtomicFile.h"
+#include "landsite/io/ImageCodec.h"
 
 namespace landsite::app {
 
@@ -32,14 +29,7 @@ void writeScreenshot(const std::vector<std::uint8_t>& rgb, int width, int height
     if (width <= 0 || height <= 0 || rgb.size() != static_cast<std::size_t>(width) * height * 3)
         throw InputError("screenshot: " + std::to_string(width) + "x" + std::to_string(height) +
                          " does not match " + std::to_string(rgb.size()) + " bytes");
-    const cv::Mat view(height, width, CV_8UC3, const_cast<std::uint8_t*>(rgb.data()));
-    cv::Mat bgr;
-    cv::cvtColor(view, bgr, cv::COLOR_RGB2BGR);
-    std::vector<std::uint8_t> png;
-    if (!cv::imencode(".png", bgr, png))
-        throw InputError("screenshot: OpenCV could not encode " + path.string());
-    writeFileAtomically(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()),
-                        false);
+    writeFileAtomically(path, encodePng(rgb.data(), width, height, 3), false);
 }
 
 void flipRows(std::vector<std::uint8_t>& pixels, int width, int height, int channels) {

@@ -1,6 +1,6 @@
 # The capture layer: frame sources (the simulated rig, libuvc cameras, V4L2 devices, replayed folders)
 # and the pure frame-layout code they share. No OpenGL.
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc videoio)
 pkg_check_modules(LIBUVC REQUIRED IMPORTED_TARGET libuvc)
 pkg_check_modules(LIBUSB REQUIRED IMPORTED_TARGET libusb-1.0)
 add_library(landsite_capture STATIC
@@ -17,4 +17,13 @@ add_library(landsite_capture STATIC
 target_include_directories(landsite_capture PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(landsite_capture
   PUBLIC landsite_stereo landsite_synth landsite_core opencv_core
-  PRIVATE landsite_io opencv_imgproc opencv_imgcodecs opencv_videoio PkgConfig::LIBUVC PkgConfig::LIBUSB)
+  PRIVATE landsite_io opencv_imgproc PkgConfig::LIBUVC PkgConfig::LIBUSB ${CMAKE_DL_LIBS})
+
+# OpenCV's videoio, on which the V4L2 camera is read, loads about 240 shared libraries: it lives in a
+# module beside the landsite executable, opened only when a V4L2 camera is (V4l2Camera.h).
+add_library(landsite_v4l2 MODULE V4l2CameraModule.cpp)
+target_include_directories(landsite_v4l2 PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(landsite_v4l2 PRIVATE opencv_core opencv_videoio)
+set_target_properties(landsite_v4l2 PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR} PREFIX "lib")
+target_compile_definitions(landsite_capture PRIVATE LANDSITE_MODULE_BUILD_DIR="${CMAKE_BINARY_DIR}")
+add_dependencies(landsite_capture landsite_v4l2)

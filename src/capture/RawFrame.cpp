@@ -3,10 +3,10 @@
 #include <cstring>
 #include <vector>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "landsite/core/Error.h"
+#include "landsite/io/ImageCodec.h"
 
 namespace landsite {
 
@@ -46,16 +46,19 @@ cv::Mat decodeRawFrame(const std::uint8_t* data, std::size_t bytes, int width, i
     if (coding == PixelCoding::Mjpeg) {
         if (layout == FrameLayout::Interleaved16)
             throw InputError("an interleaved 16-bit stereo frame cannot come as MJPEG (lossy): choose an uncompressed format");
-        const cv::Mat encoded(1, static_cast<int>(bytes), CV_8U, const_cast<std::uint8_t*>(data));
-        cv::Mat image;
+        DecodedImage decoded;
         try {
-            image = cv::imdecode(encoded, cv::IMREAD_COLOR);
-        } catch (const cv::Exception&) {
-            image.release();
+            decoded = decodeImage(data, bytes, what);
+        } catch (const InputError&) {
+            throw InputError(what + ": the JPEG does not decode (a torn frame?)");
         }
-        if (image.empty()) throw InputError(what + ": the JPEG does not decode (a torn frame?)");
-        if (image.cols != width || image.rows != height)
-            throw InputError(what + ": the JPEG is " + std::to_string(image.cols) + "x" + std::to_string(image.rows));
+        if (decoded.bits != 8 || (decoded.channels != 3 && decoded.channels != 1))
+            throw InputError(what + ": the JPEG is neither colour nor grey");
+        if (decoded.width != width || decoded.height != height)
+            throw InputError(what + ": the JPEG is " + std::to_string(decoded.width) + "x" + std::to_string(decoded.height));
+        const cv::Mat rgb(height, width, CV_MAKETYPE(CV_8U, decoded.channels), decoded.bytes.data());
+        cv::Mat image;
+        cv::cvtColor(rgb, image, decoded.channels == 3 ? cv::COLOR_RGB2BGR : cv::COLOR_GRAY2BGR);
         return image;
     }
     const std::size_t needed = static_cast<std::size_t>(width) * height * bytesPerPixel(coding);

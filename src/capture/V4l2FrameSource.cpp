@@ -1,15 +1,45 @@
 #include "landsite/capture/V4l2FrameSource.h"
 
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
+#include <vector>
 
+#include <dlfcn.h>
 #include <unistd.h>
 
-#include <opencv2/videoio.hpp>
-
+#include "V4l2Camera.h"
 #include "landsite/capture/DeviceError.h"
 
 namespace landsite {
+
+std::unique_ptr<V4l2Camera> loadV4l2Camera() {
+    namespace fs = std::filesystem;
+    std::vector<fs::path> places;
+    if (const char* dir = std::getenv("LANDSITE_MODULE_DIR"); dir && *dir) places.emplace_back(dir);
+    std::error_code ec;
+    const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+    if (!ec) places.push_back(self.parent_path());
+#ifdef LANDSITE_MODULE_BUILD_DIR
+    places.emplace_back(LANDSITE_MODULE_BUILD_DIR);
+#endif
+    std::string tried;
+    for (const fs::path& dir : places) {
+        const fs::path file = dir / kV4l2ModuleName;
+        if (!fs::exists(file, ec)) continue;
+        void* module = ::dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
+        if (!module) {
+            tried = file.string() + ": " + ::dlerror();
+            continue;
+        }
+        // The module stays loaded for the process: cameras made by it may outlive any one source.
+        if (auto make = reinterpret_cast<MakeV4l2CameraFn>(::dlsym(module, kV4l2CameraEntry)))
+            return std::unique_ptr<V4l2Camera>(make());
+        tried = file.string() + ": no " + kV4l2CameraEntry;
+    }
+    throw DeviceError(std::string("V4L2 capture needs ") + kV4l2ModuleName +
+                      (tried.empty() ? " beside the landsite executable (or in $LANDSITE_MODULE_DIR)" : " (" + tried + ")"));
+}
 
 void V4l2Options::check() const {
     if (device.empty()) throw OptionsError("v4l2 needs a device such as /dev/video0");
@@ -18,8 +48,7 @@ void V4l2Options::check() const {
     if (fps < 0) throw OptionsError("frame rate must not be negative");
 }
 
-V4l2FrameSource::V4l2FrameSource(const V4l2Options& options)
-    : capture_(std::make_unique<cv::VideoCapture>()), options_(options) {
+V4l2FrameSource::V4l2FrameSource(const V4l2Options& options) : options_(options) {
     options_.check();
     const std::string& path = options_.device;
     std::error_code ec;
@@ -28,38 +57,28 @@ V4l2FrameSource::V4l2FrameSource(const V4l2Options& options)
     if (::access(path.c_str(), R_OK | W_OK) != 0)
         throw DeviceError(path + ": no permission; add yourself to the video group (sudo usermod -aG video $USER, then "
                                  "log in again)");
-    bool opened = false;
-    try {
-        opened = capture_->open(path, cv::CAP_V4L2);
-    } catch (const cv::Exception&) {
-        opened = false;
-    }
-    if (!opened) throw DeviceError(path + ": cannot be opened as a V4L2 camera (busy, or not a capture device)");
-    if (options_.width > 0) {
-        capture_->set(cv::CAP_PROP_FRAME_WIDTH, options_.width);
-        capture_->set(cv::CAP_PROP_FRAME_HEIGHT, options_.height);
-    }
-    if (options_.fps > 0) capture_->set(cv::CAP_PROP_FPS, options_.fps);
+    camera_ = loadV4l2Camera();
+    if (!camera_->open(path))
+        throw DeviceError(path + ": cannot be opened as a V4L2 camera (busy, or not a capture device)");
+    if (options_.width > 0) camera_->setFrameSize(options_.width, options_.height);
+    if (options_.fps > 0) camera_->setFps(options_.fps);
     // Interleaved and Bayer frames must arrive as the camera's bytes, not converted to colour.
     if (options_.format.layout == FrameLayout::Interleaved16 || options_.format.bayer != BayerPattern::None)
-        capture_->set(cv::CAP_PROP_CONVERT_RGB, 0);
+        camera_->keepCameraBytes();
 }
 
 V4l2FrameSource::~V4l2FrameSource() = default;
 
 std::optional<StereoFrame> V4l2FrameSource::next() {
     cv::Mat raw;
-    bool ok = false;
-    try {
-        ok = capture_->read(raw);
-    } catch (const cv::Exception& e) {
-        throw DeviceError(options_.device + ": reading a frame failed (" + e.err + ")");
-    }
-    if (!ok || raw.empty())
+    std::string error;
+    if (!camera_->read(raw, error)) {
+        if (!error.empty()) throw DeviceError(options_.device + ": reading a frame failed (" + error + ")");
         throw DeviceError(options_.device + " stopped delivering frames (unplugged?)");
+    }
     // Unconverted frames may come as one row of bytes: give them the frame's shape.
-    const int w = static_cast<int>(capture_->get(cv::CAP_PROP_FRAME_WIDTH));
-    const int h = static_cast<int>(capture_->get(cv::CAP_PROP_FRAME_HEIGHT));
+    const int w = camera_->frameWidth();
+    const int h = camera_->frameHeight();
     if (raw.rows == 1 && w > 0 && h > 0 && raw.total() * raw.elemSize() == static_cast<std::size_t>(w) * h * 2)
         raw = raw.reshape(2, h);
     else if (raw.rows == 1 && w > 0 && h > 0 && raw.total() * raw.elemSize() == static_cast<std::size_t>(w) * h)

@@ -1,8 +1,11 @@
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 add_library(landsite_io STATIC
   AtomicFile.cpp
   DataSetReader.cpp
-  DataSetWriter.cpp)
-target_link_libraries(landsite_io PUBLIC landsite_core)
+  DataSetWriter.cpp
+  ImageCodec.cpp)
+target_link_libraries(landsite_io PUBLIC landsite_core PRIVATE PkgConfig::STB)
 # fast_float is header-only and the quickest float parser we have; std::from_chars is the fallback.
 if(TARGET FastFloat::fast_float)
   target_link_libraries(landsite_io PRIVATE FastFloat::fast_float)

@@ -5,12 +5,12 @@
 #include <string>
 #include <vector>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "landsite/analysis/LandingSites.h"
 #include "landsite/core/Error.h"
 #include "landsite/io/AtomicFile.h"
+#include "landsite/io/ImageCodec.h"
 
 namespace landsite {
 namespace {
@@ -78,11 +78,8 @@ Image makeOverlay(const Scene& scene, const GridAnalysis& analysis, const Overla
 
 void writePng(const Image& image, const std::filesystem::path& path, bool overwrite) {
     if (image.empty()) throw InputError(path.string() + ": nothing to write (empty image)");
-    std::vector<uchar> bytes;
-    if (!cv::imencode(".png", toMat(image), bytes))
-        throw InputError(path.string() + ": could not encode the image as PNG");
-    writeFileAtomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()),
-                        overwrite);
+    const std::vector<std::uint8_t> rgb8 = image.toRgb8();
+    writeFileAtomically(path, encodePng(rgb8.data(), image.width, image.height, 3), overwrite);
 }
 
 void writePpm(const Image& image, const std::filesystem::path& path, bool overwrite) {

@@ -1,5 +1,5 @@
 # The stereo layer: calibration files, rectification, matching and reprojection to a Scene (OpenCV).
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d)
 add_library(landsite_stereo STATIC
   ChessboardCalibration.cpp
   DisparityMatcher.cpp
@@ -13,4 +13,4 @@ add_library(landsite_stereo STATIC
 target_include_directories(landsite_stereo PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(landsite_stereo
   PUBLIC landsite_core opencv_core
-  PRIVATE landsite_io opencv_imgproc opencv_imgcodecs opencv_calib3d Threads::Threads)
+  PRIVATE landsite_io opencv_imgproc opencv_calib3d Threads::Threads)

@@ -1,5 +1,7 @@
 #include "landsite/capture/V4l2FrameSource.h"
 
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 
 #include <gtest/gtest.h>
@@ -31,7 +33,26 @@ TEST(V4l2FrameSource, AFileThatIsNoCameraIsADeviceError) {
     o.device = path;
     const std::string m = messageOf(o);
     EXPECT_NE(m.find(path), std::string::npos) << m;
-    EXPECT_NE(m, "(no DeviceError)");
+    // The videoio module was found and loaded (from the build tree): it is the camera that failed.
+    EXPECT_NE(m.find("cannot be opened as a V4L2 camera"), std::string::npos) << m;
+    std::remove(path.c_str());
+}
+
+// The module is looked for in $LANDSITE_MODULE_DIR first; one that is not a module is named in the
+// error only when nothing else is found, so a bad directory there does not hide the build tree's.
+TEST(V4l2FrameSource, TheModuleDirectoryIsLookedInFirst) {
+    const std::string dir = ::testing::TempDir() + "landsite-modules";
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir + "/liblandsite_v4l2.so") << "not a shared object";
+    ::setenv("LANDSITE_MODULE_DIR", dir.c_str(), 1);
+    const std::string path = ::testing::TempDir() + "landsite-not-a-camera-2";
+    std::ofstream(path) << "x";
+    V4l2Options o;
+    o.device = path;
+    const std::string m = messageOf(o);
+    ::unsetenv("LANDSITE_MODULE_DIR");
+    EXPECT_NE(m.find("cannot be opened as a V4L2 camera"), std::string::npos) << m;
+    std::filesystem::remove_all(dir);
     std::remove(path.c_str());
 }
 

@@ -1,17 +1,16 @@
 #pragma once
 // A stereo camera that the kernel's uvcvideo driver already serves as /dev/videoN, read through
-// OpenCV's V4L2 backend, with the same frame layouts as the libuvc driver.
+// OpenCV's V4L2 backend (in a module loaded on first use, src/capture/V4l2Camera.h), with the same
+// frame layouts as the libuvc driver.
 #include <memory>
 #include <string>
 
 #include "landsite/capture/FrameLayout.h"
 #include "landsite/capture/FrameSource.h"
 
-namespace cv {
-class VideoCapture;
-}
-
 namespace landsite {
+
+class V4l2Camera;
 
 struct V4l2Options {
     std::string device = "/dev/video0";
@@ -32,7 +31,7 @@ public:
     std::string describe() const override;
 
 private:
-    std::unique_ptr<cv::VideoCapture> capture_;
+    std::unique_ptr<V4l2Camera> camera_;
     V4l2Options options_;
     int frames_ = 0;
 };
