@@ -14,30 +14,24 @@ cv::Mat toMat(DecodedImage& d) {
     return cv::Mat(d.height, d.width, type, data).clone();
 }
 
+// Grey with alpha keeps its grey; RGB and RGBA take the conversion codes given.
+cv::Mat convertChannels(cv::Mat image, int from_rgb, int from_rgba) {
+    if (image.channels() == 2) cv::extractChannel(image, image, 0);
+    else if (image.channels() == 3) cv::cvtColor(image, image, from_rgb);
+    else if (image.channels() == 4) cv::cvtColor(image, image, from_rgba);
+    return image;
+}
+
 }  // namespace
 
 cv::Mat readImageFile(const std::filesystem::path& path) {
     DecodedImage decoded = decodeImageFile(path);
-    cv::Mat image = toMat(decoded);
-    // OpenCV's order is BGR; grey with alpha keeps its grey.
-    switch (image.channels()) {
-        case 2: cv::extractChannel(image, image, 0); break;
-        case 3: cv::cvtColor(image, image, cv::COLOR_RGB2BGR); break;
-        case 4: cv::cvtColor(image, image, cv::COLOR_RGBA2BGR); break;
-        default: break;
-    }
-    return image;
+    return convertChannels(toMat(decoded), cv::COLOR_RGB2BGR, cv::COLOR_RGBA2BGR);  // OpenCV's order
 }
 
 cv::Mat readGreyImageFile(const std::filesystem::path& path) {
     DecodedImage decoded = decodeImageFile(path);
-    cv::Mat image = toMat(decoded);
-    switch (image.channels()) {
-        case 2: cv::extractChannel(image, image, 0); break;
-        case 3: cv::cvtColor(image, image, cv::COLOR_RGB2GRAY); break;
-        case 4: cv::cvtColor(image, image, cv::COLOR_RGBA2GRAY); break;
-        default: break;
-    }
+    cv::Mat image = convertChannels(toMat(decoded), cv::COLOR_RGB2GRAY, cv::COLOR_RGBA2GRAY);
     if (image.depth() == CV_16U) image.convertTo(image, CV_8U, 1.0 / 257.0);
     return image;
 }

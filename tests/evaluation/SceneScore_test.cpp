@@ -2,6 +2,9 @@
 // every site is right, and a site placed by hand on an obstacle, which must count as false safe.
 #include "landsite/evaluation/SceneScore.h"
 
+#include <string>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include "EvaluationTestScenes.h"
@@ -161,29 +164,46 @@ TEST(SceneScore, TotalsCountScenesWithoutSites) {
     EXPECT_DOUBLE_EQ(t.falseSafeSiteRate(), 0.0);
 }
 
+// A suite family's first seeds, each analysed under its true vertical and judged against its truth.
+struct JudgedCase {
+    std::string name;
+    CaseScene scene;
+    AnalysisOptions options;
+    GridAnalysis analysis;
+    SceneScore score;
+};
+std::vector<JudgedCase> judgedCases(SuiteFamily family, int seeds) {
+    SuiteOptions o;
+    o.seeds = seeds;
+    o.families = {family};
+    std::vector<JudgedCase> out;
+    for (const SuiteCase& c : makeSuite(o)) {
+        JudgedCase j{c.name, makeCaseScene(c), AnalysisOptions{}, {}, {}};
+        j.options.up = j.scene.truth.up;
+        j.analysis = analyzeScene(j.scene.scene, j.options);
+        j.score = SceneJudge(j.scene.scene, j.scene.truth, TruthLimits::of(j.options)).score(j.analysis);
+        out.push_back(std::move(j));
+    }
+    return out;
+}
+
 // A table and a footbridge seen obliquely, the ground under them in view: no site's disc reaches
 // under either top (a vehicle coming down there meets it), yet the open grass beside them is found.
 TEST(SceneScore, NoSiteUnderTheOverhangSeenObliquely) {
-    SuiteOptions o;
-    o.seeds = 3;
-    o.families = {SuiteFamily::Overhang};
     int found = 0;
-    for (const SuiteCase& c : makeSuite(o)) {
-        const CaseScene s = makeCaseScene(c);
-        AnalysisOptions options;
-        options.up = s.truth.up;
-        const GridAnalysis a = analyzeScene(s.scene, options);
-        const SceneScore score = SceneJudge(s.scene, s.truth, TruthLimits::of(options)).score(a);
-        EXPECT_EQ(score.falseSafeSites(), 0) << c.name;
-        found += !a.sites.empty();
-        for (const SceneObject& top : s.truth.objects) {
+    for (const JudgedCase& j : judgedCases(SuiteFamily::Overhang, 3)) {
+        EXPECT_EQ(j.score.falseSafeSites(), 0) << j.name;
+        found += !j.analysis.sites.empty();
+        const Eigen::Vector3d up = j.scene.truth.up;
+        for (const SceneObject& top : j.scene.truth.objects) {
             if (top.name != "table top" && top.name != "bridge deck") continue;
-            for (const LandingSite& site : a.sites) {
+            for (const LandingSite& site : j.analysis.sites) {
                 const Eigen::Vector3d rel = site.centroid - top.centre;
-                const Eigen::Vector3d flat = rel - s.truth.up.dot(rel) * s.truth.up;
-                const bool under = std::abs(flat.dot(top.axes.col(0))) < 0.5 * top.size.x() + options.vehicle_radius_m &&
-                                   std::abs(flat.dot(top.axes.col(1))) < 0.5 * top.size.y() + options.vehicle_radius_m;
-                EXPECT_FALSE(under) << c.name << ": site " << site.rank << " under the " << top.name;
+                const Eigen::Vector3d flat = rel - up.dot(rel) * up;
+                const double reach = j.options.vehicle_radius_m;
+                const bool under = std::abs(flat.dot(top.axes.col(0))) < 0.5 * top.size.x() + reach &&
+                                   std::abs(flat.dot(top.axes.col(1))) < 0.5 * top.size.y() + reach;
+                EXPECT_FALSE(under) << j.name << ": site " << site.rank << " under the " << top.name;
             }
         }
     }
@@ -192,20 +212,12 @@ TEST(SceneScore, NoSiteUnderTheOverhangSeenObliquely) {
 
 // A forward-looking camera over a road: sites on the near lane, none on a kerb, a pavement or a car.
 TEST(SceneScore, AForwardCameraFindsTheRoadAndNothingElse) {
-    SuiteOptions o;
-    o.seeds = 3;
-    o.families = {SuiteFamily::Road};
-    for (const SuiteCase& c : makeSuite(o)) {
-        const CaseScene s = makeCaseScene(c);
-        AnalysisOptions options;
-        options.up = s.truth.up;
-        const GridAnalysis a = analyzeScene(s.scene, options);
-        const SceneScore score = SceneJudge(s.scene, s.truth, TruthLimits::of(options)).score(a);
-        ASSERT_FALSE(a.sites.empty()) << c.name;
-        EXPECT_EQ(score.falseSafeSites(), 0) << c.name;
-        EXPECT_TRUE(score.chosenClear()) << c.name;
+    for (const JudgedCase& j : judgedCases(SuiteFamily::Road, 3)) {
+        ASSERT_FALSE(j.analysis.sites.empty()) << j.name;
+        EXPECT_EQ(j.score.falseSafeSites(), 0) << j.name;
+        EXPECT_TRUE(j.score.chosenClear()) << j.name;
         // The road lies between the kerbs, 3.5 m either side of the camera.
-        for (const LandingSite& site : a.sites) EXPECT_LT(std::abs(site.centroid.x()), 3.5) << c.name;
+        for (const LandingSite& site : j.analysis.sites) EXPECT_LT(std::abs(site.centroid.x()), 3.5) << j.name;
     }
 }
 
