@@ -115,6 +115,16 @@ AnalysisOptions optionsFor(const AnalysisOptions& base, Criteria criteria, const
     return o;
 }
 
+json pSafeBinsJson(const ScoreTotals& t) {
+    json bins = json::array();
+    for (std::size_t b = 0; b < t.p_safe_sites.size(); ++b)
+        bins.push_back({{"from", kPSafeBinEdges[b]},
+                        {"to", kPSafeBinEdges[b + 1]},
+                        {"sites", t.p_safe_sites[b]},
+                        {"truly_clear", t.p_safe_clear[b]}});
+    return bins;
+}
+
 json totalsJson(const ScoreTotals& t) {
     return {{"scenes", t.scenes},
             {"cells", t.cells},
@@ -136,7 +146,8 @@ json totalsJson(const ScoreTotals& t) {
             {"scenes_without_site", t.scenes_without_site},
             {"scenes_with_clear_disc", t.scenes_with_clear_disc},
             {"without_site_but_clear_disc", t.without_site_but_clear_disc},
-            {"with_site_but_no_clear_disc", t.with_site_but_no_clear_disc}};
+            {"with_site_but_no_clear_disc", t.with_site_but_no_clear_disc},
+            {"p_safe_bins", pSafeBinsJson(t)}};
 }
 
 json sceneScoreJson(const SceneScore& s, const GroundTruth& truth) {
@@ -145,6 +156,7 @@ json sceneScoreJson(const SceneScore& s, const GroundTruth& truth) {
         sites.push_back({{"rank", site.rank},
                          {"ground", {site.ground.x(), site.ground.y()}},
                          {"truly_clear", site.truth.clear()},
+                         {"p_safe", site.p_safe},
                          {"in_view", site.truth.in_view},
                          {"relief_m", site.truth.relief_m},
                          {"max_slope_deg", site.truth.max_slope_deg},
@@ -266,6 +278,15 @@ void printSuite(const EvaluateArgs& a, const AnalysisOptions& base, const TruthL
     }
     for (int k = 0; k < 2; ++k) {
         const char* name = toString(kCriteria[k]);
+        if (kCriteria[k] == Criteria::Landsite) {
+            // How often a site of each p_safe was truly clear: the probability's own check.
+            const ScoreTotals& all = run.totals[k]["all"];
+            std::printf("\n%s criteria, sites by p_safe:", name);
+            for (std::size_t b = 0; b < all.p_safe_sites.size(); ++b)
+                std::printf("%s [%g, %g%s %d (%d truly clear)", b ? ";" : "", kPSafeBinEdges[b], kPSafeBinEdges[b + 1],
+                            b + 1 == all.p_safe_sites.size() ? "]" : ")", all.p_safe_sites[b], all.p_safe_clear[b]);
+            std::printf("\n");
+        }
         const auto& lines = run.false_safe_lines[k];
         std::printf("\n%s criteria: %zu false safe sites%s\n", name, lines.size(), lines.empty() ? "" : ":");
         printList(lines, a.failures);

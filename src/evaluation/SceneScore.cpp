@@ -166,6 +166,7 @@ SceneScore SceneJudge::score(const GridAnalysis& analysis) const {
         }
     for (const LandingSite& site : analysis.sites) {
         SiteScore s = judgeSite(analysis, site.rank, site.ground);
+        s.p_safe = site.p_safe;
         if (!analysis.ground.valid) {  // no frame to place it by: its centre on its cell's plane
             s.centre = site.centroid;
             s.truth = map_.judgeDisc(map_.horizontal(s.centre), limits_);
@@ -181,7 +182,18 @@ SceneScore SceneJudge::score(const GridAnalysis& analysis) const {
     return out;
 }
 
+int pSafeBin(double p_safe) {
+    int bin = 0;
+    while (bin < 3 && p_safe >= kPSafeBinEdges[bin + 1]) ++bin;
+    return bin;
+}
+
 void ScoreTotals::add(const SceneScore& s) {
+    for (const SiteScore& site : s.sites) {
+        const int bin = pSafeBin(site.p_safe);
+        ++p_safe_sites[static_cast<std::size_t>(bin)];
+        p_safe_clear[static_cast<std::size_t>(bin)] += site.truth.clear();
+    }
     ++scenes;
     cells += s.cells;
     safe_cells += s.safe_cells;

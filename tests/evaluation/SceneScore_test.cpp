@@ -162,6 +162,33 @@ TEST(SceneScore, TotalsCountScenesWithoutSites) {
     EXPECT_DOUBLE_EQ(t.falseSafeCellRate(), 1.0 / 40);
     EXPECT_DOUBLE_EQ(t.clearFoundRate(), 0.5);
     EXPECT_DOUBLE_EQ(t.falseSafeSiteRate(), 0.0);
+    // The right site had p_safe 1: the top bin, truly clear.
+    EXPECT_EQ(t.p_safe_sites[3], 1);
+    EXPECT_EQ(t.p_safe_clear[3], 1);
+}
+
+// Sites fall in p_safe's bins by their probability, and each bin counts its truly clear ones.
+TEST(SceneScore, TotalsBinSitesByPSafe) {
+    EXPECT_EQ(pSafeBin(0.5), 0);
+    EXPECT_EQ(pSafeBin(0.99), 1);
+    EXPECT_EQ(pSafeBin(0.9989), 1);
+    EXPECT_EQ(pSafeBin(0.999), 2);
+    EXPECT_EQ(pSafeBin(0.9999), 3);
+    EXPECT_EQ(pSafeBin(1.0), 3);
+    SceneScore s;
+    s.sites.resize(3);
+    s.sites[0].p_safe = 0.995;  // truly clear
+    s.sites[0].truth.in_view = s.sites[0].truth.on_ground = s.sites[0].truth.level = true;
+    s.sites[0].truth.flat = s.sites[0].truth.margin_clear = true;
+    s.sites[1].p_safe = 0.9955;  // false safe
+    s.sites[2].p_safe = 0.99999;  // false safe
+    ScoreTotals t;
+    t.add(s);
+    EXPECT_EQ(t.p_safe_sites[1], 2);
+    EXPECT_EQ(t.p_safe_clear[1], 1);
+    EXPECT_EQ(t.p_safe_sites[2], 0);
+    EXPECT_EQ(t.p_safe_sites[3], 1);
+    EXPECT_EQ(t.p_safe_clear[3], 0);
 }
 
 // A suite family's first seeds, each analysed under its true vertical and judged against its truth.

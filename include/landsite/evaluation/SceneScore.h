@@ -2,6 +2,7 @@
 // How right one analysis of a synthetic scene is, judged against the scene's ground truth: per cell
 // (false safe ground, truly clear ground found) and per landing site (is the vehicle's disc truly
 // clear where the analysis put it). docs/accuracy.md gives the definitions and the measured rates.
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,6 +21,7 @@ struct SiteScore {
     Eigen::Vector2d ground = Eigen::Vector2d::Zero();  // the analysis's ground frame (LandingSite::ground)
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // camera frame, on the estimated ground plane
     DiscTruth truth;                                   // the vehicle's disc there
+    double p_safe = 1;                                 // what the analysis said (LandingSite::p_safe)
     bool falseSafe() const { return !truth.clear(); }
 };
 
@@ -89,6 +91,9 @@ private:
     std::vector<Eigen::Vector2d> clear_discs_;
 };
 
+inline constexpr double kPSafeBinEdges[] = {0.0, 0.99, 0.999, 0.9999, 1.0};
+int pSafeBin(double p_safe);  // the bin of ScoreTotals::p_safe_sites
+
 // Sums of scene scores: the rows of the evaluation's table.
 struct ScoreTotals {
     int scenes = 0;
@@ -102,6 +107,9 @@ struct ScoreTotals {
     int scenes_with_clear_disc = 0;
     int without_site_but_clear_disc = 0;   // "no site" said wrongly: a clear disc was there
     int with_site_but_no_clear_disc = 0;   // a site given where none could be right
+    // p_safe's reliability: sites and truly clear sites with p_safe in [0, 0.99), [0.99, 0.999),
+    // [0.999, 0.9999) and [0.9999, 1] (kPSafeBinEdges).
+    std::array<int, 4> p_safe_sites{}, p_safe_clear{};
 
     void add(const SceneScore& score);
     static double share(int part, int whole) { return whole > 0 ? double(part) / whole : 0.0; }
