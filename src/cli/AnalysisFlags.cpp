@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "landsite/core/Error.h"
+#include "landsite/io/VerticalFile.h"
 
 namespace landsite::cli {
 
@@ -38,12 +39,27 @@ std::pair<int, int> parseGrid(const std::string& text, const std::string& flag) 
     return {rows, cols};
 }
 
+AnalysisOptions AnalysisFlags::forDataSet(AnalysisOptions options, const std::string& data_set) const {
+    if (!upFromSidecar()) return options;
+    options.up = readVerticalFile(verticalFileFor(data_set));
+    options.check();
+    return options;
+}
+
+void AnalysisFlags::refuseSidecar(const std::string& command) const {
+    if (upFromSidecar())
+        throw OptionsError("--up sidecar reads each data set's .up file; " + command +
+                           " has none: give --up x,y,z or --up auto");
+}
+
 AnalysisOptions AnalysisFlags::resolve() const {
     AnalysisOptions o = options;
     std::tie(o.rows, o.cols) = parseGrid(grid);
     if (!fit.empty()) o.fit = parseFitMethod(fit);
     if (up == "auto") {
         o.up_auto = true;
+    } else if (upFromSidecar()) {
+        o.up_auto = false;  // each data set's own, by forDataSet
     } else {
         const auto u = parseNumbers(up, "--up", 3);
         o.up = Eigen::Vector3d(u[0], u[1], u[2]);
@@ -79,7 +95,9 @@ void addAnalysisFlags(CLI::App* command, AnalysisFlags& f) {
     command->add_option("--slope-confidence", o.slope_confidence,
                         "a safe cell needs slope + k * slope_sigma <= max-slope; 0 is the thesis's test")
         ->capture_default_str();
-    command->add_option("--up", f.up, "the vertical in the camera frame, x,y,z, or auto: the normal of the ground plane found in the scene")
+    command->add_option("--up", f.up,
+                        "the vertical in the camera frame, x,y,z; auto: the normal of the ground plane found in the "
+                        "scene; sidecar: each data set's SCENE.up file (an IMU's or a pose's)")
         ->capture_default_str();
     command->add_option("--criteria", f.criteria, "landsite (every test and the vehicle's disc) or thesis (slope and neighbours only)")
         ->default_str(toString(o.criteria));

@@ -13,7 +13,7 @@ namespace landsite::cli {
 struct AnalysisFlags {
     std::string grid = "30x30";
     std::string fit;  // empty: the library's default
-    std::string up = "0,0,1";  // or "auto"
+    std::string up = "0,0,1";  // or "auto", or "sidecar"
     std::string criteria;      // empty: the library's default
     std::string max_kurtosis = "off";
     AnalysisOptions options;
@@ -21,6 +21,14 @@ struct AnalysisFlags {
 
     // Turns the text flags into options and checks them (OptionsError names the flag).
     AnalysisOptions resolve() const;
+    // --up sidecar: each data set's vertical comes from its `.up` file (io/VerticalFile.h).
+    bool upFromSidecar() const { return up == "sidecar"; }
+    // `options` with the vertical of `data_set`'s sidecar under --up sidecar (InputError when it
+    // is missing or bad), else unchanged.
+    AnalysisOptions forDataSet(AnalysisOptions options, const std::string& data_set) const;
+    // For commands whose scenes have no sidecar (frames from a camera, the suite): OptionsError
+    // under --up sidecar.
+    void refuseSidecar(const std::string& command) const;
     // The same for scenes a matcher makes: its disparity noise (disparityNoisePx) unless
     // --disparity-noise was given.
     AnalysisOptions resolveFor(MatcherKind matcher) const;

@@ -133,7 +133,7 @@ void runSequence(const AnalyzeArgs& a) {
     GridAnalysis analysis;
     for (std::size_t k = 0; k < files.size(); ++k) {
         const Scene scene = readDataSet(files[k]);
-        analyzeScene(scene, options, analysis);
+        analyzeScene(scene, a.flags.forDataSet(options, files[k].string()), analysis);
         memory.add(analysis.elevation, offsets[k]);
         SequenceFrame frame;
         frame.file = files[k].filename().string();
@@ -170,8 +170,9 @@ void runAnalyze(const AnalyzeArgs& a) {
     ReportTiming timing;
     timing.load_ms = millisecondsSince(start);
 
+    const AnalysisOptions scene_options = a.flags.forDataSet(options, a.scene);
     start = std::chrono::steady_clock::now();
-    const GridAnalysis analysis = analyzeScene(scene, options);
+    const GridAnalysis analysis = analyzeScene(scene, scene_options);
     timing.analyze_ms = millisecondsSince(start);
 
     if (!a.json.empty()) writeText(a.json, makeReport(scene, analysis, timing, a.scene).dump(2) + "\n", a.force);

@@ -74,6 +74,7 @@ void runCapture(const CaptureArgs& a) {
     const SourceSpec spec = parseSourceSpec(a.source);
     const StereoOptions stereo_options = a.stereo.resolve();
     const AnalysisOptions analysis_options = a.analysis.resolveFor(stereo_options.matcher.kind);
+    a.analysis.refuseSidecar("capture");
     if (a.frames < 0) throw OptionsError("--frames must be 0 (until the source ends) or more");
     const FrameSourceOptions options = sourceOptions(a);
     if (!a.output.empty()) {

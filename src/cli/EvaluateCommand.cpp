@@ -433,6 +433,7 @@ void runTable7(const EvaluateArgs& a, const AnalysisOptions& base, const StereoO
 void runEvaluate(const EvaluateArgs& a) {
     // Every flag is checked before the first scene is made.
     const AnalysisOptions base = a.analysis.resolve();
+    a.analysis.refuseSidecar("evaluate (it gives each scene its true vertical)");
     const StereoOptions stereo = a.stereo.resolve();
     if (stereo.reference != ReferenceView::Right)
         throw OptionsError("--reference: the sim rig's truth is of the right (reference) view; use right");

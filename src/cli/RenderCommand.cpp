@@ -129,7 +129,7 @@ void runRender(const RenderArgs& a) {
     }
 
     const Scene scene = readDataSet(a.scene);
-    const GridAnalysis analysis = analyzeScene(scene, options);
+    const GridAnalysis analysis = analyzeScene(scene, a.flags.forDataSet(options, a.scene));
 
     int width = scene.width() > 0 ? scene.width() : 1024, height = scene.height() > 0 ? scene.height() : 768;
     if (!a.size.empty()) std::tie(width, height) = parseSize(a.size);

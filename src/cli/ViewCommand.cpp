@@ -41,6 +41,7 @@ void runView(const ViewArgs& a) {
     app::ViewerOptions options;
     options.scene = a.scene;
     options.analysis = a.flags.resolve();
+    a.flags.refuseSidecar("view");
     std::tie(options.width, options.height) = parseSize(a.size);
     options.output_dir = a.output_dir;
     options.report_state = a.report_state;

@@ -4,7 +4,8 @@ add_library(landsite_io STATIC
   AtomicFile.cpp
   DataSetReader.cpp
   DataSetWriter.cpp
-  ImageCodec.cpp)
+  ImageCodec.cpp
+  VerticalFile.cpp)
 target_link_libraries(landsite_io PUBLIC landsite_core PRIVATE PkgConfig::STB)
 # fast_float is header-only and the quickest float parser we have; std::from_chars is the fallback.
 if(TARGET FastFloat::fast_float)

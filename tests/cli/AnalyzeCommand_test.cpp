@@ -169,6 +169,31 @@ TEST_F(AnalyzeCommand, SynthTakesTheCameraFlagsAndChecksThem) {
     }
 }
 
+// --up sidecar: the vertical of each data set from its .up file (an IMU's): a forward-looking road
+// scene is 80 degrees off the optical axis and gets its sites; no file, or a bad one, is one line.
+TEST_F(AnalyzeCommand, TheVerticalComesFromTheDataSetsSidecar) {
+    const std::string scene = (dir_ / "road.ppm").string();
+    CommandRun run = landsite("synth --scene road --height 1.6 --camera-pitch 80 --baseline 0.54 --max-depth 20 -o " + scene);
+    ASSERT_EQ(run.status, 0) << run.out;
+    run = landsite("analyze " + scene + " --up sidecar");
+    EXPECT_EQ(run.status, 1);
+    EXPECT_NE(run.out.find("road.up: no vertical file"), std::string::npos) << run.out;
+    EXPECT_EQ(std::count(run.out.begin(), run.out.end(), '\n'), 1) << run.out;
+    std::ofstream(dir_ / "road.up") << "# the truth's, as an IMU would give it\n0 -0.984807753 -0.173648178\n";
+    run = landsite("analyze " + scene + " --up sidecar");
+    ASSERT_EQ(run.status, 0) << run.out;
+    EXPECT_NE(run.out.find("tilted 80.0 deg"), std::string::npos) << run.out;
+    EXPECT_NE(run.out.find("  1. ("), std::string::npos) << run.out;
+    std::ofstream(dir_ / "road.up") << "0 0 0\n";
+    run = landsite("analyze " + scene + " --up sidecar");
+    EXPECT_EQ(run.status, 1);
+    EXPECT_NE(run.out.find("zero length"), std::string::npos) << run.out;
+    // Camera frames have no sidecar.
+    run = landsite("capture --source sim --frames 1 --up sidecar");
+    EXPECT_EQ(run.status, 1);
+    EXPECT_NE(run.out.find("--up sidecar"), std::string::npos) << run.out;
+}
+
 TEST_F(AnalyzeCommand, BadInputGivesOneLineAndExitOne) {
     std::ofstream(dir_ / "bad.ppm") << "P6\n#time=1\n#pointcount=1000000000000\n";
     const std::string cases[] = {
