@@ -1,7 +1,8 @@
 #pragma once
 // A data set's vertical from an IMU or a pose, in a sidecar beside it: `scene.ppm` has
 // `scene.up`, a text file whose one line holds the vertical in the camera frame (x right, y down
-// the image, z along the optical axis), pointing from the ground up, of any length. `#` starts a
+// the image, z along the optical axis), of either sense (the analysis turns it toward the camera,
+// as it does --up) and any length. `#` starts a
 // comment; commas or spaces separate the numbers. docs/dataset-format.md describes it.
 #include <filesystem>
 
