@@ -18,6 +18,6 @@ add_library(landsite_app STATIC
   ViewStateJson.cpp)
 target_include_directories(landsite_app PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(landsite_app
-  PUBLIC landsite_render landsite_capture landsite_analysis landsite_io landsite_core nlohmann_json::nlohmann_json
+  PUBLIC landsite_render landsite_capture landsite_report landsite_analysis landsite_io landsite_core nlohmann_json::nlohmann_json
          Threads::Threads PkgConfig::GLFW3
   PRIVATE PkgConfig::IMGUI PkgConfig::EPOXY opencv_core opencv_imgproc ${CMAKE_DL_LIBS})

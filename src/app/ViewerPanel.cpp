@@ -12,6 +12,7 @@
 #include "landsite/app/CellSummary.h"
 #include "landsite/app/Selection.h"
 #include "landsite/render/ColorMap.h"
+#include "landsite/report/Report.h"
 
 namespace landsite::app {
 
@@ -21,6 +22,7 @@ ImVec4 toImVec4(const Rgba& c) { return {c.r, c.g, c.b, c.a}; }
 
 const ImVec4 kMutedText{0.62f, 0.66f, 0.72f, 1.0f};
 const ImVec4 kErrorText{1.0f, 0.45f, 0.40f, 1.0f};
+const ImVec4 kWarningText{1.0f, 0.80f, 0.35f, 1.0f};
 const ImVec4 kAccent{0.36f, 0.62f, 1.0f, 1.0f};
 
 // How long the newest message stays over the view.
@@ -144,6 +146,14 @@ void drawVerdictCounts(const GridAnalysis& analysis) {
     ImGui::TextColored(toImVec4(kUnknownColor), "%d unknown", unknown);
     ImGui::SameLine();
     ImGui::TextColored(kMutedText, "| %zu sites", analysis.sites.size());
+    // What the vertical is, whether to trust it, and why there is no site: the summary's lines.
+    ImGui::PushStyleColor(ImGuiCol_Text, kMutedText);
+    ImGui::TextWrapped("Ground: %s", describeGround(analysis).c_str());
+    ImGui::PopStyleColor();
+    ImGui::PushStyleColor(ImGuiCol_Text, kWarningText);
+    for (const std::string& warning : analysis.warnings) ImGui::TextWrapped("Warning: %s", warning.c_str());
+    if (analysis.sites.empty()) ImGui::TextWrapped("No landing site: %s", explainNoSite(analysis).c_str());
+    ImGui::PopStyleColor();
 }
 
 void drawAnalysisSection(ViewerSession& session, PanelState& panel) {

@@ -82,9 +82,11 @@ std::map<std::string, std::size_t> cellsByReason(const FootprintMap& f) {
     return blocked;
 }
 
-// Why the footprint map gave no site, for the operator: what blocks the roomiest place.
+}  // namespace
+
 std::string explainNoSite(const GridAnalysis& a) {
     const AnalysisOptions& o = a.options;
+    if (o.criteria == Criteria::Thesis) return "no safe cell";
     const FootprintMap& f = a.footprints;
     char text[320];
     if (!a.ground.valid) return "no ground plane found (too few cells with planes agree)";
@@ -125,6 +127,23 @@ std::string explainNoSite(const GridAnalysis& a) {
                   f.p_safe[best], f.slope_deg[best], f.slope_sigma_deg[best], o.confidence);
     return text;
 }
+
+std::string describeGround(const GridAnalysis& analysis) {
+    const GroundFrame& g = analysis.ground;
+    if (!g.valid) return "no plane found (too few cells with planes agree)";
+    char line[200];
+    std::snprintf(line, sizeof line, "camera %.2f m above it, tilted %.1f deg", g.camera_height_m, g.camera_tilt_deg);
+    std::string out = line;
+    if (analysis.elevation.points_used > 0) {
+        std::snprintf(line, sizeof line, ", %d %% of the points on it",
+                      static_cast<int>(std::lround(100.0 * analysis.ground_support)));
+        out += line;
+    }
+    if (analysis.options.up_auto) out += " (vertical from the ground plane)";
+    return out;
+}
+
+namespace {
 
 std::string formatTime(std::int64_t timestamp) {
     const std::time_t t = static_cast<std::time_t>(timestamp);
@@ -260,22 +279,11 @@ std::string formatSummary(const Scene& scene, const GridAnalysis& analysis, cons
     std::snprintf(line, sizeof line, "cells: %d safe, %d unsafe, %d unknown\n", analysis.count(Verdict::Safe),
                   analysis.count(Verdict::Unsafe), analysis.count(Verdict::Unknown));
     out += line;
-    const GroundFrame& g = analysis.ground;
-    if (g.valid) {
-        std::snprintf(line, sizeof line, "ground: camera %.2f m above it, tilted %.1f deg%s\n", g.camera_height_m,
-                      g.camera_tilt_deg, o.up_auto ? " (vertical from the ground plane)" : "");
-        out += line;
-    } else {
-        out += "ground: no plane found (too few cells with planes agree)\n";
-    }
+    out += "ground: " + describeGround(analysis) + "\n";
     for (const std::string& warning : analysis.warnings) out += "warning: " + warning + "\n";
     const int shown = std::min<int>(top_sites, static_cast<int>(analysis.sites.size()));
     if (shown == 0) {
-        if (o.criteria == Criteria::Thesis) {
-            out += "no landing site: no safe cell\n";
-        } else {
-            out += "no landing site: " + explainNoSite(analysis) + "\n";
-        }
+        out += "no landing site: " + explainNoSite(analysis) + "\n";
     } else {
         out += "top landing sites (ground u, v from the point below the camera, metres):\n";
         for (int k = 0; k < shown; ++k) {

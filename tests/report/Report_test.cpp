@@ -173,5 +173,33 @@ TEST(Report, SummarySaysWhenThereIsNoSite) {
     EXPECT_NE(text.find("no landing site"), std::string::npos) << text;
 }
 
+// The ground's line names the camera's height, its tilt and the ground's support; under --up auto
+// where the vertical came from; without a plane, that there is none.
+TEST(Report, TheGroundsLineGivesItsTiltAndSupport) {
+    GridAnalysis a = twoByTwo();
+    a.ground.camera_tilt_deg = 12.34;
+    a.ground_support = 0.916;
+    a.elevation.points_used = 100;
+    EXPECT_EQ(describeGround(a), "camera 2.44 m above it, tilted 12.3 deg, 92 % of the points on it");
+    a.options.up_auto = true;
+    EXPECT_NE(describeGround(a).find("(vertical from the ground plane)"), std::string::npos);
+    EXPECT_NE(formatSummary(smallScene(), a, {}, "scene.ppm").find("92 % of the points on it"), std::string::npos);
+    a.elevation.points_used = 0;  // no map (the thesis's criteria): no support to give
+    EXPECT_EQ(describeGround(a).find("%"), std::string::npos);
+    a.ground.valid = false;
+    EXPECT_EQ(describeGround(a), "no plane found (too few cells with planes agree)");
+}
+
+TEST(Report, NoSiteSaysWhyForEitherCriteria) {
+    GridAnalysis a = twoByTwo();
+    a.sites.clear();
+    a.options.criteria = Criteria::Thesis;
+    EXPECT_EQ(explainNoSite(a), "no safe cell");
+    a.options.criteria = Criteria::Landsite;
+    EXPECT_EQ(explainNoSite(a), "no point falls on the ground map");  // a ground, but no footprints
+    a.ground.valid = false;
+    EXPECT_NE(explainNoSite(a).find("no ground plane found"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace landsite

@@ -23,6 +23,15 @@ nlohmann::json makeReport(const Scene& scene, const GridAnalysis& analysis,
 // One line per cell, row-major, with a header line; empty fields where a cell has no plane.
 std::string formatCellsCsv(const GridAnalysis& analysis);
 
+// The ground found, for a person: "camera 2.44 m above it, tilted 0.0 deg, 92 % of the points on
+// it" (and " (vertical from the ground plane)" under --up auto), or "no plane found (...)".
+std::string describeGround(const GridAnalysis& analysis);
+
+// Why there is no landing site, for a person: what blocks the roomiest place of the footprint map
+// ("every disc of 0.50 m radius with clear ground has an obstruction within the margin (...)"),
+// or "no safe cell" under the thesis's criteria.
+std::string explainNoSite(const GridAnalysis& analysis);
+
 // A few lines for a person: verdict counts, the top sites with their ground coordinates, timings.
 std::string formatSummary(const Scene& scene, const GridAnalysis& analysis,
                           const ReportTiming& timing, const std::string& scene_path,
