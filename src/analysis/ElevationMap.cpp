@@ -141,6 +141,7 @@ void buildElevationMap(const Scene& scene, const GroundFrame& frame, const Depth
     const std::size_t n = scene.points.size();
     if (!frame.valid || n == 0 || !(options.resolution_m > 0) || !(noise.focal_baseline_pxm > 0)) {
         map.count.clear();
+        map.point_cell.clear();
         return;
     }
     const double res = options.resolution_m;
@@ -162,6 +163,7 @@ void buildElevationMap(const Scene& scene, const GroundFrame& frame, const Depth
     }
     if (us.empty()) {
         map.count.clear();
+        map.point_cell.clear();
         return;
     }
     auto range = [&](std::vector<double>& values) {
@@ -200,13 +202,15 @@ void buildElevationMap(const Scene& scene, const GroundFrame& frame, const Depth
     const double noise_scale = noise.disparity_sigma_px / noise.focal_baseline_pxm;
     const double inv_scale2 = 1.0 / (noise_scale * noise_scale);
     std::size_t used = 0;
-    for (const Point& p : scene.points) {
+    map.point_cell.assign(n, -1);
+    for (std::size_t index = 0; index < n; ++index) {
+        const Point& p = scene.points[index];
         if (!usable(p)) continue;
         const Eigen::Vector3d x(p.x, p.y, p.z);
-        const double height = frame.heightOf(x);
-        if (!(height <= options.max_height_m)) continue;
         const std::ptrdiff_t k = rasterIndexAt(origin, inv_res, w, h, frame.toGround(x));
-        if (k < 0) continue;
+        map.point_cell[index] = static_cast<std::int32_t>(k);
+        const double height = frame.heightOf(x);
+        if (k < 0 || !(height <= options.max_height_m)) continue;
         ColumnSums& s = sums[static_cast<std::size_t>(k)];
         // w = 1 / sigma_z^2 with sigma_z = z^2 sigma_d / (f B).
         const double z2 = static_cast<double>(p.z) * p.z;

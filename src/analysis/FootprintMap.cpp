@@ -202,24 +202,31 @@ void evaluateFootprints(const ElevationMap& map, const AnalysisOptions& options,
     for (double limit = obstacle; limit > uneven; limit *= 0.5) limits.push_back(limit);
     limits.push_back(uneven);
     limits.push_back(uneven);  // once more at the last limit: the plane has moved since
+    // A pass that changes no cell's side leaves the next fit as it is: it is not made again.
+    bool refit = true;
     for (std::size_t pass = 0;; ++pass) {
-        summedMoments(map, inlier, table);
-        for (int y = 0; y < h; ++y)
-            for (int x = 0; x < w; ++x) {
-                const int x0 = std::max(0, x - k), x1 = std::min(w - 1, x + k);
-                const int y0 = std::max(0, y - k), y1 = std::min(h - 1, y + k);
-                planes[map.index(x, y)] = fitWindow(windowSum(table, w, x0, y0, x1, y1), x, y, min_cells);
-            }
+        if (refit) {
+            summedMoments(map, inlier, table);
+            for (int y = 0; y < h; ++y)
+                for (int x = 0; x < w; ++x) {
+                    const int x0 = std::max(0, x - k), x1 = std::min(w - 1, x + k);
+                    const int y0 = std::max(0, y - k), y1 = std::min(h - 1, y + k);
+                    planes[map.index(x, y)] = fitWindow(windowSum(table, w, x0, y0, x1, y1), x, y, min_cells);
+                }
+        }
         if (pass == limits.size()) break;
+        refit = false;
         for (std::size_t c = 0; c < n; ++c) {
             if (!map.known(c)) continue;
-            if (!planes[c].ok) {
-                inlier[c] = 1;
-                continue;
+            std::uint8_t side = 1;
+            if (planes[c].ok) {
+                const double e = map.mean_m[c] - planes[c].height;
+                const double sigma =
+                    std::sqrt(double(map.mean_sigma_m[c]) * map.mean_sigma_m[c] + planes[c].height_var);
+                side = std::abs(e) <= std::max(limits[pass], 3.0 * sigma) ? 1 : 0;
             }
-            const double e = map.mean_m[c] - planes[c].height;
-            const double sigma = std::sqrt(double(map.mean_sigma_m[c]) * map.mean_sigma_m[c] + planes[c].height_var);
-            inlier[c] = std::abs(e) <= std::max(limits[pass], 3.0 * sigma) ? 1 : 0;
+            refit = refit || side != inlier[c];
+            inlier[c] = side;
         }
     }
 

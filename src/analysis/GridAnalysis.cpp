@@ -290,12 +290,14 @@ void markMapHazards(const Scene& scene, const GridBinning& binning, const Ground
         }
     const Eigen::Vector2d origin = map.origin;
     const double inv_res = 1.0 / map.resolution_m;
+    const bool indexed = map.point_cell.size() == scene.points.size();  // built from these points
     for (std::size_t k = 0; k < scene.points.size(); ++k) {
         const int cell = binning.cellIndexOf(k);
         if (cell < 0 || cells[static_cast<std::size_t>(cell)].verdict != Verdict::Safe) continue;
         const Point& p = scene.points[k];
         const std::ptrdiff_t at =
-            rasterIndexAt(origin, inv_res, map.width, map.height, frame.toGround(Vector3d(p.x, p.y, p.z)));
+            indexed ? map.point_cell[k]
+                    : rasterIndexAt(origin, inv_res, map.width, map.height, frame.toGround(Vector3d(p.x, p.y, p.z)));
         if (at < 0) continue;
         if (near_hazard[static_cast<std::size_t>(at)]) {
             CellResult& c = cells[static_cast<std::size_t>(cell)];

@@ -67,6 +67,10 @@ struct ElevationMap {
     // The camera and image the map was seen with (camera.valid false when none was given).
     PinholeModel camera;
     int image_width = 0, image_height = 0;
+    // Per point of the scene the map was built from, the cell under it (-1: off the map, or not
+    // a usable point), whether or not the point counts in the column (above max_height it does
+    // not): what the cells' pass over the same points reads instead of projecting them again.
+    std::vector<std::int32_t> point_cell;
     std::size_t points_used = 0;       // points that fell on the map
     std::size_t points_dropped = 0;    // points off it (beyond its extent, or above max_height)
 
