@@ -8,9 +8,6 @@
 namespace landsite {
 namespace {
 
-// The largest grid side: beyond it a 640 x 480 image has cells of less than a pixel.
-constexpr int kMaxGridSide = 1000;
-
 [[noreturn]] void fail(const std::string& flag, const std::string& rule, double got) {
     std::ostringstream message;
     message << flag << " must be " << rule << ", got " << got;

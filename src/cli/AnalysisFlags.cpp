@@ -29,14 +29,24 @@ std::vector<double> parseNumbers(const std::string& text, const std::string& fla
     return values;
 }
 
+std::pair<int, int> parseIntPair(const std::string& text, const std::string& flag, const std::string& separators,
+                                 long long lo, long long hi, const std::string& form) {
+    const auto fail = [&] { return OptionsError(flag + ": expected " + form + ", got '" + text + "'"); };
+    const char* p = text.data();
+    const char* end = p + text.size();
+    long long a = 0, b = 0;
+    auto [after_a, ec_a] = std::from_chars(p, end, a);
+    if (ec_a != std::errc() || after_a == end || separators.find(*after_a) == std::string::npos) throw fail();
+    auto [after_b, ec_b] = std::from_chars(after_a + 1, end, b);
+    if (ec_b != std::errc() || after_b != end) throw fail();  // out of range, or more after it
+    if (a < lo || a > hi || b < lo || b > hi)
+        throw OptionsError(flag + ": each of the two numbers must be " + std::to_string(lo) + " to " + std::to_string(hi) +
+                           ", got '" + text + "'");
+    return {static_cast<int>(a), static_cast<int>(b)};
+}
+
 std::pair<int, int> parseGrid(const std::string& text, const std::string& flag) {
-    int rows = 0, cols = 0;
-    char sep = 0;
-    char rest = 0;
-    if (std::sscanf(text.c_str(), "%d%c%d%c", &rows, &sep, &cols, &rest) != 3 ||
-        (sep != 'x' && sep != 'X' && sep != ',' && sep != ' '))
-        throw OptionsError(flag + ": expected ROWSxCOLS such as 30x30, got '" + text + "'");
-    return {rows, cols};
+    return parseIntPair(text, flag, "xX, ", 1, kMaxGridSide, "ROWSxCOLS such as 30x30");
 }
 
 AnalysisOptions AnalysisFlags::forDataSet(AnalysisOptions options, const std::string& data_set) const {

@@ -40,7 +40,13 @@ void addAnalysisFlags(CLI::App* command, AnalysisFlags& flags);
 // Throws OptionsError naming `flag`.
 std::vector<double> parseNumbers(const std::string& text, const std::string& flag, std::size_t count = 0);
 
-// "RxC" (also "R,C" or "R C") -> rows, cols; throws OptionsError naming `flag`.
+// "AxB" (with `separators` between the two) -> (A, B): two whole numbers, each within [lo, hi],
+// never wrapped. Throws OptionsError naming `flag` and the form (`form`, e.g. "ROWSxCOLS such as
+// 30x30") with what was given.
+std::pair<int, int> parseIntPair(const std::string& text, const std::string& flag, const std::string& separators,
+                                 long long lo, long long hi, const std::string& form);
+
+// "RxC" (also "R,C" or "R C") -> rows, cols, each 1 to kMaxGridSide; throws OptionsError naming `flag`.
 std::pair<int, int> parseGrid(const std::string& text, const std::string& flag = "--grid");
 
 }  // namespace landsite::cli

@@ -19,6 +19,7 @@
 #include "landsite/capture/ReplayFrameSource.h"
 #include "landsite/core/Error.h"
 #include "landsite/io/AtomicFile.h"
+#include "landsite/io/InputFile.h"
 #include "landsite/io/DataSet.h"
 #include "landsite/report/Overlay.h"
 #include "landsite/report/Report.h"
@@ -78,6 +79,7 @@ std::vector<fs::path> listSequence(const std::string& dir) {
 // --poses FILE: one line per frame, in frame order, "u v" (or "u,v"): where that frame's ground
 // origin lies in the first frame's ground coordinates, metres. '#' starts a comment.
 std::vector<Eigen::Vector2d> readPoses(const std::string& path, std::size_t frames) {
+    requireRegularFile(path, "a poses file");
     std::ifstream in(path);
     if (!in) throw InputError(path + ": cannot read the poses file");
     std::vector<Eigen::Vector2d> offsets;

@@ -12,6 +12,7 @@
 #include "Commands.h"
 #include "landsite/capture/ReplayFrameSource.h"
 #include "landsite/core/Error.h"
+#include "landsite/io/InputFile.h"
 #include "landsite/stereo/ChessboardCalibration.h"
 #include "landsite/stereo/ImageFile.h"
 
@@ -30,6 +31,7 @@ struct CalibrateArgs {
 
 // An OpenCV image list (stereo_calib.xml): names in pairs, left then right, relative to the file.
 std::vector<std::pair<fs::path, fs::path>> readImageList(const fs::path& list) {
+    requireRegularFile(list, "an image list");
     cv::FileStorage fs;
     try {
         fs.open(list.string(), cv::FileStorage::READ);

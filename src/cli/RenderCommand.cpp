@@ -79,13 +79,7 @@ ViewMode parseView(const std::string& text) {
 }
 
 std::pair<int, int> parseSize(const std::string& text) {
-    int w = 0, h = 0;
-    char sep = 0, rest = 0;
-    if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &sep, &h, &rest) != 3 || (sep != 'x' && sep != 'X') ||
-        w < 1 || h < 1 || w > 16384 || h > 16384)
-        throw OptionsError("--size: expected WIDTHxHEIGHT from 1x1 to 16384x16384 such as 1024x768, got '" +
-                           text + "'");
-    return {w, h};
+    return parseIntPair(text, "--size", "xX", 1, 16384, "WIDTHxHEIGHT from 1x1 to 16384x16384 such as 1024x768");
 }
 
 std::string formatPose(const CameraPose& p) {

@@ -30,11 +30,8 @@ struct ViewArgs {
 
 // "1400x860" -> (1400, 860); the range is ViewerOptions::check's.
 std::pair<int, int> parseSize(const std::string& text) {
-    int width = 0, height = 0;
-    char sep = 0, rest = 0;
-    if (std::sscanf(text.c_str(), "%d%c%d%c", &width, &sep, &height, &rest) != 3 || (sep != 'x' && sep != 'X'))
-        throw OptionsError("--size: expected WIDTHxHEIGHT such as 1400x860, got '" + text + "'");
-    return {width, height};
+    // The range is ViewerOptions::check's to judge; here only what fits an int.
+    return parseIntPair(text, "--size", "xX", -2147483647LL - 1, 2147483647LL, "WIDTHxHEIGHT such as 1400x860");
 }
 
 void runView(const ViewArgs& a) {

@@ -6,7 +6,7 @@
 #include "landsite/core/Error.h"
 
 int main(int argc, char** argv) {
-    CLI::App app{"landsite: where a VTOL drone can land, from a stereo point cloud"};
+    CLI::App app{"landsite: where a VTOL drone can land, from a stereo point cloud", "landsite"};
     app.set_version_flag("--version", LANDSITE_VERSION);
     app.require_subcommand(1);
     landsite::cli::addAnalyzeCommand(app);
@@ -18,10 +18,18 @@ int main(int argc, char** argv) {
     landsite::cli::addCaptureCommand(app);
     landsite::cli::addDevicesCommand(app);
     landsite::cli::addEvaluateCommand(app);
+    if (argc == 1) {  // nothing asked: what can be asked
+        std::fputs(app.help().c_str(), stdout);
+        return 1;
+    }
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        return app.exit(e);
+        // --help and --version are not errors: CLI11 prints them. Every other argument error is one
+        // line with the prefix and exit status 1, like every other error.
+        if (e.get_exit_code() == 0) return app.exit(e);
+        std::fprintf(stderr, "landsite: error: %s (landsite COMMAND --help lists the options)\n", e.what());
+        return 1;
     } catch (const landsite::Error& e) {
         std::fprintf(stderr, "landsite: error: %s\n", e.what());
         return 1;

@@ -27,6 +27,7 @@
 #endif
 
 #include "landsite/core/Error.h"
+#include "landsite/io/InputFile.h"
 #include "landsite/io/DataSet.h"
 
 namespace landsite {
@@ -421,7 +422,9 @@ Scene parseDataSet(const char* data, std::size_t size, const std::string& name) 
 
 Scene readDataSet(const std::filesystem::path& path) {
     const std::string name = path.string();
-    FileDescriptor file{::open(path.c_str(), O_RDONLY | O_CLOEXEC)};
+    requireRegularFile(path, "a data set file");
+    // Non-blocking, should the path have become a FIFO since: a regular file reads the same.
+    FileDescriptor file{::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK)};
     if (file.fd < 0) {
         if (errno == ENOENT) throw InputError(name + ": no such file");
         throw InputError(name + ": cannot open: " + std::strerror(errno));
@@ -429,7 +432,7 @@ Scene readDataSet(const std::filesystem::path& path) {
     struct stat info {};
     if (::fstat(file.fd, &info) != 0)
         throw InputError(name + ": cannot read: " + std::strerror(errno));
-    if (S_ISDIR(info.st_mode)) throw InputError(name + ": is a directory, not a data set file");
+    if (S_ISDIR(info.st_mode)) throw InputError(name + ": is a folder, not a data set file");
     if (!S_ISREG(info.st_mode)) throw InputError(name + ": is not a regular file");
 
     const auto size = static_cast<std::size_t>(info.st_size);

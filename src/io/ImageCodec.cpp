@@ -8,6 +8,7 @@
 #include <stb_image_write.h>
 
 #include "landsite/core/Error.h"
+#include "landsite/io/InputFile.h"
 
 namespace landsite {
 namespace {
@@ -44,9 +45,7 @@ DecodedImage decodeImage(const std::uint8_t* data, std::size_t size, const std::
 }
 
 DecodedImage decodeImageFile(const std::filesystem::path& path) {
-    std::error_code ec;
-    if (!std::filesystem::exists(path, ec)) throw InputError(path.string() + ": no such file");
-    if (std::filesystem::is_directory(path, ec)) throw InputError(path.string() + ": is a folder, not an image");
+    requireRegularFile(path, "an image");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path.string() + ": cannot be read");
     const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "landsite/core/Error.h"
+#include "landsite/io/InputFile.h"
 
 namespace landsite {
 
@@ -16,8 +17,12 @@ std::filesystem::path verticalFileFor(const std::filesystem::path& data_set) {
 }
 
 Eigen::Vector3d readVerticalFile(const std::filesystem::path& path) {
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec))
+        throw InputError(path.string() + ": no vertical file (its data set's --up sidecar)");
+    requireRegularFile(path, "a vertical file");
     std::ifstream in(path);
-    if (!in) throw InputError(path.string() + ": no vertical file (its data set's --up sidecar)");
+    if (!in) throw InputError(path.string() + ": cannot be read");
     std::string line;
     for (int number = 1; std::getline(in, line); ++number) {
         line = line.substr(0, line.find('#'));

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "landsite/core/Error.h"
+#include "landsite/io/InputFile.h"
 
 namespace landsite {
 namespace {
@@ -79,6 +80,7 @@ cv::Mat parsePfm(const std::string& bytes, const std::string& name) {
 }
 
 cv::Mat readPfm(const std::filesystem::path& path) {
+    requireRegularFile(path, "a PFM file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path.string() + ": cannot be read (no such file?)");
     std::ostringstream s;

@@ -11,6 +11,7 @@
 #include <opencv2/calib3d.hpp>
 
 #include "landsite/core/Error.h"
+#include "landsite/io/InputFile.h"
 #include "landsite/io/AtomicFile.h"
 
 namespace landsite {
@@ -260,9 +261,7 @@ StereoCalibration parseFileStorage(const std::string& text, const std::string& n
 }
 
 std::string readText(const std::filesystem::path& path) {
-    std::error_code ec;
-    if (!std::filesystem::exists(path, ec)) throw InputError(path.string() + ": no such file");
-    if (std::filesystem::is_directory(path, ec)) throw InputError(path.string() + ": is a folder, not a calibration file");
+    requireRegularFile(path, "a calibration file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path.string() + ": cannot be read");
     std::ostringstream s;

@@ -1,6 +1,7 @@
 // The landsite executable as a script or a supervisor runs it: exit codes, one-line errors, the
 // report on stdout, and outputs that are never overwritten silently.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <array>
@@ -194,6 +195,58 @@ TEST_F(AnalyzeCommand, TheVerticalComesFromTheDataSetsSidecar) {
     EXPECT_NE(run.out.find("--up sidecar"), std::string::npos) << run.out;
 }
 
+// A FIFO with no writer would block open() for ever: every input a user names is refused at once
+// when it is not a regular file (issue 13).
+TEST_F(AnalyzeCommand, FifosAreRefusedNotWaitedOn) {
+    const fs::path pipe = dir_ / "pipe.ppm";
+    ASSERT_EQ(::mkfifo(pipe.c_str(), 0600), 0);
+    fs::copy_file(kScene, dir_ / "scene.ppm");
+    ASSERT_EQ(::mkfifo((dir_ / "scene.up").c_str(), 0600), 0);
+    fs::create_directory(dir_ / "descent");
+    fs::copy_file(kScene, dir_ / "descent" / "1.ppm");
+    const fs::path calib = dir_ / "calib.txt";
+    std::ofstream(calib) << "cam0=[500 0 100; 0 500 60; 0 0 1]\ncam1=[500 0 100; 0 500 60; 0 0 1]\nbaseline=100\n"
+                            "width=200\nheight=120\n";
+    const std::string p = pipe.string();
+    const std::string cases[] = {
+        "analyze " + p,
+        "analyze " + (dir_ / "scene.ppm").string() + " --up sidecar",
+        "analyze --sequence " + (dir_ / "descent").string() + " --poses " + p,
+        "stereo " + p + " " + p + " --calib " + calib.string() + " -o " + (dir_ / "out.ppm").string(),
+        "stereo " + kScene + " " + kScene + " --calib " + p + " -o " + (dir_ / "out.ppm").string(),
+        "calibrate " + p + " -o " + (dir_ / "calib.yml").string(),
+    };
+    for (const std::string& args : cases) {
+        const CommandRun run = landsite(args, 20);
+        EXPECT_EQ(run.status, 1) << args << "\n" << run.out;  // 124: it waited on the FIFO
+        EXPECT_NE(run.out.find("FIFO"), std::string::npos) << args << "\n" << run.out;
+        EXPECT_EQ(std::count(run.out.begin(), run.out.end(), '\n'), 1) << args << "\n" << run.out;
+    }
+}
+
+// The argument parser's own errors read like every other: one line, the prefix, exit status 1
+// (they were CLI11's two lines and exit codes 104 to 114); --help and --version still exit 0.
+TEST_F(AnalyzeCommand, ArgumentErrorsAreOneLineAndExitOne) {
+    const std::string cases[] = {
+        "analyze " + kScene + " --min-points 99999999999",  // range-checked, never wrapped
+        "evaluate --seeds 4294967297",
+        "analyze " + kScene + " --no-such-flag",
+        "stereo a.png b.png",  // --calib is required
+        "no-such-command",
+    };
+    for (const std::string& args : cases) {
+        const CommandRun run = landsite(args);
+        EXPECT_EQ(run.status, 1) << args << "\n" << run.out;
+        EXPECT_EQ(run.out.rfind("landsite: error: ", 0), 0u) << args << "\n" << run.out;
+        EXPECT_EQ(std::count(run.out.begin(), run.out.end(), '\n'), 1) << args << "\n" << run.out;
+    }
+    EXPECT_EQ(landsite("analyze --help").status, 0);
+    EXPECT_EQ(landsite("--version").status, 0);
+    const CommandRun bare = landsite("");
+    EXPECT_EQ(bare.status, 1);
+    EXPECT_NE(bare.out.find("Usage: landsite"), std::string::npos) << bare.out;
+}
+
 TEST_F(AnalyzeCommand, BadInputGivesOneLineAndExitOne) {
     std::ofstream(dir_ / "bad.ppm") << "P6\n#time=1\n#pointcount=1000000000000\n";
     const std::string cases[] = {
@@ -202,6 +255,10 @@ TEST_F(AnalyzeCommand, BadInputGivesOneLineAndExitOne) {
         "analyze " + dir_.string(),
         "analyze " + kScene + " --grid 0x30",
         "analyze " + kScene + " --grid banana",
+        "analyze " + kScene + " --grid 4294967326x30",  // wrapped to 30x30 by sscanf once
+        "analyze " + kScene + " --grid 99999999999x1",
+        "analyze " + kScene + " --grid 30x30x30",
+        "render " + kScene + " --size 99999999999x1 -o " + (dir_ / "r.png").string(),
         "analyze " + kScene + " --fit magic",
         "analyze " + kScene + " --up 0,0,0",
         "analyze " + kScene + " --max-slope -3",
@@ -212,6 +269,8 @@ TEST_F(AnalyzeCommand, BadInputGivesOneLineAndExitOne) {
         EXPECT_EQ(run.out.rfind("landsite: error: ", 0), 0u) << args << "\n" << run.out;
         EXPECT_EQ(std::count(run.out.begin(), run.out.end(), '\n'), 1) << args << "\n" << run.out;
     }
+    // A number too large for the grid is named as given, never wrapped.
+    EXPECT_NE(landsite("analyze " + kScene + " --grid 99999999999x1").out.find("'99999999999x1'"), std::string::npos);
 }
 
 }  // namespace

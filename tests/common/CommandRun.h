@@ -14,8 +14,11 @@ struct CommandRun {
     std::string out;  // stdout and stderr together
 };
 
-inline CommandRun landsite(const std::string& args) {
-    const std::string command = std::string(LANDSITE_BINARY_DIR) + "/landsite " + args + " 2>&1";
+// `landsite ARGS` with stdout and stderr; with `seconds` > 0 it is killed after that long
+// (timeout(1), status 124): for inputs that must not make it wait.
+inline CommandRun landsite(const std::string& args, int seconds = 0) {
+    const std::string prefix = seconds > 0 ? "timeout " + std::to_string(seconds) + " " : std::string();
+    const std::string command = prefix + std::string(LANDSITE_BINARY_DIR) + "/landsite " + args + " 2>&1";
     CommandRun run;
     FILE* pipe = popen(command.c_str(), "r");
     if (!pipe) return run;

@@ -428,7 +428,7 @@ TEST(ReadDataSet, RefusesADirectory) {
         FAIL() << "no error";
     } catch (const InputError& error) {
         EXPECT_EQ(std::string(error.what()),
-                  folder.path().string() + ": is a directory, not a data set file");
+                  folder.path().string() + ": is a folder, not a data set file");
     }
 }
 

@@ -28,6 +28,9 @@ const char* toString(Criteria criteria);
 Criteria parseCriteria(const std::string& text);  // "landsite" | "thesis"; throws OptionsError
 
 // Every limit of the analysis, with the defaults documented in docs/analysis.md.
+// The largest grid side: beyond it a 640 x 480 image has cells of less than a pixel.
+inline constexpr int kMaxGridSide = 1000;
+
 struct AnalysisOptions {
     int rows = 30;  // the thesis divided every image into 30 x 30 cells
     int cols = 30;
