@@ -20,6 +20,7 @@
 #include "landsite/core/Error.h"
 #include "landsite/io/AtomicFile.h"
 #include "landsite/io/InputFile.h"
+#include "landsite/io/VerticalFile.h"
 #include "landsite/io/DataSet.h"
 #include "landsite/report/Overlay.h"
 #include "landsite/report/Report.h"
@@ -115,6 +116,11 @@ void runSequence(const AnalyzeArgs& a) {
     if (!a.memory_threshold.empty())
         throw OptionsError("--memory-threshold is gone: the memory fuses heights now, and a remembered site, like a "
                            "frame's, needs p_safe of at least --confidence");
+    {
+        const NamedPath inputs[] = {{"--poses", a.poses}};
+        const NamedPath outputs[] = {{"--json", a.json}};
+        checkOutputsApart(inputs, outputs);
+    }
     if (options.criteria != Criteria::Landsite)
         throw OptionsError("--sequence needs landsite's criteria: its memory fuses elevation maps, which --criteria "
                            "thesis does not build");
@@ -166,6 +172,11 @@ void runAnalyze(const AnalyzeArgs& a) {
     if (a.scene.empty()) throw OptionsError("analyze needs a scene (a .ppm data set) or --sequence DIR");
     if (!a.poses.empty()) throw OptionsError("--poses needs --sequence DIR");
     const AnalysisOptions options = a.flags.resolve();  // bad flags fail before any work
+    const std::string sidecar = a.flags.upFromSidecar() ? verticalFileFor(a.scene).string() : std::string();
+    const NamedPath inputs[] = {{"scene", a.scene}, {"--up sidecar", sidecar}};
+    const NamedPath outputs[] = {{"--json", a.json}, {"--csv", a.csv}, {"--overlay", a.overlay},
+                                 {"--overlay-ppm", a.overlay_ppm}};
+    checkOutputsApart(inputs, outputs);
 
     auto start = std::chrono::steady_clock::now();
     const Scene scene = readDataSet(a.scene);

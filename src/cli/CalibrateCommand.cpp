@@ -69,6 +69,10 @@ void runCalibrate(const CalibrateArgs& a) {
     std::tie(options.board.width, options.board.height) = parseGrid(a.board, "--board");
     options.square = a.square;
     options.check();
+    std::vector<NamedPath> inputs;
+    for (const std::string& in : a.inputs) inputs.push_back({"input", in});
+    const NamedPath outputs[] = {{"-o", a.output}};
+    checkOutputsApart(inputs, outputs);
     if (!a.force && fs::exists(a.output)) throw InputError(a.output + " exists; add --force to replace it");
 
     std::vector<ChessboardPair> pairs;

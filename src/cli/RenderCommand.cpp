@@ -16,6 +16,7 @@
 #include "Commands.h"
 #include "landsite/analysis/GridAnalysis.h"
 #include "landsite/core/Error.h"
+#include "landsite/io/InputFile.h"
 #include "landsite/headless/OffscreenContext.h"
 #include "landsite/io/DataSet.h"
 #include "landsite/render/Camera.h"
@@ -96,6 +97,11 @@ void runRender(const RenderArgs& a) {
     // Everything the user typed is checked before the scene is read or a context is made.
     const AnalysisOptions options = a.flags.resolve();
     if (a.output.empty() && a.bench <= 0) throw OptionsError("-o/--output: where should the PNG go?");
+    {
+        const NamedPath inputs[] = {{"scene", a.scene}};
+        const NamedPath outputs[] = {{"-o", a.output}};
+        checkOutputsApart(inputs, outputs);
+    }
     if (!a.output.empty() && !a.force && std::filesystem::exists(a.output))
         throw InputError(a.output + " exists; pass --force to replace it");
     if (a.bench < 0) throw OptionsError("--bench: expected a number of frames, got " + std::to_string(a.bench));

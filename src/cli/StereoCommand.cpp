@@ -10,6 +10,7 @@
 #include "Commands.h"
 #include "StereoFlags.h"
 #include "landsite/core/Error.h"
+#include "landsite/io/InputFile.h"
 #include "landsite/io/AtomicFile.h"
 #include "landsite/io/DataSet.h"
 #include "landsite/stereo/DisparityScores.h"
@@ -48,6 +49,10 @@ void runStereo(const StereoArgs& a) {
     if (!a.truth.empty() && options.reference != ReferenceView::Left)
         throw OptionsError("--truth: Middlebury's disp0GT is the left view's; add --reference left");
     if (!a.mask.empty() && a.truth.empty()) throw OptionsError("--mask needs --truth");
+    const NamedPath inputs[] = {{"left image", a.left}, {"right image", a.right}, {"--calib", a.calib},
+                                {"--truth", a.truth}, {"--mask", a.mask}};
+    const NamedPath outputs[] = {{"-o", a.output}, {"--disparity", a.disparity}};
+    checkOutputsApart(inputs, outputs);
     refuseExisting(a.output, a.force, "-o");
     refuseExisting(a.disparity, a.force, "--disparity");
 

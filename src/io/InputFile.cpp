@@ -27,3 +27,35 @@ void requireRegularFile(const std::filesystem::path& path, const std::string& wh
 }
 
 }  // namespace landsite
+
+namespace landsite {
+namespace {
+
+bool sameFile(const std::string& a, const std::string& b) {
+    namespace fs = std::filesystem;
+    if (a == "-" || b == "-") return a == b;
+    std::error_code ec;
+    if (fs::exists(a, ec) && fs::exists(b, ec)) return fs::equivalent(a, b, ec);
+    const fs::path x = fs::weakly_canonical(fs::absolute(a, ec), ec);
+    const fs::path y = fs::weakly_canonical(fs::absolute(b, ec), ec);
+    return x == y;
+}
+
+}  // namespace
+
+void checkOutputsApart(std::span<const NamedPath> inputs, std::span<const NamedPath> outputs) {
+    for (std::size_t k = 0; k < outputs.size(); ++k) {
+        const NamedPath& out = outputs[k];
+        if (out.path.empty()) continue;
+        for (const NamedPath& in : inputs)
+            if (!in.path.empty() && sameFile(out.path, in.path))
+                throw OptionsError(out.flag + " " + out.path + " is the " + in.flag +
+                                   " it reads: choose another path (--force never replaces an input)");
+        for (std::size_t j = 0; j < k; ++j)
+            if (!outputs[j].path.empty() && sameFile(out.path, outputs[j].path))
+                throw OptionsError(outputs[j].flag + " and " + out.flag + " would both write " +
+                                   (out.path == "-" ? std::string("to stdout") : out.path) + ": give each its own path");
+    }
+}
+
+}  // namespace landsite

@@ -247,6 +247,36 @@ TEST_F(AnalyzeCommand, ArgumentErrorsAreOneLineAndExitOne) {
     EXPECT_NE(bare.out.find("Usage: landsite"), std::string::npos) << bare.out;
 }
 
+// --force replaces an output, never an input, and two outputs never share a file (issue 13, item 6):
+// each such request is refused before any work, and every file is left as it was.
+TEST_F(AnalyzeCommand, OutputsNeverReplaceInputsOrEachOther) {
+    const fs::path scene = dir_ / "scene.ppm";
+    fs::copy_file(kScene, scene);
+    const auto before = fs::file_size(scene);
+    const std::string s = scene.string(), out = (dir_ / "x.out").string();
+    fs::create_symlink(scene, dir_ / "alias.ppm");
+    const std::string cases[] = {
+        "analyze " + s + " --overlay-ppm " + s + " --force",
+        "analyze " + s + " --json " + (dir_ / "alias.ppm").string() + " --force",  // the same file by a link
+        "analyze " + s + " --json " + out + " --csv " + out + " --force",
+        "analyze " + s + " --json - --csv -",
+        "render " + s + " -o " + s + " --force",
+        "stereo " + kScene + " " + s + " --calib " + kScene + " -o " + s + " --force",
+        "calibrate " + s + " " + kScene + " -o " + s + " --force",
+    };
+    for (const std::string& args : cases) {
+        const CommandRun run = landsite(args);
+        EXPECT_EQ(run.status, 1) << args << "\n" << run.out;
+        EXPECT_EQ(run.out.rfind("landsite: error: ", 0), 0u) << args << "\n" << run.out;
+        EXPECT_EQ(std::count(run.out.begin(), run.out.end(), '\n'), 1) << args << "\n" << run.out;
+    }
+    EXPECT_EQ(fs::file_size(scene), before);
+    EXPECT_NO_THROW((void)landsite::readDataSet(scene));
+    EXPECT_FALSE(fs::exists(out));
+    EXPECT_NE(landsite(cases[0]).out.find("is the scene it reads"), std::string::npos);
+    EXPECT_NE(landsite(cases[2]).out.find("--json and --csv would both write"), std::string::npos);
+}
+
 TEST_F(AnalyzeCommand, BadInputGivesOneLineAndExitOne) {
     std::ofstream(dir_ / "bad.ppm") << "P6\n#time=1\n#pointcount=1000000000000\n";
     const std::string cases[] = {

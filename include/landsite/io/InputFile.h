@@ -11,3 +11,22 @@ namespace landsite {
 void requireRegularFile(const std::filesystem::path& path, const std::string& what = "a file");
 
 }  // namespace landsite
+
+#include <span>
+
+namespace landsite {
+
+// A path a command was given, with the flag that gave it ("scene", "--json", ...).
+struct NamedPath {
+    std::string flag;
+    std::string path;
+};
+
+// Throws OptionsError, before any work, when an output would replace an input (`--overlay-ppm
+// SCENE --force` once replaced the data set with a picture) or two outputs are one file (`--json X
+// --csv X` kept only the CSV; `-`, stdout, counts as one file too). Empty paths are not given and
+// are skipped. Two paths are one file when they name the same existing file (hard links and
+// symbolic links included) or the same absolute path.
+void checkOutputsApart(std::span<const NamedPath> inputs, std::span<const NamedPath> outputs);
+
+}  // namespace landsite
