@@ -29,6 +29,7 @@
 #include "landsite/core/Error.h"
 #include "landsite/io/AtomicFile.h"
 #include "landsite/render/Renderer.h"
+#include "landsite/report/Report.h"
 
 namespace landsite::app {
 
@@ -522,7 +523,7 @@ void ViewerWindow::writeReport() const {
     nlohmann::json messages = nlohmann::json::array();
     for (const StatusMessage& m : session_.messages()) messages.push_back({{"text", m.text}, {"error", m.error}});
     report["messages"] = messages;
-    writeFileAtomically(options_.report_state, report.dump(2) + "\n", false);
+    writeFileAtomically(options_.report_state, formatJson(report), false);
 }
 
 }  // namespace

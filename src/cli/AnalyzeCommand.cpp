@@ -156,7 +156,7 @@ void runSequence(const AnalyzeArgs& a) {
             std::fflush(stdout);
         }
     }
-    if (!a.json.empty()) writeText(a.json, makeSequenceReport(frames, settings).dump(2) + "\n", a.force);
+    if (!a.json.empty()) writeText(a.json, formatJson(makeSequenceReport(frames, settings)), a.force);
     if (print) {
         const std::string summary = formatSequenceSummary(frames, settings);
         std::fwrite(summary.data(), 1, summary.size(), stdout);
@@ -188,7 +188,7 @@ void runAnalyze(const AnalyzeArgs& a) {
     const GridAnalysis analysis = analyzeScene(scene, scene_options);
     timing.analyze_ms = millisecondsSince(start);
 
-    if (!a.json.empty()) writeText(a.json, makeReport(scene, analysis, timing, a.scene).dump(2) + "\n", a.force);
+    if (!a.json.empty()) writeText(a.json, formatJson(makeReport(scene, analysis, timing, a.scene)), a.force);
     if (!a.csv.empty()) writeText(a.csv, formatCellsCsv(analysis), a.force);
     if (!a.overlay.empty() || !a.overlay_ppm.empty()) {
         const Image overlay = makeOverlay(scene, analysis);

@@ -26,6 +26,7 @@
 #include "landsite/evaluation/SceneScore.h"
 #include "landsite/io/AtomicFile.h"
 #include "landsite/io/DataSet.h"
+#include "landsite/report/Report.h"
 
 namespace landsite::cli {
 namespace {
@@ -325,7 +326,7 @@ void runSuite(const EvaluateArgs& a, const AnalysisOptions& base, const StereoOp
     limits.check();
     SuiteRun run = scoreSuite(a, base, stereo, limits);
     if (a.json_out != "-") printSuite(a, base, limits, run);
-    if (!a.json_out.empty()) writeText(a.json_out, suiteJson(a, base, limits, run).dump(2) + "\n", a.force);
+    if (!a.json_out.empty()) writeText(a.json_out, formatJson(suiteJson(a, base, limits, run)), a.force);
 }
 
 // Mean and sample standard deviation.
@@ -426,7 +427,7 @@ void runTable7(const EvaluateArgs& a, const AnalysisOptions& base, const StereoO
                              {"height_m", height},
                              {"grid", {{"rows", base.rows}, {"cols", base.cols}}},
                              {"rows", rows}};
-        writeText(a.json_out, report.dump(2) + "\n", a.force);
+        writeText(a.json_out, formatJson(report), a.force);
     }
 }
 

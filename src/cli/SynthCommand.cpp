@@ -12,6 +12,7 @@
 #include "landsite/core/Error.h"
 #include "landsite/io/AtomicFile.h"
 #include "landsite/io/DataSet.h"
+#include "landsite/report/Report.h"
 #include "landsite/synth/GroundTruthFiles.h"
 #include "landsite/synth/SyntheticScene.h"
 
@@ -121,7 +122,7 @@ void runSynth(const SynthArgs& a) {
             if (fs::exists(p)) throw InputError(p.string() + " exists; use --force to replace it");
     }
     writeDataSet(synthetic.scene, paths.dataset, WriteOptions{a.force});
-    writeFileAtomically(paths.truth, truthToJson(synthetic.truth).dump(2) + "\n", a.force);
+    writeFileAtomically(paths.truth, formatJson(truthToJson(synthetic.truth)), a.force);
     writeFileAtomically(paths.labels, formatLabelPgm(synthetic.truth), a.force);
     std::printf("%s: %s scene, %zu points, %dx%d, seed %llu\n%s\n%s\n", paths.dataset.string().c_str(),
                 toString(spec.scene), synthetic.scene.points.size(), synthetic.scene.width(),

@@ -128,6 +128,10 @@ std::string explainNoSite(const GridAnalysis& a) {
     return text;
 }
 
+std::string formatJson(const nlohmann::json& value) {
+    return value.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+}
+
 std::string describeGround(const GridAnalysis& analysis) {
     const GroundFrame& g = analysis.ground;
     if (!g.valid) return "no plane found (too few cells with planes agree)";

@@ -277,6 +277,20 @@ TEST_F(AnalyzeCommand, OutputsNeverReplaceInputsOrEachOther) {
     EXPECT_NE(landsite(cases[2]).out.find("--json and --csv would both write"), std::string::npos);
 }
 
+// A file name that is not UTF-8 (Latin-1's e-acute, 0xE9) once stopped the JSON report with an
+// internal error and nothing written: the report is written, the byte replaced by U+FFFD.
+TEST_F(AnalyzeCommand, AFileNameThatIsNotUtf8StillGetsItsReport) {
+    const fs::path scene = dir_ / "caf\xe9.ppm";
+    fs::copy_file(kScene, scene);
+    const std::string json = (dir_ / "r.json").string();
+    const CommandRun run = landsite("analyze '" + scene.string() + "' --grid 15x15 -q --json " + json);
+    ASSERT_EQ(run.status, 0) << run.out;
+    std::ifstream in(json);
+    const auto report = nlohmann::json::parse(in);  // valid UTF-8, or this throws
+    const std::string name = report["scene"]["path"].get<std::string>();
+    EXPECT_NE(name.find("caf\xef\xbf\xbd.ppm"), std::string::npos) << name;
+}
+
 TEST_F(AnalyzeCommand, BadInputGivesOneLineAndExitOne) {
     std::ofstream(dir_ / "bad.ppm") << "P6\n#time=1\n#pointcount=1000000000000\n";
     const std::string cases[] = {

@@ -20,6 +20,11 @@ inline constexpr const char* kReportFormat = "landsite.report/2";
 nlohmann::json makeReport(const Scene& scene, const GridAnalysis& analysis,
                           const ReportTiming& timing, const std::string& scene_path);
 
+// Every JSON file landsite writes, as text with a final newline, indented by 2. A string that is
+// not UTF-8 (a file name in another encoding) has each byte that does not decode replaced by
+// U+FFFD: the report is written, where nlohmann::json would throw (docs/report.md).
+std::string formatJson(const nlohmann::json& value);
+
 // One line per cell, row-major, with a header line; empty fields where a cell has no plane.
 std::string formatCellsCsv(const GridAnalysis& analysis);
 
