@@ -6,6 +6,7 @@
 #include <fstream>
 #include <map>
 
+#include "landsite/capture/DeviceError.h"
 #include "landsite/core/Error.h"
 #include "landsite/io/DataSet.h"
 #include "landsite/stereo/ImageFile.h"
@@ -178,6 +179,20 @@ std::optional<StereoFrame> ReplayFrameSource::next() {
         position_ = 0;
     }
     const ReplayItem& item = items_[position_++];
+    try {
+        std::optional<StereoFrame> frame = read(item);
+        unreadable_in_a_row_ = 0;
+        return frame;
+    } catch (const InputError& e) {
+        // Frames deleted under a looping replay would otherwise be skipped for ever, a line each.
+        if (loop_ && ++unreadable_in_a_row_ >= items_.size())
+            throw DeviceError(folder_.string() + ": none of its " + std::to_string(items_.size()) +
+                              " items can be read any more (the last: " + e.what() + ")");
+        throw;
+    }
+}
+
+std::optional<StereoFrame> ReplayFrameSource::read(const ReplayItem& item) const {
     StereoFrame frame;
     frame.name = item.key;
     if (!item.dataset.empty()) {

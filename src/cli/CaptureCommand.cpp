@@ -94,8 +94,7 @@ void runCapture(const CaptureArgs& a) {
         try {
             frame = source->next();
         } catch (const DeviceError& e) {
-            std::fprintf(stderr, "landsite: capture stopped after %d frames: %s\n", done, e.what());
-            throw;
+            throw DeviceError("capture stopped after " + std::to_string(done) + " frames: " + e.what());
         } catch (const InputError& e) {
             std::fprintf(stderr, "landsite: skipping a frame: %s\n", e.what());
             ++skipped;

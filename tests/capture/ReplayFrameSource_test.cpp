@@ -9,6 +9,7 @@
 
 #include "common/TempFolder.h"
 #include "landsite/core/Error.h"
+#include "landsite/capture/DeviceError.h"
 #include "landsite/io/DataSet.h"
 
 namespace landsite {
@@ -126,6 +127,32 @@ TEST(ReplayFrameSource, LoopStartsAgain) {
     dir.image("right1.png", 2);
     ReplayFrameSource source(dir.path, /*loop=*/true);
     for (int k = 0; k < 3; ++k) ASSERT_TRUE(source.next());
+}
+
+// Frames deleted under a looping replay: each unreadable one is an InputError (a frame skipped),
+// until a whole round has failed; then the source has nothing left to give, a DeviceError that
+// ends the capture, instead of skipping for ever (issue 13, item 2). One readable frame resets it.
+TEST(ReplayFrameSource, ALoopWhoseFramesAreGoneEnds) {
+    TempDir dir;
+    for (int k = 1; k <= 3; ++k) {
+        dir.image("left" + std::to_string(k) + ".png", k);
+        dir.image("right" + std::to_string(k) + ".png", k);
+    }
+    ReplayFrameSource source(dir.path, /*loop=*/true);
+    ASSERT_TRUE(source.next());  // left1
+    fs::remove(dir.path / "left2.png");
+    EXPECT_THROW(source.next(), InputError);  // left2: gone, skipped
+    ASSERT_TRUE(source.next());  // left3 reads: the count starts again
+    fs::remove(dir.path / "left1.png");
+    fs::remove(dir.path / "left3.png");
+    EXPECT_THROW(source.next(), InputError);  // left1
+    EXPECT_THROW(source.next(), InputError);  // left2
+    try {
+        source.next();  // left3: a whole round unreadable
+        ADD_FAILURE() << "no DeviceError";
+    } catch (const DeviceError& e) {
+        EXPECT_NE(std::string(e.what()).find("none of its 3 items can be read"), std::string::npos) << e.what();
+    }
 }
 
 TEST(ReplayFrameSource, EmptyAndMissingFoldersAreInputErrors) {

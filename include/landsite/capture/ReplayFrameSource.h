@@ -27,7 +27,9 @@ class ReplayFrameSource : public FrameSource {
 public:
     explicit ReplayFrameSource(const std::filesystem::path& folder, bool loop = false);
 
-    // The next item; a pair's images are read now (InputError names an unreadable file).
+    // The next item; a pair's images are read now (InputError names an unreadable file). When a
+    // looping replay has failed on every item in a row (a folder emptied under it) it is a
+    // DeviceError: the source has nothing left to give.
     std::optional<StereoFrame> next() override;
     std::string describe() const override;
     // The folder's calibration file, when the whole folder shares one.
@@ -39,7 +41,10 @@ private:
     std::filesystem::path folder_;
     std::vector<ReplayItem> items_;
     std::size_t position_ = 0;
+    std::size_t unreadable_in_a_row_ = 0;
     bool loop_ = false;
+
+    std::optional<StereoFrame> read(const ReplayItem& item) const;
 };
 
 }  // namespace landsite
