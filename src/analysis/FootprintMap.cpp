@@ -143,6 +143,25 @@ double logClear(double limit, double e, double sigma) {
     return std::log(std::max(1e-300, normalCdf((limit - std::abs(e)) / std::max(sigma, 1e-9))));
 }
 
+// Makes obstructions of the known cells, not obstructions or unknown yet, that touch one (of 8)
+// and that `joins(x, y, cell)` accepts; each is judged against the obstructions as they were.
+template <class Joins>
+void joinObstructions(const ElevationMap& map, std::vector<std::uint8_t>& reasons, Joins joins) {
+    const int w = map.width, h = map.height;
+    std::vector<std::size_t> joined;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const std::size_t at = map.index(x, y);
+            if (!map.known(at) || (reasons[at] & (kMapObstruction | kMapUnknown))) continue;
+            bool touches = false;
+            for (int ny = std::max(0, y - 1); ny <= std::min(h - 1, y + 1) && !touches; ++ny)
+                for (int nx = std::max(0, x - 1); nx <= std::min(w - 1, x + 1) && !touches; ++nx)
+                    touches = (reasons[map.index(nx, ny)] & kMapObstruction) != 0;
+            if (touches && joins(x, y, at)) joined.push_back(at);
+        }
+    for (const std::size_t at : joined) reasons[at] |= kMapObstruction;
+}
+
 }  // namespace
 
 std::vector<std::string> mapReasonNames(std::uint8_t reasons) {
@@ -308,25 +327,9 @@ void evaluateFootprints(const ElevationMap& map, const AnalysisOptions& options,
     // the column's second highest to show it, but enough to raise the cell's mean. A neighbour of
     // an obstruction that stands above its plane by more than kUnevenSigmas of its sigma holds part
     // of it (a pallet's low side; tested by the suite's false safe sites).
-    {
-        std::vector<std::size_t> edges;
-        for (int y = 0; y < h; ++y)
-            for (int x = 0; x < w; ++x) {
-                const std::size_t at = map.index(x, y);
-                if (!map.known(at) || (out.reasons[at] & kMapObstruction) ||
-                    !(out.deviation_m[at] > kUnevenSigmas * out.deviation_sigma_m[at]))
-                    continue;
-                bool touches = false;
-                for (int dy = -1; dy <= 1 && !touches; ++dy)
-                    for (int dx = -1; dx <= 1 && !touches; ++dx) {
-                        const int nx = x + dx, ny = y + dy;
-                        touches = nx >= 0 && ny >= 0 && nx < w && ny < h &&
-                                  (out.reasons[map.index(nx, ny)] & kMapObstruction) != 0;
-                    }
-                if (touches) edges.push_back(at);
-            }
-        for (const std::size_t at : edges) out.reasons[at] |= kMapObstruction;
-    }
+    joinObstructions(map, out.reasons, [&](int, int, std::size_t at) {
+        return out.deviation_m[at] > kUnevenSigmas * out.deviation_sigma_m[at];
+    });
 
     // Ground reached from the ground found: flood from cells on the frame's plane through even
     // neighbours whose means differ by at most max_step (beyond twice their noise). A plateau, a box
@@ -395,26 +398,13 @@ void evaluateFootprints(const ElevationMap& map, const AnalysisOptions& options,
     // A cell holding far fewer points than a neighbour (under a quarter), or none but filled, is
     // only partly seen: next to an obstruction its unseen part may hold some of it (a pallet's edge
     // in a patch where stereo found little). It counts as part of the obstruction.
-    {
-        std::vector<std::size_t> partly;
-        for (int y = 0; y < h; ++y)
-            for (int x = 0; x < w; ++x) {
-                const std::size_t at = map.index(x, y);
-                if ((out.reasons[at] & (kMapObstruction | kMapUnknown)) || !map.known(at)) continue;
-                std::uint32_t most = 0;
-                bool touches = false;
-                for (int dy = -1; dy <= 1; ++dy)
-                    for (int dx = -1; dx <= 1; ++dx) {
-                        const int nx = x + dx, ny = y + dy;
-                        if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
-                        const std::size_t m = map.index(nx, ny);
-                        most = std::max(most, map.count[m]);
-                        touches = touches || (out.reasons[m] & kMapObstruction) != 0;
-                    }
-                if (touches && 4 * std::uint64_t(map.count[at]) < most) partly.push_back(at);
-            }
-        for (const std::size_t at : partly) out.reasons[at] |= kMapObstruction;
-    }
+    joinObstructions(map, out.reasons, [&](int x, int y, std::size_t at) {
+        std::uint32_t most = 0;
+        for (int ny = std::max(0, y - 1); ny <= std::min(h - 1, y + 1); ++ny)
+            for (int nx = std::max(0, x - 1); nx <= std::min(w - 1, x + 1); ++nx)
+                if (nx != x || ny != y) most = std::max(most, map.count[map.index(nx, ny)]);
+        return 4 * std::uint64_t(map.count[at]) < most;
+    });
 
     // Distances: to unknown ground (the map's edge counts), to any other reason, to obstructions.
     std::vector<std::uint8_t> blocked(n);

@@ -88,8 +88,6 @@ void GroundMemory::add(const ElevationMap& frame, const Eigen::Vector2d& offset)
         frame_counts_.assign(fused_.size(), 0);
     }
     fused_.noise = frame.noise;
-    fused_.points_used += frame.points_used;
-    fused_.points_dropped += frame.points_dropped;
 
     // Only the memory's cells whose centres can fall on the frame's map are visited.
     const Eigen::Vector2d frame_lo = frame.origin + offset - Eigen::Vector2d::Constant(0.5 * res);

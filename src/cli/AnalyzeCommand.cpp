@@ -177,13 +177,13 @@ void runAnalyze(const AnalyzeArgs& a) {
     const NamedPath outputs[] = {{"--json", a.json}, {"--csv", a.csv}, {"--overlay", a.overlay},
                                  {"--overlay-ppm", a.overlay_ppm}};
     checkOutputsApart(inputs, outputs);
+    const AnalysisOptions scene_options = a.flags.forDataSet(options, a.scene);  // a bad sidecar fails first too
 
     auto start = std::chrono::steady_clock::now();
     const Scene scene = readDataSet(a.scene);
     ReportTiming timing;
     timing.load_ms = millisecondsSince(start);
 
-    const AnalysisOptions scene_options = a.flags.forDataSet(options, a.scene);
     start = std::chrono::steady_clock::now();
     const GridAnalysis analysis = analyzeScene(scene, scene_options);
     timing.analyze_ms = millisecondsSince(start);

@@ -1,11 +1,10 @@
 #include "landsite/report/Report.h"
 
-#include <map>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <map>
 #include <sstream>
 
 namespace landsite {
