@@ -429,4 +429,14 @@ GridAnalysis analyzeScene(const Scene& scene, AnalysisOptions options) {
     return analysis;
 }
 
+std::size_t analysisMemoryBytes(const Scene& scene, const AnalysisOptions& options) {
+    constexpr std::size_t kBytesPerCell = 320;
+    constexpr std::size_t kBytesPerPoint = 100;
+    constexpr std::size_t kBytesPerPixel = 8;  // the image and the pixel-to-point index
+    const std::size_t cells = static_cast<std::size_t>(std::max(options.rows, 0)) *
+                              static_cast<std::size_t>(std::max(options.cols, 0));
+    const std::size_t pixels = static_cast<std::size_t>(scene.width()) * static_cast<std::size_t>(scene.height());
+    return cells * kBytesPerCell + scene.points.size() * kBytesPerPoint + pixels * kBytesPerPixel;
+}
+
 }  // namespace landsite

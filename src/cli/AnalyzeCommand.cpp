@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -18,8 +19,10 @@
 #include "landsite/analysis/GroundMemory.h"
 #include "landsite/capture/ReplayFrameSource.h"
 #include "landsite/core/Error.h"
+#include "landsite/core/MemoryBudget.h"
 #include "landsite/io/AtomicFile.h"
 #include "landsite/io/InputFile.h"
+#include "landsite/io/OutputSet.h"
 #include "landsite/io/VerticalFile.h"
 #include "landsite/io/DataSet.h"
 #include "landsite/report/Overlay.h"
@@ -53,6 +56,36 @@ void writeText(const std::string& path, const std::string& text, bool force) {
         return;
     }
     writeFileAtomically(path, text, force);
+}
+
+// Every output of one scene as a set: all of them in place, or none (io/OutputSet.h). What goes to
+// stdout follows once the files are in place. The report and the CSV are streamed, so that a
+// 1000x1000 grid's are never held whole.
+void writeSceneOutputs(const AnalyzeArgs& a, const Scene& scene, const GridAnalysis& analysis,
+                       const ReportTiming& timing) {
+    OutputSet files(a.force);
+    const auto toFile = [](const std::string& path) { return !path.empty() && path != "-"; };
+    if (toFile(a.json)) writeReportJson(files.open(a.json), scene, analysis, timing, a.scene);
+    if (toFile(a.csv)) writeCellsCsv(files.open(a.csv), analysis);
+    if (!a.overlay.empty() || !a.overlay_ppm.empty()) {
+        const Image overlay = makeOverlay(scene, analysis);
+        if (!a.overlay.empty()) files.add(a.overlay, overlayPng(overlay, a.overlay));
+        if (!a.overlay_ppm.empty()) files.add(a.overlay_ppm, overlayPpm(overlay, a.overlay_ppm));
+    }
+    files.place();
+    if (a.json == "-") writeReportJson(std::cout, scene, analysis, timing, a.scene);
+    if (a.csv == "-") writeCellsCsv(std::cout, analysis);
+    std::cout.flush();
+}
+
+// A request that cannot fit is refused before the work; a large one says what it will take.
+void weighMemory(const Scene& scene, const AnalysisOptions& options) {
+    const std::size_t bytes = analysisMemoryBytes(scene, options);
+    const std::string what = "a " + std::to_string(options.rows) + "x" + std::to_string(options.cols) + " grid on " +
+                             std::to_string(scene.points.size()) + " points";
+    requireMemory(bytes, what);
+    constexpr std::size_t kWorthSaying = std::size_t{256} << 20;
+    if (bytes > kWorthSaying) std::fprintf(stderr, "landsite: %s needs about %s of memory\n", what.c_str(), formatBytes(bytes).c_str());
 }
 
 bool isDataSetName(const fs::path& path) {
@@ -120,6 +153,7 @@ void runSequence(const AnalyzeArgs& a) {
         const NamedPath inputs[] = {{"--poses", a.poses}};
         const NamedPath outputs[] = {{"--json", a.json}};
         checkOutputsApart(inputs, outputs);
+        checkOutputs(outputs, a.force);
     }
     if (options.criteria != Criteria::Landsite)
         throw OptionsError("--sequence needs landsite's criteria: its memory fuses elevation maps, which --criteria "
@@ -141,6 +175,7 @@ void runSequence(const AnalyzeArgs& a) {
     GridAnalysis analysis;
     for (std::size_t k = 0; k < files.size(); ++k) {
         const Scene scene = readDataSet(files[k]);
+        if (k == 0) weighMemory(scene, options);  // a descent's frames are alike
         analyzeScene(scene, a.flags.forDataSet(options, files[k].string()), analysis);
         memory.add(analysis.elevation, offsets[k]);
         SequenceFrame frame;
@@ -177,24 +212,20 @@ void runAnalyze(const AnalyzeArgs& a) {
     const NamedPath outputs[] = {{"--json", a.json}, {"--csv", a.csv}, {"--overlay", a.overlay},
                                  {"--overlay-ppm", a.overlay_ppm}};
     checkOutputsApart(inputs, outputs);
+    checkOutputs(outputs, a.force);  // a missing folder or a taken name fails before the analysis
     const AnalysisOptions scene_options = a.flags.forDataSet(options, a.scene);  // a bad sidecar fails first too
 
     auto start = std::chrono::steady_clock::now();
     const Scene scene = readDataSet(a.scene);
     ReportTiming timing;
     timing.load_ms = millisecondsSince(start);
+    weighMemory(scene, scene_options);
 
     start = std::chrono::steady_clock::now();
     const GridAnalysis analysis = analyzeScene(scene, scene_options);
     timing.analyze_ms = millisecondsSince(start);
 
-    if (!a.json.empty()) writeText(a.json, formatJson(makeReport(scene, analysis, timing, a.scene)), a.force);
-    if (!a.csv.empty()) writeText(a.csv, formatCellsCsv(analysis), a.force);
-    if (!a.overlay.empty() || !a.overlay_ppm.empty()) {
-        const Image overlay = makeOverlay(scene, analysis);
-        if (!a.overlay.empty()) writePng(overlay, a.overlay, a.force);
-        if (!a.overlay_ppm.empty()) writePpm(overlay, a.overlay_ppm, a.force);
-    }
+    writeSceneOutputs(a, scene, analysis, timing);
     // Keep stdout machine-readable when a report goes there.
     if (!a.quiet && a.json != "-" && a.csv != "-") {
         const std::string summary = formatSummary(scene, analysis, timing, a.scene);

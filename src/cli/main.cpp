@@ -1,6 +1,7 @@
 // landsite: one executable, one subcommand per job, in the manner of COLMAP and PDAL.
 #include <cstdio>
 #include <exception>
+#include <new>
 
 #include "Commands.h"
 #include "landsite/core/Error.h"
@@ -32,6 +33,10 @@ int main(int argc, char** argv) {
         return 1;
     } catch (const landsite::Error& e) {
         std::fprintf(stderr, "landsite: error: %s\n", e.what());
+        return 1;
+    } catch (const std::bad_alloc&) {
+        // Large requests are weighed before the work (core/MemoryBudget.h); this is what is left.
+        std::fprintf(stderr, "landsite: error: out of memory (ask for a smaller grid or scene, or free memory)\n");
         return 1;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "landsite: internal error: %s\n", e.what());

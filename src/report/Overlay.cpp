@@ -76,18 +76,26 @@ Image makeOverlay(const Scene& scene, const GridAnalysis& analysis, const Overla
     return fromMat(canvas);
 }
 
-void writePng(const Image& image, const std::filesystem::path& path, bool overwrite) {
-    if (image.empty()) throw InputError(path.string() + ": nothing to write (empty image)");
+std::string overlayPng(const Image& image, const std::string& name) {
+    if (image.empty()) throw InputError(name + ": nothing to write (empty image)");
     const std::vector<std::uint8_t> rgb8 = image.toRgb8();
-    writeFileAtomically(path, encodePng(rgb8.data(), image.width, image.height, 3), overwrite);
+    return encodePng(rgb8.data(), image.width, image.height, 3);
 }
 
-void writePpm(const Image& image, const std::filesystem::path& path, bool overwrite) {
-    if (image.empty()) throw InputError(path.string() + ": nothing to write (empty image)");
+std::string overlayPpm(const Image& image, const std::string& name) {
+    if (image.empty()) throw InputError(name + ": nothing to write (empty image)");
     const std::vector<std::uint8_t> rgb8 = image.toRgb8();
     std::string bytes = "P6\n" + std::to_string(image.width) + " " + std::to_string(image.height) + "\n255\n";
     bytes.append(reinterpret_cast<const char*>(rgb8.data()), rgb8.size());
-    writeFileAtomically(path, bytes, overwrite);
+    return bytes;
+}
+
+void writePng(const Image& image, const std::filesystem::path& path, bool overwrite) {
+    writeFileAtomically(path, overlayPng(image, path.string()), overwrite);
+}
+
+void writePpm(const Image& image, const std::filesystem::path& path, bool overwrite) {
+    writeFileAtomically(path, overlayPpm(image, path.string()), overwrite);
 }
 
 }  // namespace landsite

@@ -157,13 +157,11 @@ std::string formatTime(std::int64_t timestamp) {
     return text;
 }
 
-}  // namespace
-
-json makeReport(const Scene& scene, const GridAnalysis& analysis, const ReportTiming& timing,
-                const std::string& scene_path) {
+// Everything of the report but its cells, which are most of it (a 1000x1000 grid's cells take
+// 3 GB as a JSON tree): writeReportJson streams them.
+json reportWithoutCells(const Scene& scene, const GridAnalysis& analysis, const ReportTiming& timing,
+                        const std::string& scene_path) {
     const AnalysisOptions& o = analysis.options;
-    json cells = json::array();
-    for (const CellResult& c : analysis.cells) cells.push_back(cellJson(c));
     json sites = json::array();
     for (const LandingSite& s : analysis.sites)
         sites.push_back({{"rank", s.rank},
@@ -233,14 +231,51 @@ json makeReport(const Scene& scene, const GridAnalysis& analysis, const ReportTi
          {{"safe", analysis.count(Verdict::Safe)},
           {"unsafe", analysis.count(Verdict::Unsafe)},
           {"unknown", analysis.count(Verdict::Unknown)}}},
-        {"cells", std::move(cells)},
         {"sites", std::move(sites)},
     };
 }
 
+}  // namespace
+
+json makeReport(const Scene& scene, const GridAnalysis& analysis, const ReportTiming& timing,
+                const std::string& scene_path) {
+    json report = reportWithoutCells(scene, analysis, timing, scene_path);
+    json cells = json::array();
+    for (const CellResult& c : analysis.cells) cells.push_back(cellJson(c));
+    report["cells"] = std::move(cells);
+    return report;
+}
+
+void writeReportJson(std::ostream& out, const Scene& scene, const GridAnalysis& analysis,
+                     const ReportTiming& timing, const std::string& scene_path) {
+    const std::string rest = formatJson(reportWithoutCells(scene, analysis, timing, scene_path));
+    // An object's keys are written in sorted order and "cells" sorts before every other key, so
+    // the cells come first, each dumped on its own and indented to its depth, and the rest
+    // follows as formatJson writes it: the text is formatJson(makeReport(...)) byte for byte.
+    out << "{\n  \"cells\": [";
+    bool first = true;
+    for (const CellResult& c : analysis.cells) {
+        std::string cell = cellJson(c).dump(2, ' ', false, json::error_handler_t::replace);
+        std::string indented;
+        indented.reserve(cell.size() + cell.size() / 8);
+        for (const char ch : cell) {
+            indented += ch;
+            if (ch == '\n') indented += "    ";
+        }
+        out << (first ? "\n    " : ",\n    ") << indented;
+        first = false;
+    }
+    out << (first ? "]," : "\n  ],") << rest.substr(1);  // rest without its "{"
+}
+
 std::string formatCellsCsv(const GridAnalysis& analysis) {
     std::ostringstream out;
-    out.precision(9);
+    writeCellsCsv(out, analysis);
+    return out.str();
+}
+
+void writeCellsCsv(std::ostream& out, const GridAnalysis& analysis) {
+    const std::streamsize precision = out.precision(9);
     out << "row,col,points,verdict,reasons,slope_deg,slope_sigma_deg,neighbor_deg,kurtosis,rms_m,"
            "max_residual_m,roughness_m,normal_x,normal_y,normal_z,centroid_x,centroid_y,centroid_z,size_x_m,size_y_m\n";
     auto opt = [&](const std::optional<double>& v) {
@@ -264,7 +299,7 @@ std::string formatCellsCsv(const GridAnalysis& analysis) {
         }
         out << '\n';
     }
-    return out.str();
+    out.precision(precision);
 }
 
 std::string formatSummary(const Scene& scene, const GridAnalysis& analysis, const ReportTiming& timing,

@@ -36,8 +36,9 @@ StereoPipeline::StereoPipeline(StereoCalibration calibration, StereoOptions opti
       options_(withCalibrationRange(options, calibration_)),
       matcher_((options_.check(), options_.matcher)) {
     if (!calibration_.needsRectification()) (void)calibration_.geometry();  // a bad P1 P2 fails now
-    if (calibration_.needsRectification() && !calibration_.image_size.empty())
-        rectifier_.emplace(calibration_, calibration_.image_size);
+    // The rectification maps wait for the first pair: built at the size a calibration claims, they
+    // would cost whatever memory a wrong file asks for (30000x30000: 7 GB) before the images show
+    // it is wrong.
 }
 
 const StereoRectifier& StereoPipeline::rectifierFor(cv::Size size) const {

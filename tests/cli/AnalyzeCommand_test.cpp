@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -275,6 +276,61 @@ TEST_F(AnalyzeCommand, OutputsNeverReplaceInputsOrEachOther) {
     EXPECT_FALSE(fs::exists(out));
     EXPECT_NE(landsite(cases[0]).out.find("is the scene it reads"), std::string::npos);
     EXPECT_NE(landsite(cases[2]).out.find("--json and --csv would both write"), std::string::npos);
+}
+
+// Issue 13, item 7: `--json new.json --csv EXISTING.csv` wrote new.json and then failed, and a
+// missing output folder was found only after the analysis. Every output is checked before any
+// work (a broken scene is not even read), and the outputs appear as a set or not at all.
+TEST_F(AnalyzeCommand, OutputsAreCheckedBeforeTheWorkAndWrittenAllOrNothing) {
+    const std::string json = (dir_ / "new.json").string(), csv = (dir_ / "old.csv").string();
+    std::ofstream(csv) << "kept";
+    CommandRun run = landsite("analyze " + kScene + " -q --json " + json + " --csv " + csv);
+    EXPECT_EQ(run.status, 1) << run.out;
+    EXPECT_EQ(run.out, "landsite: error: " + csv + " (--csv): already exists; not overwriting it\n");
+    EXPECT_FALSE(fs::exists(json));
+
+    std::ofstream(dir_ / "broken.ppm") << "P6\n#time=1\n";
+    const std::string nowhere = (dir_ / "no" / "such" / "r.json").string();
+    run = landsite("analyze " + (dir_ / "broken.ppm").string() + " -q --overlay " + (dir_ / "o.png").string() +
+                   " --json " + nowhere);
+    EXPECT_EQ(run.status, 1) << run.out;
+    EXPECT_EQ(run.out, "landsite: error: " + nowhere + " (--json): no folder " + (dir_ / "no" / "such").string() + "\n");
+    EXPECT_FALSE(fs::exists(dir_ / "o.png"));
+
+    // The overlay cannot be written (a folder stands at its name): the JSON and CSV are not either.
+    fs::create_directory(dir_ / "o.ppm");
+    run = landsite("analyze " + kScene + " -q --force --json " + json + " --csv " + csv + " --overlay-ppm " +
+                   (dir_ / "o.ppm").string());
+    EXPECT_EQ(run.status, 1) << run.out;
+    EXPECT_NE(run.out.find("is a folder, not a file to write"), std::string::npos) << run.out;
+    EXPECT_FALSE(fs::exists(json));
+    std::ifstream in(csv);
+    EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "kept");
+}
+
+// Issue 13, item 10: a request that cannot fit is refused before the work with its size, and
+// nothing is written; one that fits says what it takes when that is large.
+TEST_F(AnalyzeCommand, ARequestThatCannotFitIsRefusedWithItsSize) {
+    const std::string json = (dir_ / "r.json").string();
+    const std::string binary = std::string(LANDSITE_BINARY_DIR) + "/landsite";
+    const std::string command = "sh -c 'ulimit -v 250000; " + binary + " analyze " + kScene +
+                                " --grid 1000x1000 -q --json " + json + "' 2>&1";
+    FILE* pipe = popen(command.c_str(), "r");
+    ASSERT_NE(pipe, nullptr);
+    std::string out;
+    std::array<char, 512> buffer;
+    std::size_t n;
+    while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) out.append(buffer.data(), n);
+    const int status = pclose(pipe);
+    EXPECT_EQ(WEXITSTATUS(status), 1) << out;
+    EXPECT_EQ(out.rfind("landsite: error: a 1000x1000 grid on 51716 points needs about 3", 0), 0u) << out;
+    EXPECT_NE(out.find(" MB of memory, but "), std::string::npos) << out;
+    EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
+    EXPECT_FALSE(fs::exists(json));
+
+    const CommandRun run = landsite("analyze " + kScene + " --grid 1000x1000 -q");
+    EXPECT_EQ(run.status, 0) << run.out;
+    EXPECT_EQ(run.out, "landsite: a 1000x1000 grid on 51716 points needs about 311 MB of memory\n");
 }
 
 // A file name that is not UTF-8 (Latin-1's e-acute, 0xE9) once stopped the JSON report with an

@@ -84,20 +84,16 @@ TEST(WriteFileAtomically, NamesAMissingFolder) {
     TempFolder folder;
     const auto path = folder / "missing" / "scene.ppm";
     const std::string message = writeError(path, "x", false);
-    EXPECT_EQ(message.rfind(path.string() + ": cannot create the temporary file ", 0), 0u)
-        << message;
-    EXPECT_NE(message.find("No such file or directory"), std::string::npos) << message;
+    EXPECT_EQ(message, path.string() + ": no folder " + (folder / "missing").string());
     EXPECT_TRUE(folder.names().empty());
 }
 
-TEST(WriteFileAtomically, FailedRenameLeavesNoTemporaryFile) {
+TEST(WriteFileAtomically, AFolderInTheWayIsRefusedAndLeavesNoTemporaryFile) {
     TempFolder folder;
-    // A folder in the way: the data is written, then the rename onto it fails.
     const auto path = folder / "scene.ppm";
     std::filesystem::create_directories(path / "inside");
     const std::string message = writeError(path, "data", true);
-    EXPECT_NE(message.find(path.string() + ": cannot move the temporary file"), std::string::npos)
-        << message;
+    EXPECT_EQ(message, path.string() + ": is a folder, not a file to write");
     EXPECT_EQ(folder.names(), std::vector<std::string>{"scene.ppm"});
     EXPECT_TRUE(std::filesystem::is_directory(path));
 }
@@ -116,12 +112,7 @@ TEST(WriteFileAtomically, FailedWriteLeavesNoTemporaryFile) {
     setrlimit(RLIMIT_FSIZE, &saved);
     std::signal(SIGXFSZ, previousHandler);
 
-    EXPECT_EQ(
-        message.rfind(
-            path.string() + ": cannot write the temporary file " + path.string() + ".tmp-", 0),
-        0u)
-        << message;
-    EXPECT_NE(message.find("File too large"), std::string::npos) << message;
+    EXPECT_EQ(message, path.string() + ": cannot write it: File too large");
     EXPECT_TRUE(folder.names().empty());
 }
 

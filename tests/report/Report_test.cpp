@@ -141,6 +141,25 @@ TEST(Report, NonFiniteFiguresBecomeNull) {
     EXPECT_TRUE(nlohmann::json::parse(j.dump()).is_object());
 }
 
+// Issue 13, item 10: the report of a 1000x1000 grid took 3.6 GB as one JSON tree. Streamed, it
+// must still be the same text, for a grid with cells and for one without.
+TEST(Report, TheStreamedReportIsTheWholeReportByteForByte) {
+    const GridAnalysis a = twoByTwo();
+    const Scene scene = smallScene();
+    const ReportTiming timing{1.5, 2.25};
+    std::ostringstream streamed;
+    writeReportJson(streamed, scene, a, timing, "scene \xff.ppm");
+    EXPECT_EQ(streamed.str(), formatJson(makeReport(scene, a, timing, "scene \xff.ppm")));
+    EXPECT_NE(streamed.str().find("\"cells\": [\n    {\n      \"centroid\""), std::string::npos) << streamed.str();
+
+    GridAnalysis empty = a;
+    empty.cells.clear();
+    std::ostringstream none;
+    writeReportJson(none, scene, empty, timing, "s.ppm");
+    EXPECT_EQ(none.str(), formatJson(makeReport(scene, empty, timing, "s.ppm")));
+    EXPECT_EQ(nlohmann::json::parse(none.str())["cells"].size(), 0u);
+}
+
 TEST(Report, CsvHasAHeaderAndOneLinePerCell) {
     const std::string csv = formatCellsCsv(twoByTwo());
     std::istringstream in(csv);

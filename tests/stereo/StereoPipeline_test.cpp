@@ -193,5 +193,31 @@ TEST(StereoPipeline, MismatchedImagesAreInputErrors) {
     EXPECT_THROW(StereoPipeline(c, bad), OptionsError);
 }
 
+// Issue 13, item 3: a calibration that claims 30000x30000 images built 7 GB of rectification maps
+// before the images showed it was wrong. The maps now wait for the first pair, which is compared
+// with the claim first: construction allocates nothing and the mismatch is a one-line InputError.
+TEST(StereoPipeline, AClaimedHugeImageSizeIsComparedBeforeAnyMapIsBuilt) {
+    StereoCalibration c;
+    c.source = "huge.yml";
+    c.image_size = cv::Size(30000, 30000);
+    c.M1 = (cv::Mat_<double>(3, 3) << 400, 0, 160, 0, 400, 120, 0, 0, 1);
+    c.M2 = c.M1.clone();
+    c.D1 = cv::Mat::zeros(1, 5, CV_64F);
+    c.D2 = cv::Mat::zeros(1, 5, CV_64F);
+    c.R = cv::Mat::eye(3, 3, CV_64F);
+    c.T = (cv::Mat_<double>(3, 1) << -0.12, 0, 0);
+    const StereoPipeline pipeline(c, StereoOptions{});
+    EXPECT_FALSE(pipeline.calibration().hasRectification()) << "the rectification was computed up front";
+    const cv::Mat image(240, 320, CV_8U, cv::Scalar(7));
+    try {
+        pipeline.process(image, image, 0);
+        FAIL() << "no InputError";
+    } catch (const InputError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("320x240"), std::string::npos) << what;
+        EXPECT_NE(what.find("huge.yml is for 30000x30000"), std::string::npos) << what;
+    }
+}
+
 }  // namespace
 }  // namespace landsite

@@ -56,6 +56,12 @@ struct GridAnalysis {
 // depend only on its own points, so the result is the same for any number of threads.
 GridAnalysis analyzeScene(const Scene& scene, AnalysisOptions options);
 
+// About how much memory analyzeScene needs for `scene` under `options`, bytes: what a command
+// weighs before the work (core/MemoryBudget.h). Measured, not derived: a cell costs about 310
+// bytes (its CellResult, binning and map share), a point about 100 (the scene's copy, the elevation
+// map's, the fit's scratch); docs/analysis.md gives the figures.
+std::size_t analysisMemoryBytes(const Scene& scene, const AnalysisOptions& options);
+
 // The same into `analysis`, reusing the storage of what it held: a viewer that analyses every
 // frame then allocates nothing once the sizes have settled.
 void analyzeScene(const Scene& scene, AnalysisOptions options, GridAnalysis& analysis);

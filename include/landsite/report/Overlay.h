@@ -2,6 +2,7 @@
 // The picture of Figure 25: the reference image with the safe cells boxed in blue and the top
 // landing sites marked, as a plain image the CLI writes as PNG or as the thesis's Overlay.ppm.
 #include <filesystem>
+#include <string>
 
 #include "landsite/analysis/GridAnalysis.h"
 #include "landsite/core/Image.h"
@@ -17,10 +18,13 @@ struct OverlayStyle {
 // An 8-bit copy of the scene's image with the analysis drawn on it.
 Image makeOverlay(const Scene& scene, const GridAnalysis& analysis, const OverlayStyle& style = {});
 
-// Writes an 8-bit image as PNG (OpenCV) through a temporary file and a rename.
-void writePng(const Image& image, const std::filesystem::path& path, bool overwrite);
+// An 8-bit image as PNG bytes, and as a plain binary PPM (the thesis's Overlay.ppm). Throw
+// InputError naming `name` for an empty image.
+std::string overlayPng(const Image& image, const std::string& name);
+std::string overlayPpm(const Image& image, const std::string& name);
 
-// Writes an image as a plain binary PPM (the thesis's Overlay.ppm) through a temp file + rename.
+// Either of those written through an OutputSet of one file (io/OutputSet.h).
+void writePng(const Image& image, const std::filesystem::path& path, bool overwrite);
 void writePpm(const Image& image, const std::filesystem::path& path, bool overwrite);
 
 }  // namespace landsite
