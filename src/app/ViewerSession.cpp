@@ -165,8 +165,7 @@ std::optional<std::filesystem::path> ViewerSession::save() {
         return std::nullopt;
     }
     try {
-        const std::filesystem::path path = timestampedPath(*scene_, output_dir_);
-        writeDataSet(*scene_, path);
+        const std::filesystem::path path = writeDataSetNumbered(*scene_, output_dir_);
         say("saved " + path.string());
         return path;
     } catch (const std::exception& e) {

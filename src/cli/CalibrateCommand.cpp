@@ -13,6 +13,7 @@
 #include "landsite/capture/ReplayFrameSource.h"
 #include "landsite/core/Error.h"
 #include "landsite/io/InputFile.h"
+#include "landsite/io/OutputSet.h"
 #include "landsite/stereo/ChessboardCalibration.h"
 #include "landsite/stereo/ImageFile.h"
 
@@ -73,7 +74,7 @@ void runCalibrate(const CalibrateArgs& a) {
     for (const std::string& in : a.inputs) inputs.push_back({"input", in});
     const NamedPath outputs[] = {{"-o", a.output}};
     checkOutputsApart(inputs, outputs);
-    if (!a.force && fs::exists(a.output)) throw InputError(a.output + " exists; add --force to replace it");
+    checkOutputs(outputs, a.force);
 
     std::vector<ChessboardPair> pairs;
     for (const auto& [left, right] : pairsFrom(a.inputs))

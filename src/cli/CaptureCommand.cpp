@@ -16,6 +16,7 @@
 #include "landsite/capture/FrameToScene.h"
 #include "landsite/core/Error.h"
 #include "landsite/io/DataSet.h"
+#include "landsite/io/OutputSet.h"
 
 namespace landsite::cli {
 namespace {
@@ -81,6 +82,8 @@ void runCapture(const CaptureArgs& a) {
         std::error_code ec;
         fs::create_directories(a.output, ec);
         if (!fs::is_directory(a.output)) throw InputError(a.output + ": cannot make this folder");
+        const NamedPath in_folder[] = {{"-o", (fs::path(a.output) / "frame.ppm").string()}};
+        checkOutputs(in_folder, true);  // a folder that cannot be written fails before the camera starts
     }
 
     std::unique_ptr<FrameSource> source = openFrameSource(spec, options);
@@ -120,9 +123,7 @@ void runCapture(const CaptureArgs& a) {
 
         std::string saved;
         if (!a.output.empty()) {
-            const fs::path path = timestampedPath(scene, a.output);
-            writeDataSet(scene, path);
-            saved = path.string();
+            saved = writeDataSetNumbered(scene, a.output).string();
         }
         ++done;
         if (!a.quiet) {

@@ -26,6 +26,7 @@
 #include "landsite/evaluation/SceneScore.h"
 #include "landsite/io/AtomicFile.h"
 #include "landsite/io/DataSet.h"
+#include "landsite/io/OutputSet.h"
 #include "landsite/report/Report.h"
 
 namespace landsite::cli {
@@ -444,8 +445,14 @@ void runEvaluate(const EvaluateArgs& a) {
     parseFamilies(a.scenes);
     parseNumbers(a.heights, kHeightsFlag);
     // Refuse before the suite runs, not after minutes of work.
-    if (!a.json_out.empty() && a.json_out != "-" && !a.force && std::filesystem::exists(a.json_out))
-        throw InputError(a.json_out + " exists; use --force to replace it");
+    {
+        const NamedPath outputs[] = {{"--json", a.json_out}};
+        checkOutputs(outputs, a.force);
+        if (!a.write_scenes.empty()) {
+            const NamedPath in_folder[] = {{"--write-scenes", (std::filesystem::path(a.write_scenes) / "case.ppm").string()}};
+            checkOutputs(in_folder, true);
+        }
+    }
     if (a.table7)
         runTable7(a, base, stereo);
     else

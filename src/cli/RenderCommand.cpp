@@ -17,6 +17,7 @@
 #include "landsite/analysis/GridAnalysis.h"
 #include "landsite/core/Error.h"
 #include "landsite/io/InputFile.h"
+#include "landsite/io/OutputSet.h"
 #include "landsite/headless/OffscreenContext.h"
 #include "landsite/io/DataSet.h"
 #include "landsite/render/Camera.h"
@@ -101,9 +102,8 @@ void runRender(const RenderArgs& a) {
         const NamedPath inputs[] = {{"scene", a.scene}};
         const NamedPath outputs[] = {{"-o", a.output}};
         checkOutputsApart(inputs, outputs);
+        checkOutputs(outputs, a.force);
     }
-    if (!a.output.empty() && !a.force && std::filesystem::exists(a.output))
-        throw InputError(a.output + " exists; pass --force to replace it");
     if (a.bench < 0) throw OptionsError("--bench: expected a number of frames, got " + std::to_string(a.bench));
     if (!(a.point_size >= 1.0f && a.point_size <= 64.0f))
         throw OptionsError("--point-size: expected 1 to 64 pixels");

@@ -11,8 +11,8 @@
 #include "StereoFlags.h"
 #include "landsite/core/Error.h"
 #include "landsite/io/InputFile.h"
-#include "landsite/io/AtomicFile.h"
 #include "landsite/io/DataSet.h"
+#include "landsite/io/OutputSet.h"
 #include "landsite/stereo/DisparityScores.h"
 #include "landsite/stereo/ImageFile.h"
 #include "landsite/stereo/Pfm.h"
@@ -26,11 +26,6 @@ struct StereoArgs {
     bool force = false;
     bool quiet = false;
 };
-
-void refuseExisting(const std::string& path, bool force, const char* flag) {
-    if (!path.empty() && !force && std::filesystem::exists(path))
-        throw InputError(path + " exists (" + flag + "); add --force to replace it");
-}
 
 std::string sizeText(const cv::Mat& m) { return std::to_string(m.cols) + "x" + std::to_string(m.rows); }
 
@@ -53,8 +48,7 @@ void runStereo(const StereoArgs& a) {
                                 {"--truth", a.truth}, {"--mask", a.mask}};
     const NamedPath outputs[] = {{"-o", a.output}, {"--disparity", a.disparity}};
     checkOutputsApart(inputs, outputs);
-    refuseExisting(a.output, a.force, "-o");
-    refuseExisting(a.disparity, a.force, "--disparity");
+    checkOutputs(outputs, a.force);
 
     const StereoCalibration calibration = readStereoCalibration(a.calib);
     const cv::Mat left = readImageFile(a.left);
@@ -65,8 +59,12 @@ void runStereo(const StereoArgs& a) {
     const StereoPipeline pipeline(calibration, options);
     const StereoResult result = pipeline.process(left, right, static_cast<std::int64_t>(std::time(nullptr)));
 
-    if (!a.output.empty()) writeDataSet(result.scene, a.output, WriteOptions{a.force});
-    if (!a.disparity.empty()) writeFileAtomically(a.disparity, formatPfm(result.disparity), a.force);
+    {
+        OutputSet files(a.force);  // the data set and the disparity together, or neither
+        if (!a.output.empty()) files.add(a.output, formatDataSet(result.scene));
+        if (!a.disparity.empty()) files.add(a.disparity, formatPfm(result.disparity));
+        files.place();
+    }
 
     if (!a.quiet) {
         const Scene& s = result.scene;

@@ -4,14 +4,16 @@
 #include <ctime>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <regex>
 #include <string>
 #include <vector>
 
 #include "Commands.h"
 #include "landsite/core/Error.h"
-#include "landsite/io/AtomicFile.h"
+#include "AnalysisFlags.h"
 #include "landsite/io/DataSet.h"
+#include "landsite/io/OutputSet.h"
 #include "landsite/report/Report.h"
 #include "landsite/synth/GroundTruthFiles.h"
 #include "landsite/synth/SyntheticScene.h"
@@ -35,6 +37,7 @@ struct SynthArgs {
     double focal = 0.0;
     double max_depth = 5.0;
     std::int64_t points = 0;
+    bool points_given = false;
     std::string size;
     std::vector<std::string> holes;
     std::string out;
@@ -43,11 +46,7 @@ struct SynthArgs {
 
 // "640x480" -> (640, 480).
 std::pair<int, int> parseSize(const std::string& text) {
-    static const std::regex pattern(R"(\s*(\d{1,6})\s*[xX]\s*(\d{1,6})\s*)");
-    std::smatch m;
-    if (!std::regex_match(text, m, pattern) || std::stoi(m[1]) < 1 || std::stoi(m[2]) < 1)
-        throw OptionsError("--size '" + text + "' must be WIDTHxHEIGHT, e.g. 640x480");
-    return {std::stoi(m[1]), std::stoi(m[2])};
+    return parseIntPair(text, "--size", "xX", 1, 20000, "WIDTHxHEIGHT such as 640x480");
 }
 
 // "U,V,R" -> a hole at (U * width, V * height) with radius R * width.
@@ -81,6 +80,10 @@ SynthSpec specFrom(const SynthArgs& a) {
     spec.baseline_m = a.baseline;
     spec.focal_px = a.focal;
     spec.max_depth_m = a.max_depth;
+    // Asked for, the count is what was asked; left out, the scene's own (large: Table 2's biggest).
+    if (a.points_given && a.points < 1)
+        throw OptionsError("--points must be at least 1 (leave it out for the scene's own count), got " +
+                           std::to_string(a.points));
     spec.points = a.points;
     if (spec.scene == SynthSceneKind::Large && spec.points == 0) spec.points = kLargestThesisScene;
     if (!a.size.empty()) std::tie(spec.width, spec.height) = parseSize(a.size);
@@ -92,42 +95,53 @@ SynthSpec specFrom(const SynthArgs& a) {
 
 // The three files of one synthetic data set: the data set itself and the truth beside it, named
 // after it without its ".ppm".
+constexpr const char* kTruthSuffix = ".truth.json";
+constexpr const char* kLabelsSuffix = ".labels.pgm";
+
+// -o FILE: the data set's path, the truth's named after it. Empty for -o FOLDER or no -o: then
+// the set is numbered in that folder under the scene's timestamp, as the thesis named its files.
 struct OutputPaths {
     fs::path dataset, truth, labels;
 };
 
-OutputPaths outputPaths(const std::string& out, const Scene& scene) {
+std::optional<OutputPaths> namedOutputs(const std::string& out) {
+    std::error_code ec;
+    if (out.empty() || fs::is_directory(out, ec)) return std::nullopt;
     OutputPaths p;
-    if (out.empty()) {
-        p.dataset = timestampedPath(scene, ".");
-    } else if (fs::is_directory(out)) {
-        p.dataset = timestampedPath(scene, out);
-    } else {
-        p.dataset = out;
-    }
+    p.dataset = out;
     fs::path base = p.dataset;
     if (base.extension() == ".ppm") base.replace_extension();
-    p.truth = base.string() + ".truth.json";
-    p.labels = base.string() + ".labels.pgm";
+    p.truth = base.string() + kTruthSuffix;
+    p.labels = base.string() + kLabelsSuffix;
     return p;
 }
 
 void runSynth(const SynthArgs& a) {
     const SynthSpec spec = specFrom(a);  // bad flags fail before any work
-    const SyntheticScene synthetic = makeScene(spec);
-    const OutputPaths paths = outputPaths(a.out, synthetic.scene);
-    if (!a.force) {
-        // Refuse before writing anything, so that a set is never half replaced.
-        for (const fs::path& p : {paths.dataset, paths.truth, paths.labels})
-            if (fs::exists(p)) throw InputError(p.string() + " exists; use --force to replace it");
+    const std::optional<OutputPaths> named = namedOutputs(a.out);
+    const fs::path folder = a.out.empty() ? fs::path(".") : named ? fs::path() : fs::path(a.out);
+    {
+        // Every name (or the folder) is checked before the scene is made, so nothing is made for naught.
+        const NamedPath outputs[] = {
+            {"-o", named ? named->dataset.string() : (folder / (std::to_string(spec.timestamp) + ".ppm")).string()},
+            {"-o", named ? named->truth.string() : std::string()},
+            {"-o", named ? named->labels.string() : std::string()}};
+        checkOutputs(outputs, a.force || !named);
     }
-    writeDataSet(synthetic.scene, paths.dataset, WriteOptions{a.force});
-    writeFileAtomically(paths.truth, formatJson(truthToJson(synthetic.truth)), a.force);
-    writeFileAtomically(paths.labels, formatLabelPgm(synthetic.truth), a.force);
-    std::printf("%s: %s scene, %zu points, %dx%d, seed %llu\n%s\n%s\n", paths.dataset.string().c_str(),
+    const SyntheticScene synthetic = makeScene(spec);
+
+    std::unique_ptr<OutputSet> files =
+        named ? std::make_unique<OutputSet>(a.force)
+              : std::make_unique<OutputSet>(folder, std::to_string(synthetic.scene.timestamp));
+    files->add(named ? named->dataset.string() : ".ppm", formatDataSet(synthetic.scene));
+    files->add(named ? named->truth.string() : kTruthSuffix, formatJson(truthToJson(synthetic.truth)));
+    files->add(named ? named->labels.string() : kLabelsSuffix, formatLabelPgm(synthetic.truth));
+    // All three or none; racing writers into one folder each get a number of their own.
+    const std::vector<fs::path> placed = files->place();
+    std::printf("%s: %s scene, %zu points, %dx%d, seed %llu\n%s\n%s\n", placed[0].string().c_str(),
                 toString(spec.scene), synthetic.scene.points.size(), synthetic.scene.width(),
-                synthetic.scene.height(), static_cast<unsigned long long>(spec.seed),
-                paths.truth.string().c_str(), paths.labels.string().c_str());
+                synthetic.scene.height(), static_cast<unsigned long long>(spec.seed), placed[1].string().c_str(),
+                placed[2].string().c_str());
 }
 
 }  // namespace
@@ -150,14 +164,17 @@ void addSynthCommand(CLI::App& app) {
         ->capture_default_str();
     cmd->add_option("--max-depth", args->max_depth, "depth limit, metres: no point at or beyond it")
         ->capture_default_str();
-    cmd->add_option("--points", args->points,
-                    "exactly this many points (large: default 214971; the image grows at 4:3 when needed)");
+    CLI::Option* points = cmd->add_option(
+        "--points", args->points, "exactly this many points (large: default 214971; the image grows at 4:3 when needed)");
     cmd->add_option("--size", args->size, "image size WIDTHxHEIGHT (default 640x480)");
     cmd->add_option("--hole", args->holes, "a region with no points: U,V,R as fractions of the image (repeatable)");
     cmd->add_option("-o,--out", args->out,
                     "data set to write (.ppm), or a folder; default: <timestamp>.ppm here, as the thesis");
     cmd->add_flag("--force", args->force, "replace files that exist");
-    cmd->callback([args] { runSynth(*args); });
+    cmd->callback([args, points] {
+        args->points_given = points->count() > 0;
+        runSynth(*args);
+    });
 }
 
 }  // namespace landsite::cli

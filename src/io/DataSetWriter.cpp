@@ -9,6 +9,7 @@
 
 #include "landsite/core/Error.h"
 #include "landsite/io/AtomicFile.h"
+#include "landsite/io/OutputSet.h"
 #include "landsite/io/DataSet.h"
 
 namespace landsite {
@@ -135,20 +136,11 @@ void writeDataSet(const Scene& scene, const std::filesystem::path& path,
     writeFileAtomically(path, formatChecked(scene), options.overwrite);
 }
 
-std::filesystem::path timestampedPath(const Scene& scene, const std::filesystem::path& folder) {
-    const std::string stem = std::to_string(scene.timestamp);
-    constexpr int kMaxTries = 100000;
-    for (int n = 1; n <= kMaxTries; ++n) {
-        const std::string name = n == 1 ? stem + ".ppm" : stem + "-" + std::to_string(n) + ".ppm";
-        std::filesystem::path candidate = folder / name;
-        std::error_code error;
-        // symlink_status: a dangling link is a name that is taken, too.
-        if (!std::filesystem::exists(std::filesystem::symlink_status(candidate, error))) {
-            return candidate;
-        }
-    }
-    throw InputError((folder / stem).string() + ".ppm: " + std::to_string(kMaxTries) +
-                     " files of this name exist already");
+std::filesystem::path writeDataSetNumbered(const Scene& scene, const std::filesystem::path& folder) {
+    checkWritable(scene, (folder / std::to_string(scene.timestamp)).string() + ".ppm");
+    OutputSet file(folder, std::to_string(scene.timestamp));
+    file.add(".ppm", formatChecked(scene));
+    return file.place().front();
 }
 
 }  // namespace landsite

@@ -345,7 +345,10 @@ void checkOutputs(std::span<const NamedPath> outputs, bool overwrite) {
         struct stat info {};
         if (::stat(path.c_str(), &info) == 0) {
             if (S_ISDIR(info.st_mode)) throw InputError(who + ": is a folder, not a file to write");
-            if (!overwrite) throw InputError(who + ": already exists; not overwriting it");
+            // A command's flag: the user can say --force. A library caller gets the plain fact.
+            if (!overwrite)
+                throw InputError(who + (out.flag.empty() ? ": already exists; not overwriting it"
+                                                         : ": already exists; add --force to replace it"));
         } else if (::lstat(path.c_str(), &info) == 0 && !overwrite) {
             throw InputError(who + ": already exists (a dangling link); not overwriting it");
         }
@@ -396,7 +399,8 @@ std::vector<fs::path> OutputSet::place() {
 std::vector<fs::path> OutputSet::placeNumbered() {
     constexpr int kMaxNumber = 100000;
     for (int n = 1; n <= kMaxNumber; ++n) {
-        const std::string tag = n == 1 ? std::string() : "-" + std::to_string(n);
+        std::string tag;  // built in steps: GCC 12 warns (-Wrestrict) wrongly on "-" + to_string
+        if (n > 1) tag.append("-").append(std::to_string(n));
         std::vector<fs::path> targets;
         bool free = true;
         for (const auto& file : files_) {

@@ -106,7 +106,7 @@ TEST(ReplayFrameSource, DataSetsComeBackAsScenes) {
         p.i = 1;
         p.j = 2;
         scene.points.push_back(p);
-        writeDataSet(scene, timestampedPath(scene, dir.path));
+        writeDataSetNumbered(scene, dir.path);
     }
     ReplayFrameSource source(dir.path);
     auto a = source.next();

@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -171,6 +172,43 @@ TEST_F(AnalyzeCommand, SynthTakesTheCameraFlagsAndChecksThem) {
     }
 }
 
+// Issue 13, items 9 and 11: eight parallel `synth -o DIR` lost six data sets and four parallel
+// `capture -o DIR` aborted three; `--points 0` wrote the large scene's 214,971 points.
+TEST_F(AnalyzeCommand, ParallelWritersIntoOneFolderEachKeepTheirFiles) {
+    const std::string binary = std::string(LANDSITE_BINARY_DIR) + "/landsite";
+    const fs::path synth = dir_ / "synth", capture = dir_ / "capture";
+    fs::create_directory(synth);
+    std::string script;
+    for (int k = 1; k <= 8; ++k)
+        script += binary + " synth --size 160x120 --seed " + std::to_string(k) + " -o " + synth.string() + " >/dev/null & ";
+    for (int k = 1; k <= 4; ++k)
+        script += binary + " capture --source sim --sim-size 160x120 --frames 1 -q -o " + capture.string() + " & ";
+    ASSERT_EQ(std::system(("sh -c '" + script + "wait' 2>&1").c_str()), 0);
+    int data_sets = 0, truths = 0, labels = 0;
+    for (const auto& entry : fs::directory_iterator(synth)) {
+        const std::string name = entry.path().filename().string();
+        data_sets += name.size() > 4 && name.substr(name.size() - 4) == ".ppm";
+        truths += name.find(".truth.json") != std::string::npos;
+        labels += name.find(".labels.pgm") != std::string::npos;
+        if (name.size() > 4 && name.substr(name.size() - 4) == ".ppm")
+            EXPECT_NO_THROW((void)landsite::readDataSet(entry.path())) << name;
+    }
+    EXPECT_EQ(data_sets, 8);
+    EXPECT_EQ(truths, 8);
+    EXPECT_EQ(labels, 8);
+    int frames = 0;
+    for (const auto& entry : fs::directory_iterator(capture)) {
+        ++frames;
+        EXPECT_NO_THROW((void)landsite::readDataSet(entry.path())) << entry.path();
+    }
+    EXPECT_EQ(frames, 4);
+
+    const CommandRun run = landsite("synth --scene large --points 0 -o " + (dir_ / "p.ppm").string());
+    EXPECT_EQ(run.status, 1) << run.out;
+    EXPECT_EQ(run.out, "landsite: error: --points must be at least 1 (leave it out for the scene's own count), got 0\n");
+    EXPECT_FALSE(fs::exists(dir_ / "p.ppm"));
+}
+
 // --up sidecar: the vertical of each data set from its .up file (an IMU's): a forward-looking road
 // scene is 80 degrees off the optical axis and gets its sites; no file, or a bad one, is one line.
 TEST_F(AnalyzeCommand, TheVerticalComesFromTheDataSetsSidecar) {
@@ -286,7 +324,7 @@ TEST_F(AnalyzeCommand, OutputsAreCheckedBeforeTheWorkAndWrittenAllOrNothing) {
     std::ofstream(csv) << "kept";
     CommandRun run = landsite("analyze " + kScene + " -q --json " + json + " --csv " + csv);
     EXPECT_EQ(run.status, 1) << run.out;
-    EXPECT_EQ(run.out, "landsite: error: " + csv + " (--csv): already exists; not overwriting it\n");
+    EXPECT_EQ(run.out, "landsite: error: " + csv + " (--csv): already exists; add --force to replace it\n");
     EXPECT_FALSE(fs::exists(json));
 
     std::ofstream(dir_ / "broken.ppm") << "P6\n#time=1\n";

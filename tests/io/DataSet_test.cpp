@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <random>
 #include <string>
@@ -107,6 +108,11 @@ std::string parseError(const std::string& bytes) {
 
 void writeFile(const std::filesystem::path& path, const std::string& bytes) {
     std::ofstream(path, std::ios::binary) << bytes;
+}
+
+std::string readFile(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 const std::string kPixels2x2 = "\x01\x02\x03\x04\x05\x06\x07\x08\x09\x0a\x0b\xff"s;
@@ -496,17 +502,18 @@ TEST(WriteDataSet, RefusesABadSceneWithoutLeavingAFile) {
     EXPECT_TRUE(folder.names().empty());
 }
 
-TEST(TimestampedPath, CountsUpWhileTheNameIsTaken) {
+TEST(WriteDataSetNumbered, CountsUpWhileTheNameIsTaken) {
     TempFolder folder;
-    Scene scene;
+    Scene scene = randomScene(3, 4, 3, 255, 5);
     scene.timestamp = 1239650120;
-    EXPECT_EQ(timestampedPath(scene, folder.path()), folder / "1239650120.ppm");
-    writeFile(folder / "1239650120.ppm", "taken");
-    EXPECT_EQ(timestampedPath(scene, folder.path()), folder / "1239650120-2.ppm");
+    EXPECT_EQ(writeDataSetNumbered(scene, folder.path()), folder / "1239650120.ppm");
+    expectSameScene(scene, readDataSet(folder / "1239650120.ppm"));
     writeFile(folder / "1239650120-2.ppm", "taken");
-    EXPECT_EQ(timestampedPath(scene, folder.path()), folder / "1239650120-3.ppm");
+    EXPECT_EQ(writeDataSetNumbered(scene, folder.path()), folder / "1239650120-3.ppm");
+    EXPECT_EQ(readFile(folder / "1239650120-2.ppm"), "taken");
     scene.timestamp = 7;
-    EXPECT_EQ(timestampedPath(scene, folder.path()), folder / "7.ppm");
+    EXPECT_EQ(writeDataSetNumbered(scene, folder.path()), folder / "7.ppm");
+    EXPECT_EQ(folder.names(), (std::vector<std::string>{"1239650120-2.ppm", "1239650120-3.ppm", "1239650120.ppm", "7.ppm"}));
 }
 
 }  // namespace

@@ -265,7 +265,7 @@ TEST(CheckOutputs, RefusesBeforeAnyWorkWhatCouldNotBeWritten) {
         return "";
     };
     const std::string there = (folder / "there.csv").string();
-    EXPECT_EQ(message({"--csv", there}, false), there + " (--csv): already exists; not overwriting it");
+    EXPECT_EQ(message({"--csv", there}, false), there + " (--csv): already exists; add --force to replace it");
     EXPECT_EQ(message({"--csv", there}, true), "");
     const std::string missing = (folder / "no" / "r.json").string();
     EXPECT_EQ(message({"--json", missing}, true), missing + " (--json): no folder " + (folder / "no").string());

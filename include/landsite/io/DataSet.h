@@ -37,8 +37,9 @@ struct WriteOptions {
 void writeDataSet(const Scene& scene, const std::filesystem::path& path,
                   const WriteOptions& options = {});
 
-// The thesis's name for a saved scene: "<timestamp>.ppm" in `folder`. When that exists already,
-// "<timestamp>-2.ppm", "-3", ... so that nothing is overwritten.
-std::filesystem::path timestampedPath(const Scene& scene, const std::filesystem::path& folder);
+// Writes the data set into `folder` under the thesis's name for a saved scene, "<timestamp>.ppm",
+// or "<timestamp>-2.ppm", "-3", ... for the first that is free, and returns the path. The name is
+// taken as the file is placed (io/OutputSet.h), so parallel writers never take the same one.
+std::filesystem::path writeDataSetNumbered(const Scene& scene, const std::filesystem::path& folder);
 
 }  // namespace landsite

@@ -21,7 +21,8 @@ namespace landsite {
 
 // Throws InputError, before any work, for an output that cannot be written: its folder is missing
 // or not writable, it is a folder, or it exists and `overwrite` is false. Empty paths and "-"
-// (stdout) are skipped. The same checks run again when a set is placed.
+// (stdout) are skipped. The same checks run again when a set is placed. A taken name with a flag
+// says "add --force to replace it".
 void checkOutputs(std::span<const NamedPath> outputs, bool overwrite);
 
 class OutputSet {
