@@ -476,6 +476,16 @@ void ViewerWindow::run() {
             glfwSetWindowShouldClose(w, GLFW_TRUE);
     }
     writeReport();
+    // The window said why the named scene did not open; a script learns it from the exit status.
+    if (!options_.scene.empty() && !session_.scene()) {
+        std::string why = "could not open " + options_.scene.string();
+        for (auto m = session_.messages().rbegin(); m != session_.messages().rend(); ++m)
+            if (m->error) {
+                why = m->text;
+                break;
+            }
+        throw InputError(why);
+    }
 }
 
 void ViewerWindow::writeReport() const {

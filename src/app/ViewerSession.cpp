@@ -199,6 +199,7 @@ bool ViewerSession::setCaptureSource(const CaptureSetup& setup) {
             CaptureRig{openFrameSource(parseSourceSpec(setup.source), setup.source_options),
                        FrameToScene(setup.stereo, setup.calibration)});
         say("capture source: " + rig->source->describe() + " (C: one frame, L: live)");
+        for (const std::string& warning : rig->source->warnings()) say(warning, true);
         rig_ = std::move(rig);
         return true;
     } catch (const std::exception& e) {

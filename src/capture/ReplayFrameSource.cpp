@@ -76,7 +76,8 @@ fs::path calibrationIn(const fs::path& folder) {
     return {};
 }
 
-void collect(const fs::path& folder, const std::string& key_prefix, std::vector<ReplayItem>& items) {
+void collect(const fs::path& folder, const std::string& key_prefix, std::vector<ReplayItem>& items,
+             std::vector<fs::path>& unpaired) {
     std::vector<fs::path> files;
     for (const auto& entry : fs::directory_iterator(folder))
         if (entry.is_regular_file()) files.push_back(entry.path());
@@ -104,8 +105,10 @@ void collect(const fs::path& folder, const std::string& key_prefix, std::vector<
         (m.view == 0 ? item.left : item.right) = f;
         item.calibration = calibration;
     }
-    for (auto& [id, item] : pairs)
+    for (auto& [id, item] : pairs) {
         if (!item.left.empty() && !item.right.empty()) items.push_back(item);
+        else unpaired.push_back(item.left.empty() ? item.right : item.left);
+    }
 }
 
 std::int64_t modificationTime(const fs::path& p) {
@@ -146,19 +149,20 @@ bool naturalLess(const std::string& a, const std::string& b) {
     return a.size() - i < b.size() - j;
 }
 
-std::vector<ReplayItem> listReplayItems(const fs::path& folder) {
+std::vector<ReplayItem> listReplayItems(const fs::path& folder, std::vector<fs::path>* unpaired) {
+    std::vector<fs::path> alone;
     std::error_code ec;
     if (!fs::exists(folder, ec)) throw InputError(folder.string() + ": no such folder");
     if (!fs::is_directory(folder, ec)) throw InputError(folder.string() + ": not a folder");
     std::vector<ReplayItem> items;
     try {
-        collect(folder, "", items);
+        collect(folder, "", items, alone);
         if (items.empty()) {
             // Middlebury keeps one pair per scene folder.
             std::vector<fs::path> folders;
             for (const auto& entry : fs::directory_iterator(folder))
                 if (entry.is_directory()) folders.push_back(entry.path());
-            for (const fs::path& f : folders) collect(f, f.filename().string() + "/", items);
+            for (const fs::path& f : folders) collect(f, f.filename().string() + "/", items, alone);
         }
     } catch (const fs::filesystem_error& e) {
         throw InputError(folder.string() + ": cannot be read (" + e.code().message() + ")");
@@ -167,11 +171,30 @@ std::vector<ReplayItem> listReplayItems(const fs::path& folder) {
         throw InputError(folder.string() +
                          ": no stereo pairs (im0/im1, left*/right*, I1_*/I2_*, cam0/cam1, *_left/*_right) and no data sets");
     std::stable_sort(items.begin(), items.end(), [](const ReplayItem& a, const ReplayItem& b) { return naturalLess(a.key, b.key); });
+    if (unpaired) {
+        std::sort(alone.begin(), alone.end());
+        *unpaired = std::move(alone);
+    }
     return items;
 }
 
 ReplayFrameSource::ReplayFrameSource(const fs::path& folder, bool loop)
-    : folder_(folder), items_(listReplayItems(folder)), loop_(loop) {}
+    : folder_(folder), items_(listReplayItems(folder, &unpaired_)), loop_(loop) {}
+
+std::vector<std::string> ReplayFrameSource::warnings() const {
+    if (unpaired_.empty()) return {};
+    constexpr std::size_t kNamed = 5;
+    std::string text = unpaired_.size() == 1 ? "1 image without its other view is left out: "
+                                             : std::to_string(unpaired_.size()) +
+                                                   " images without their other view are left out: ";
+    for (std::size_t k = 0; k < unpaired_.size() && k < kNamed; ++k) {
+        std::error_code ec;
+        const fs::path relative = fs::relative(unpaired_[k], folder_, ec);
+        text += (k ? ", " : "") + (ec || relative.empty() ? unpaired_[k].filename().string() : relative.string());
+    }
+    if (unpaired_.size() > kNamed) text += ", ...";
+    return {text};
+}
 
 std::optional<StereoFrame> ReplayFrameSource::next() {
     if (position_ >= items_.size()) {

@@ -1,6 +1,7 @@
 #include "AnalysisFlags.h"
 
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <vector>
@@ -20,6 +21,8 @@ std::vector<double> parseNumbers(const std::string& text, const std::string& fla
         double v = 0;
         const auto [next, ec] = std::from_chars(p, end, v);
         if (ec != std::errc()) throw OptionsError(flag + ": '" + text + "' is not a list of numbers");
+        // "nan" once meant "off" for --max-kurtosis without a word: no flag takes a non-number.
+        if (!std::isfinite(v)) throw OptionsError(flag + ": '" + text + "' holds a number that is not finite");
         values.push_back(v);
         p = next;
     }

@@ -88,6 +88,7 @@ void runCapture(const CaptureArgs& a) {
 
     std::unique_ptr<FrameSource> source = openFrameSource(spec, options);
     if (!a.quiet) std::printf("source: %s\n", source->describe().c_str());
+    for (const std::string& warning : source->warnings()) std::fprintf(stderr, "landsite: warning: %s\n", warning.c_str());
     FrameToScene to_scene(stereo_options, a.calib);
     int done = 0, skipped = 0;
     const auto started = Clock::now();

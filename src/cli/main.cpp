@@ -3,6 +3,8 @@
 #include <exception>
 #include <new>
 
+#include <opencv2/core.hpp>
+
 #include "Commands.h"
 #include "landsite/core/Error.h"
 
@@ -34,6 +36,11 @@ int main(int argc, char** argv) {
     } catch (const landsite::Error& e) {
         std::fprintf(stderr, "landsite: error: %s\n", e.what());
         return 1;
+    } catch (const cv::Exception& e) {
+        // Known bad inputs are refused before OpenCV sees them; what is left is ours to fix, but
+        // the user still gets one line, not OpenCV's multi-line assertion with its source path.
+        std::fprintf(stderr, "landsite: internal error: OpenCV's %s: %s\n", e.func.c_str(), e.err.c_str());
+        return 2;
     } catch (const std::bad_alloc&) {
         // Large requests are weighed before the work (core/MemoryBudget.h); this is what is left.
         std::fprintf(stderr, "landsite: error: out of memory (ask for a smaller grid or scene, or free memory)\n");

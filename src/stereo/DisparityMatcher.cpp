@@ -179,6 +179,13 @@ cv::Mat DisparityMatcher::compute(const cv::Mat& left_in, const cv::Mat& right_i
         throw InputError("stereo pair: the left image is " + std::to_string(left_in.cols) + "x" +
                          std::to_string(left_in.rows) + " but the right is " + std::to_string(right_in.cols) +
                          "x" + std::to_string(right_in.rows));
+    // OpenCV's matchers assert (a raw "SADWindowSize must be ..." line) on a pair smaller than
+    // the block; the user gets the reason in landsite's words instead.
+    const int block = options_.blockSize();
+    if (left_in.cols <= block || left_in.rows <= block)
+        throw InputError("stereo pair: the images are " + std::to_string(left_in.cols) + "x" +
+                         std::to_string(left_in.rows) + ", not larger than the " + std::to_string(block) +
+                         "-pixel block (--block)");
     cv::Mat left = toEightBit(left_in, options_.kind);
     cv::Mat right = toEightBit(right_in, options_.kind);
     if (left.channels() != right.channels()) {

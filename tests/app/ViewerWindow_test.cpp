@@ -260,6 +260,25 @@ TEST_F(ViewerWindowTest, AMissingSourceIsReportedAndSoftwareGlGetsAPointBudget) 
     EXPECT_EQ(report["max_points"], 150000);
 }
 
+// Issue 13, item 11: a malformed scene with --exit-after-frames once ended with status 0 and no
+// word; the window shows the reason, and so does the exit, in one line.
+TEST_F(ViewerWindowTest, ANamedSceneThatDoesNotOpenEndsWithItsReason) {
+    if (!onPath("xvfb-run") || !onPath("Xvfb"))
+        GTEST_SKIP() << "xvfb-run or Xvfb is not installed: the real-window test cannot run";
+    const auto bad = folder / "bad.ppm";
+    std::ofstream(bad) << "P6\n#time=1\n#pointcount=x\n";
+    const auto state = folder / "bad.json";
+    const int status = run("timeout 90 xvfb-run -a -s '-screen 0 1280x1024x24' " + quoted(kLandsite) + " view " +
+                           quoted(bad) + " --size 600x400 --exit-after-frames 2 --report-state " + quoted(state) +
+                           " > /dev/null 2> " + quoted(folder / "err.txt"));
+    const std::string message = readText(folder / "err.txt");
+    EXPECT_EQ(status, 1) << message;
+    EXPECT_EQ(message.rfind("landsite: error: could not open " + bad.string(), 0), 0u) << message;
+    EXPECT_NE(message.find("line 3: expected an integer"), std::string::npos) << message;
+    EXPECT_EQ(std::count(message.begin(), message.end(), '\n'), 1) << message;
+    EXPECT_TRUE(nlohmann::json::parse(readText(state))["scene"].is_null());  // the state is still written
+}
+
 TEST_F(ViewerWindowTest, WithoutADisplayItFailsWithOneLine) {
     ASSERT_TRUE(std::filesystem::exists(kLandsite)) << kLandsite;
     const auto err = folder / "err.txt";

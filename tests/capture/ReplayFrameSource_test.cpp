@@ -47,6 +47,8 @@ TEST(ReplayFrameSource, LeftRightPairsPlayInNumericOrder) {
     std::ofstream(dir.path / "notes.txt") << "not an image";
     ReplayFrameSource source(dir.path);
     EXPECT_NE(source.describe().find("3 stereo pairs"), std::string::npos) << source.describe();
+    // Issue 13, item 11: the lone view was dropped without a word.
+    EXPECT_EQ(source.warnings(), std::vector<std::string>{"1 image without its other view is left out: left7.png"});
     std::vector<int> seen;
     while (auto frame = source.next()) {
         seen.push_back(frame->left.at<uchar>(0, 0));

@@ -88,7 +88,7 @@ TEST_F(AnalyzeCommand, VehicleAndCriteriaFlagsAreCheckedAndReported) {
     EXPECT_FALSE(report["sites"].empty());  // the thesis's criteria: every safe cell can be one
     EXPECT_EQ(report["sites"][0]["reasons"][0], "safe_cell");
     for (const std::string bad : {"--vehicle-radius 0", "--margin -1", "--criteria nasa", "--up sideways",
-                                  "--max-kurtosis lots", "--max-step 0"}) {
+                                  "--max-kurtosis lots", "--max-kurtosis nan", "--up nan,0,1", "--max-step 0"}) {
         run = landsite("analyze " + kScene + " " + bad);
         EXPECT_NE(run.status, 0) << bad;
         EXPECT_EQ(std::count(run.out.begin(), run.out.end(), '\n'), 1) << bad << ": " << run.out;

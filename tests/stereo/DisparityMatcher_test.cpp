@@ -183,5 +183,23 @@ TEST(DisparityMatcher, BadInputsAndOptions) {
     EXPECT_THROW(parseSgbmMode("fast"), OptionsError);
 }
 
+// Issue 13, item 11: BM's 11-pixel block on a 10x10 pair reached the user as OpenCV's own
+// assertion text with an internal error.
+TEST(DisparityMatcher, APairSmallerThanTheBlockIsAnInputError) {
+    MatcherOptions o;
+    o.kind = MatcherKind::Bm;
+    const DisparityMatcher matcher{o};
+    const cv::Mat tiny(10, 10, CV_8U, cv::Scalar(9));
+    try {
+        matcher.compute(tiny, tiny, ReferenceView::Right);
+        FAIL() << "no InputError";
+    } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()), "stereo pair: the images are 10x10, not larger than the 11-pixel block (--block)");
+    }
+    EXPECT_THROW(matcher.compute(cv::Mat(11, 40, CV_8U), cv::Mat(11, 40, CV_8U), ReferenceView::Left), InputError);
+    const cv::Mat just(12, 12, CV_8U, cv::Scalar(9));
+    EXPECT_EQ(matcher.compute(just, just, ReferenceView::Right).size(), just.size());
+}
+
 }  // namespace
 }  // namespace landsite

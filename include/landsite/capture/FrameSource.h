@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
@@ -33,6 +34,9 @@ public:
     virtual std::string describe() const = 0;
     // The calibration, when the source knows it (the simulated rig, a folder with a calib file).
     virtual std::optional<StereoCalibration> calibration() const { return std::nullopt; }
+    // What the user should know about how the source was set up and is not an error (a replayed
+    // image that has no other view), one sentence each.
+    virtual std::vector<std::string> warnings() const { return {}; }
 };
 
 }  // namespace landsite

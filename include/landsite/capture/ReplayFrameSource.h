@@ -20,8 +20,10 @@ struct ReplayItem {
 bool naturalLess(const std::string& a, const std::string& b);
 
 // What a folder holds, in play order. Throws InputError for a missing folder or one with nothing
-// to play.
-std::vector<ReplayItem> listReplayItems(const std::filesystem::path& folder);
+// to play. Images marked as one view whose other view is missing are not played; `unpaired` (when
+// given) gets them, sorted.
+std::vector<ReplayItem> listReplayItems(const std::filesystem::path& folder,
+                                        std::vector<std::filesystem::path>* unpaired = nullptr);
 
 class ReplayFrameSource : public FrameSource {
 public:
@@ -34,11 +36,14 @@ public:
     std::string describe() const override;
     // The folder's calibration file, when the whole folder shares one.
     std::optional<StereoCalibration> calibration() const override;
+    // "2 images without their other view are left out: left07.png, right09.png"
+    std::vector<std::string> warnings() const override;
 
     const std::vector<ReplayItem>& items() const { return items_; }
 
 private:
     std::filesystem::path folder_;
+    std::vector<std::filesystem::path> unpaired_;
     std::vector<ReplayItem> items_;
     std::size_t position_ = 0;
     std::size_t unreadable_in_a_row_ = 0;
