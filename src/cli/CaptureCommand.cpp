@@ -78,6 +78,13 @@ void runCapture(const CaptureArgs& a) {
     a.analysis.refuseSidecar("capture");
     if (a.frames < 0) throw OptionsError("--frames must be 0 (until the source ends) or more");
     const FrameSourceOptions options = sourceOptions(a);
+    {
+        // Scenes saved into the folder being replayed would be played again (for ever, looped).
+        const NamedPath inputs[] = {{"--calib", a.calib},
+                                    {"replay folder", spec.kind == SourceKind::Replay ? spec.argument : std::string()}};
+        const NamedPath outputs[] = {{"-o", a.output}};
+        checkOutputsApart(inputs, outputs);
+    }
     if (!a.output.empty()) {
         std::error_code ec;
         fs::create_directories(a.output, ec);

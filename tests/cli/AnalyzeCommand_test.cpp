@@ -302,6 +302,7 @@ TEST_F(AnalyzeCommand, OutputsNeverReplaceInputsOrEachOther) {
         "render " + s + " -o " + s + " --force",
         "stereo " + kScene + " " + s + " --calib " + kScene + " -o " + s + " --force",
         "calibrate " + s + " " + kScene + " -o " + s + " --force",
+        "capture --source replay:" + dir_.string() + " -o " + dir_.string() + "/ --frames 1",  // would replay itself
     };
     for (const std::string& args : cases) {
         const CommandRun run = landsite(args);
