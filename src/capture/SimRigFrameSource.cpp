@@ -56,7 +56,8 @@ void SimRigOptions::check() const {
         if (!(h > 0.2 && h < 50)) throw OptionsError("sim heights must be between 0.2 and 50 m");
     if (!(tilt_deg >= 0 && tilt_deg < 80)) throw OptionsError("the pallet tilt must be 0 to 80 degrees");
     if (!(baseline_m > 0 && baseline_m < 5))
-        throw OptionsError("the baseline must be more than 0 and less than 5 m, got " + std::to_string(baseline_m));
+        throw OptionsError("the baseline must be more than 0 and less than 5 m, got " +
+                           (std::ostringstream() << baseline_m).str());
     if (focal_px < 0) throw OptionsError("the focal length must not be negative");
     if (width < 32 || height < 32 || width > 8192 || height > 8192)
         throw OptionsError("the sim image must be 32 to 8192 pixels each way");

@@ -140,6 +140,15 @@ TEST(SimRigFrameSource, FramesDifferOnlyBySensorNoise) {
     SimRigOptions bad;
     bad.tilt_deg = 95;
     EXPECT_THROW(SimRigFrameSource{bad}, OptionsError);
+    // Issue 13, item 11: `--baseline 0` was told "must be 0 to 5 m", which 0 is.
+    SimRigOptions flat;
+    flat.baseline_m = 0;
+    try {
+        SimRigFrameSource{flat};
+        FAIL() << "no OptionsError";
+    } catch (const OptionsError& e) {
+        EXPECT_EQ(std::string(e.what()), "the baseline must be more than 0 and less than 5 m, got 0");
+    }
 }
 
 }  // namespace
