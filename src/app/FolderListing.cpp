@@ -1,5 +1,7 @@
 #include "landsite/app/FolderListing.h"
 
+#include "landsite/io/PointCloudFile.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
@@ -18,10 +20,6 @@ std::string lower(std::string text) {
 
 }  // namespace
 
-bool isDataSetName(const std::filesystem::path& path) {
-    return lower(path.extension().string()) == ".ppm";
-}
-
 std::vector<FolderEntry> listFolder(const std::filesystem::path& folder, bool data_sets_only) {
     namespace fs = std::filesystem;
     std::error_code ec;
@@ -37,7 +35,7 @@ std::vector<FolderEntry> listFolder(const std::filesystem::path& folder, bool da
         if (entry_ec) continue;
         if (!is_folder) {
             if (!it->is_regular_file(entry_ec) || entry_ec) continue;
-            if (data_sets_only && !isDataSetName(it->path())) continue;
+            if (data_sets_only && !isSceneFileName(it->path())) continue;
         }
         FolderEntry entry{name, is_folder, 0};
         if (!is_folder) {

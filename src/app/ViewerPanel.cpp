@@ -94,7 +94,7 @@ void drawFileSection(ViewerSession& session, PanelState& panel, PanelRequests& r
     if (ImGui::BeginChild("##browser", ImVec2(0, list_height), true)) {
         if (!panel.folder_error.empty()) ImGui::TextColored(kErrorText, "%s", panel.folder_error.c_str());
         if (panel.entries.empty() && panel.folder_error.empty())
-            ImGui::TextColored(kMutedText, "no folders or .ppm data sets here");
+            ImGui::TextColored(kMutedText, "no folders or scenes (.ppm, .pcd, .ply) here");
         std::filesystem::path enter;
         for (const FolderEntry& entry : panel.entries) {
             const std::filesystem::path full = panel.folder / entry.name;

@@ -7,6 +7,7 @@
 #include "landsite/app/Selection.h"
 #include "landsite/core/Error.h"
 #include "landsite/io/DataSet.h"
+#include "landsite/io/PointCloudFile.h"
 #include "landsite/render/Camera.h"
 
 namespace landsite::app {
@@ -60,7 +61,7 @@ void ViewerSession::open(const std::filesystem::path& path) {
         loaded.options_version = version;
         try {
             auto start = std::chrono::steady_clock::now();
-            auto scene = std::make_shared<Scene>(readDataSet(path));
+            auto scene = std::make_shared<Scene>(readScene(path));
             loaded.read_ms = millisecondsSince(start);
             analysing->store(true);
             start = std::chrono::steady_clock::now();

@@ -23,6 +23,7 @@
 #include "landsite/io/AtomicFile.h"
 #include "landsite/io/InputFile.h"
 #include "landsite/io/OutputSet.h"
+#include "landsite/io/PointCloudFile.h"
 #include "landsite/io/VerticalFile.h"
 #include "landsite/io/DataSet.h"
 #include "landsite/report/Overlay.h"
@@ -88,21 +89,15 @@ void weighMemory(const Scene& scene, const AnalysisOptions& options) {
     if (bytes > kWorthSaying) std::fprintf(stderr, "landsite: %s needs about %s of memory\n", what.c_str(), formatBytes(bytes).c_str());
 }
 
-bool isDataSetName(const fs::path& path) {
-    std::string ext = path.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-    return ext == ".ppm";
-}
-
 // The data sets of a descent, in frame order.
 std::vector<fs::path> listSequence(const std::string& dir) {
     std::error_code ec;
     if (!fs::is_directory(dir, ec)) throw InputError(dir + ": not a folder");
     std::vector<fs::path> files;
     for (const auto& entry : fs::directory_iterator(dir, ec))
-        if (entry.is_regular_file() && isDataSetName(entry.path())) files.push_back(entry.path());
+        if (entry.is_regular_file() && isSceneFileName(entry.path())) files.push_back(entry.path());
     if (ec) throw InputError(dir + ": cannot list this folder: " + ec.message());
-    if (files.empty()) throw InputError(dir + ": no data sets (*.ppm) in this folder");
+    if (files.empty()) throw InputError(dir + ": no data sets (*.ppm, *.pcd, *.ply) in this folder");
     std::sort(files.begin(), files.end(), [](const fs::path& x, const fs::path& y) {
         // capture names frames "<s>.ppm", "<s>-2.ppm", ..., "<s>-10.ppm": natural order is frame order
         return naturalLess(x.stem().string(), y.stem().string());
@@ -174,7 +169,7 @@ void runSequence(const AnalyzeArgs& a) {
     std::vector<SequenceFrame> frames;
     GridAnalysis analysis;
     for (std::size_t k = 0; k < files.size(); ++k) {
-        const Scene scene = readDataSet(files[k]);
+        const Scene scene = readScene(files[k]);
         if (k == 0) weighMemory(scene, options);  // a descent's frames are alike
         analyzeScene(scene, a.flags.forDataSet(options, files[k].string()), analysis);
         memory.add(analysis.elevation, offsets[k]);
@@ -216,7 +211,7 @@ void runAnalyze(const AnalyzeArgs& a) {
     const AnalysisOptions scene_options = a.flags.forDataSet(options, a.scene);  // a bad sidecar fails first too
 
     auto start = std::chrono::steady_clock::now();
-    const Scene scene = readDataSet(a.scene);
+    const Scene scene = readScene(a.scene);
     ReportTiming timing;
     timing.load_ms = millisecondsSince(start);
     weighMemory(scene, scene_options);
@@ -238,7 +233,7 @@ void runAnalyze(const AnalyzeArgs& a) {
 void addAnalyzeCommand(CLI::App& app) {
     auto args = std::make_shared<AnalyzeArgs>();
     CLI::App* cmd = app.add_subcommand("analyze", "judge every grid cell of a data set and rank landing sites");
-    cmd->add_option("scene", args->scene, "data set (.ppm with embedded points)");
+    cmd->add_option("scene", args->scene, "data set (.ppm with embedded points) or point cloud (PCD, PLY)");
     cmd->add_option("--sequence", args->sequence,
                     "a descent: every data set in this folder, in file-name order, without and with the memory");
     cmd->add_option("--poses", args->poses,

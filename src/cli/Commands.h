@@ -13,5 +13,6 @@ void addCalibrateCommand(CLI::App& app);
 void addCaptureCommand(CLI::App& app);
 void addDevicesCommand(CLI::App& app);
 void addEvaluateCommand(CLI::App& app);
+void addConvertCommand(CLI::App& app);
 
 }  // namespace landsite::cli

@@ -18,6 +18,7 @@
 #include "landsite/core/Error.h"
 #include "landsite/io/InputFile.h"
 #include "landsite/io/OutputSet.h"
+#include "landsite/io/PointCloudFile.h"
 #include "landsite/headless/OffscreenContext.h"
 #include "landsite/io/DataSet.h"
 #include "landsite/render/Camera.h"
@@ -128,7 +129,7 @@ void runRender(const RenderArgs& a) {
         view.selection.insert({r, c});
     }
 
-    const Scene scene = readDataSet(a.scene);
+    const Scene scene = readScene(a.scene);
     const GridAnalysis analysis = analyzeScene(scene, a.flags.forDataSet(options, a.scene));
 
     int width = scene.width() > 0 ? scene.width() : 1024, height = scene.height() > 0 ? scene.height() : 768;

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
     landsite::cli::addCaptureCommand(app);
     landsite::cli::addDevicesCommand(app);
     landsite::cli::addEvaluateCommand(app);
+    landsite::cli::addConvertCommand(app);
     if (argc == 1) {  // nothing asked: what can be asked
         std::fputs(app.help().c_str(), stdout);
         return 1;

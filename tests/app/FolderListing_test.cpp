@@ -1,4 +1,5 @@
 #include "landsite/app/FolderListing.h"
+#include "landsite/io/PointCloudFile.h"
 
 #include <fstream>
 
@@ -46,10 +47,12 @@ TEST(FolderListing, AMissingFolderIsAnInputError) {
 }
 
 TEST(FolderListing, DataSetNamesAndSizes) {
-    EXPECT_TRUE(isDataSetName("x/1215000000.ppm"));
-    EXPECT_TRUE(isDataSetName("SCENE.Ppm"));
-    EXPECT_FALSE(isDataSetName("scene.png"));
-    EXPECT_FALSE(isDataSetName("ppm"));
+    EXPECT_TRUE(isSceneFileName("x/1215000000.ppm"));
+    EXPECT_TRUE(isSceneFileName("SCENE.Ppm"));
+    EXPECT_TRUE(isSceneFileName("kinect.pcd"));
+    EXPECT_TRUE(isSceneFileName("scan.PLY"));
+    EXPECT_FALSE(isSceneFileName("scene.png"));
+    EXPECT_FALSE(isSceneFileName("ppm"));
     EXPECT_EQ(formatSize(812), "812 B");
     EXPECT_EQ(formatSize(4390337), "4.4 MB");
     EXPECT_EQ(formatSize(11581554), "12 MB");

@@ -14,11 +14,8 @@ struct FolderEntry {
     std::uintmax_t size = 0;  // bytes, files only
 };
 
-// True for the names the viewer opens: *.ppm, any case.
-bool isDataSetName(const std::filesystem::path& path);
-
 // Sub-folders then files, each in case-insensitive name order, hidden (dot) entries left out;
-// with `data_sets_only`, only files that isDataSetName accepts. Entries that vanish or cannot be
+// with `data_sets_only`, only files that io's isSceneFileName accepts (.ppm, .pcd, .ply). Entries that vanish or cannot be
 // read while listing are skipped. Throws InputError when `folder` is not a readable folder.
 std::vector<FolderEntry> listFolder(const std::filesystem::path& folder, bool data_sets_only);
 
