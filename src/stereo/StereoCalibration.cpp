@@ -345,9 +345,7 @@ StereoCalibration parseMiddleburyCalibration(const std::string& text, const std:
     return c;
 }
 
-StereoCalibration readStereoCalibration(const std::filesystem::path& path) {
-    const std::string text = readText(path);
-    const std::string name = path.string();
+StereoCalibration parseStereoCalibration(const std::string& text, const std::string& name) {
     if (trim(text).empty()) fail(name, "is empty");
     if (looksLikeMiddlebury(text)) return parseMiddleburyCalibration(text, name);
     if (looksLikeRowMajorLines(text)) return parseRowMajorLines(text, name);
@@ -356,6 +354,10 @@ StereoCalibration readStereoCalibration(const std::filesystem::path& path) {
     } catch (const cv::Exception& e) {
         fail(name, "not a readable OpenCV calibration file: " + e.err);
     }
+}
+
+StereoCalibration readStereoCalibration(const std::filesystem::path& path) {
+    return parseStereoCalibration(readText(path), path.string());
 }
 
 void completeRectification(StereoCalibration& c, cv::Size size) {

@@ -58,6 +58,10 @@ struct StereoCalibration {
 // missing or malformed entry.
 StereoCalibration readStereoCalibration(const std::filesystem::path& path);
 
+// What readStereoCalibration does with the file's text once it has read it; `name` is the file, for
+// messages. Every refusal is an InputError, OpenCV's parsing faults included.
+StereoCalibration parseStereoCalibration(const std::string& text, const std::string& name);
+
 // Parses Middlebury's calib.txt: tokens are trimmed, keys may come in any order.
 StereoCalibration parseMiddleburyCalibration(const std::string& text, const std::string& name);
 
