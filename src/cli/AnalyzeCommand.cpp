@@ -6,9 +6,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <memory>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -20,6 +18,7 @@
 #include "landsite/core/Error.h"
 #include "landsite/io/AtomicFile.h"
 #include "landsite/io/InputFile.h"
+#include "landsite/io/PosesFile.h"
 #include "landsite/io/VerticalFile.h"
 #include "landsite/io/DataSet.h"
 #include "landsite/report/Overlay.h"
@@ -75,34 +74,6 @@ std::vector<fs::path> listSequence(const std::string& dir) {
         return naturalLess(x.stem().string(), y.stem().string());
     });
     return files;
-}
-
-// --poses FILE: one line per frame, in frame order, "u v" (or "u,v"): where that frame's ground
-// origin lies in the first frame's ground coordinates, metres. '#' starts a comment.
-std::vector<Eigen::Vector2d> readPoses(const std::string& path, std::size_t frames) {
-    requireRegularFile(path, "a poses file");
-    std::ifstream in(path);
-    if (!in) throw InputError(path + ": cannot read the poses file");
-    std::vector<Eigen::Vector2d> offsets;
-    std::string line;
-    for (int number = 1; std::getline(in, line); ++number) {
-        line = line.substr(0, line.find('#'));
-        std::replace(line.begin(), line.end(), ',', ' ');
-        std::istringstream fields(line);
-        double u = 0, v = 0;
-        std::string rest;
-        if (!(fields >> u)) {
-            if (line.find_first_not_of(" \t\r") == std::string::npos) continue;  // blank
-            throw InputError(path + ":" + std::to_string(number) + ": expected 'u v' in metres");
-        }
-        if (!(fields >> v) || (fields >> rest))
-            throw InputError(path + ":" + std::to_string(number) + ": expected 'u v' in metres");
-        offsets.emplace_back(u, v);
-    }
-    if (offsets.size() != frames)
-        throw InputError(path + ": " + std::to_string(offsets.size()) + " poses for " + std::to_string(frames) +
-                         " data sets");
-    return offsets;
 }
 
 std::vector<LandingSite> bestOf(const std::vector<LandingSite>& sites, int keep) {

@@ -6,6 +6,7 @@ add_library(landsite_io STATIC
   DataSetWriter.cpp
   ImageCodec.cpp
   InputFile.cpp
+  PosesFile.cpp
   VerticalFile.cpp)
 target_link_libraries(landsite_io PUBLIC landsite_core PRIVATE PkgConfig::STB)
 # fast_float is header-only and the quickest float parser we have; std::from_chars is the fallback.

@@ -1,3 +1,3 @@
 landsite_add_test(landsite_io_tests
-  SOURCES DataSet_test.cpp AtomicFile_test.cpp ImageCodec_test.cpp VerticalFile_test.cpp
+  SOURCES DataSet_test.cpp AtomicFile_test.cpp ImageCodec_test.cpp PosesFile_test.cpp VerticalFile_test.cpp
   LIBS landsite_io opencv_core opencv_imgcodecs)
