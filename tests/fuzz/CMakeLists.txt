@@ -1,6 +1,10 @@
-# libFuzzer targets. Configure with CXX=clang++ and LANDSITE_BUILD_FUZZERS=ON (scripts/fuzz.sh does
-# it in build-fuzz). The libraries under test are instrumented too when CMAKE_CXX_FLAGS carries
-# -fsanitize=fuzzer-no-link and LANDSITE_SANITIZE=ON, as the script sets.
+# libFuzzer targets, one per parser of user files: the data set (landsite_fuzz_dataset), the stereo
+# calibration in its three kinds (landsite_fuzz_calibration) and the poses of a descent
+# (landsite_fuzz_poses). Configure with CXX=clang++ and LANDSITE_BUILD_FUZZERS=ON (scripts/fuzz.sh
+# does it in build-fuzz, builds them all and runs each in turn). The libraries under test are
+# instrumented too when CMAKE_CXX_FLAGS carries -fsanitize=fuzzer-no-link and LANDSITE_SANITIZE=ON,
+# as the script sets; OpenCV, a system library, is not, so its parser gives the fuzzer no coverage
+# to steer by and its own faults show only where they reach landsite's code.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "LANDSITE_BUILD_FUZZERS needs clang++ (libFuzzer); configure with "
                       "-DCMAKE_CXX_COMPILER=clang++ or run scripts/fuzz.sh")
@@ -9,7 +13,14 @@ endif()
 set(LANDSITE_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
     -fno-omit-frame-pointer -g)
 
-add_executable(landsite_fuzz_dataset DataSetFuzz.cpp)
-target_link_libraries(landsite_fuzz_dataset PRIVATE landsite_io)
-target_compile_options(landsite_fuzz_dataset PRIVATE ${LANDSITE_FUZZ_FLAGS})
-target_link_options(landsite_fuzz_dataset PRIVATE ${LANDSITE_FUZZ_FLAGS})
+# landsite_add_fuzzer(NAME SOURCE LIBS ...)
+function(landsite_add_fuzzer name source)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE ${ARGN})
+  target_compile_options(${name} PRIVATE ${LANDSITE_FUZZ_FLAGS})
+  target_link_options(${name} PRIVATE ${LANDSITE_FUZZ_FLAGS})
+endfunction()
+
+landsite_add_fuzzer(landsite_fuzz_dataset DataSetFuzz.cpp landsite_io)
+landsite_add_fuzzer(landsite_fuzz_calibration CalibrationFuzz.cpp landsite_stereo opencv_core)
+landsite_add_fuzzer(landsite_fuzz_poses PosesFuzz.cpp landsite_io)
