@@ -6,6 +6,7 @@ add_library(landsite_io STATIC
   DataSetWriter.cpp
   ImageCodec.cpp
   InputFile.cpp
+  InputText.cpp
   PosesFile.cpp
   VerticalFile.cpp)
 target_link_libraries(landsite_io PUBLIC landsite_core PRIVATE PkgConfig::STB)

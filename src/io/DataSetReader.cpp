@@ -28,6 +28,7 @@
 
 #include "landsite/core/Error.h"
 #include "landsite/io/InputFile.h"
+#include "landsite/io/InputText.h"
 #include "landsite/io/DataSet.h"
 
 namespace landsite {
@@ -48,26 +49,6 @@ bool isPpmSpace(char c) {
     return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f';
 }
 bool isDigit(char c) { return c >= '0' && c <= '9'; }
-
-// A piece of the input for an error message: one line, printable, not too long.
-std::string quoted(std::string_view text) {
-    constexpr std::size_t kMaxShown = 40;
-    std::string out = "'";
-    for (std::size_t k = 0; k < text.size() && k < kMaxShown; ++k) {
-        const auto c = static_cast<unsigned char>(text[k]);
-        if (c >= 0x20 && c < 0x7f) {
-            out += static_cast<char>(c);
-        } else {
-            static constexpr char kHex[] = "0123456789abcdef";
-            out += "\\x";
-            out += kHex[c >> 4];
-            out += kHex[c & 15];
-        }
-    }
-    if (text.size() > kMaxShown) out += "...";
-    out += "'";
-    return out;
-}
 
 std::string_view trimBlanks(std::string_view s) {
     while (!s.empty() && isBlank(s.front())) s.remove_prefix(1);
@@ -164,12 +145,12 @@ private:
         }
         if (end_ - begin_ < 2 || begin_[0] != 'P' || begin_[1] != '6') {
             failFile("not a P6 data set: it starts with " +
-                     quoted(std::string_view(begin_, std::min<std::ptrdiff_t>(end_ - begin_, 8))) +
+                     quotedInput(std::string_view(begin_, std::min<std::ptrdiff_t>(end_ - begin_, 8))) +
                      ", not 'P6'");
         }
         const std::string_view line = nextLine("'P6'");
         if (trimBlanks(line) != "P6") {
-            fail(line_, "expected 'P6' alone on the first line, got " + quoted(line));
+            fail(line_, "expected 'P6' alone on the first line, got " + quotedInput(line));
         }
     }
 
@@ -191,12 +172,12 @@ private:
         }
         rest = trimBlanks(rest);
         if (!matches || rest.empty() || rest.front() != '=') {
-            fail(line_, "expected " + expected + ", got " + quoted(line));
+            fail(line_, "expected " + expected + ", got " + quotedInput(line));
         }
         const std::string_view value = trimBlanks(rest.substr(1));
         long long number = 0;
         if (!parseWholeInt(value, number)) {
-            fail(line_, "expected an integer after '=', got " + quoted(value));
+            fail(line_, "expected an integer after '=', got " + quotedInput(value));
         }
         return number;
     }
@@ -212,7 +193,7 @@ private:
                 const auto* newline =
                     static_cast<const char*>(std::memchr(pos_, '\n', end_ - pos_));
                 const std::string_view there(pos_, (newline ? newline : end_) - pos_);
-                fail(line_ + 1, what + "; this line is " + quoted(there));
+                fail(line_ + 1, what + "; this line is " + quotedInput(there));
             }
             const std::string_view line = nextLine("a point line");
             if (!parsePointQuickly(line.data() + 1, line.data() + line.size(), points[k])) {
@@ -265,12 +246,12 @@ private:
             const char* end = nullptr;
             if (!parseFloat(token.data(), token.data() + token.size(), value, end) ||
                 end != token.data() + token.size()) {
-                fail(line_, std::string(kFieldNames[field]) + " is not a number: " + quoted(token));
+                fail(line_, std::string(kFieldNames[field]) + " is not a number: " + quotedInput(token));
             }
             if (!std::isfinite(value)) {
                 fail(line_, std::string(kFieldNames[field]) +
                                 " is not a finite float (NaN, infinite or out of range): " +
-                                quoted(token));
+                                quotedInput(token));
             }
         }
         for (std::size_t field = 6; field < kFieldsPerPoint; ++field) {
@@ -281,11 +262,11 @@ private:
             end = result.ptr;
             if (result.ec == std::errc::result_out_of_range) {
                 fail(line_, std::string(kFieldNames[field]) +
-                                " is out of the 32-bit range: " + quoted(token));
+                                " is out of the 32-bit range: " + quotedInput(token));
             }
             if (result.ec != std::errc{} || end != token.data() + token.size()) {
                 fail(line_,
-                     std::string(kFieldNames[field]) + " is not an integer: " + quoted(token));
+                     std::string(kFieldNames[field]) + " is not an integer: " + quotedInput(token));
             }
         }
         fail(line_, "unreadable point line");  // not reached: one of the fields above failed
@@ -306,7 +287,7 @@ private:
         const auto digits = static_cast<std::size_t>(pos_ - start);
         if (digits > 9) {  // more than any limit below, and more than a long long could hold
             fail(line_ + 1, std::string("the image ") + what + " " +
-                                quoted(std::string_view(start, digits)) + " is far too large");
+                                quotedInput(std::string_view(start, digits)) + " is far too large");
         }
         long long value = 0;
         for (const char* p = start; p != pos_; ++p) value = value * 10 + (*p - '0');
@@ -315,7 +296,7 @@ private:
             while (stop != end_ && !isPpmSpace(*stop)) ++stop;
             fail(line_ + 1, std::string("expected the image ") + what +
                                 " (a positive integer), got " +
-                                quoted(std::string_view(start, stop - start)));
+                                quotedInput(std::string_view(start, stop - start)));
         }
         return value;
     }

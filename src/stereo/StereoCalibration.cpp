@@ -12,6 +12,7 @@
 
 #include "landsite/core/Error.h"
 #include "landsite/io/InputFile.h"
+#include "landsite/io/InputText.h"
 #include "landsite/io/AtomicFile.h"
 
 namespace landsite {
@@ -36,7 +37,7 @@ double parseNumber(const std::string& token, const std::string& name, const std:
         if (used != t.size() || !std::isfinite(v)) throw std::invalid_argument(t);
         return v;
     } catch (const std::exception&) {
-        fail(name, "'" + key + "' is not a number: '" + t + "'");
+        fail(name, "'" + key + "' is not a number: " + quotedInput(t));
     }
 }
 
@@ -298,7 +299,7 @@ StereoCalibration parseMiddleburyCalibration(const std::string& text, const std:
         line = trim(line);
         if (line.empty() || line[0] == '#') continue;
         const auto eq = line.find('=');
-        if (eq == std::string::npos) fail(name, "line '" + line + "' is not key=value");
+        if (eq == std::string::npos) fail(name, "line " + quotedInput(line) + " is not key=value");
         values[trim(line.substr(0, eq))] = trim(line.substr(eq + 1));
     }
     auto get = [&](const char* key) -> const std::string& {

@@ -163,5 +163,19 @@ TEST(StereoCalibration, WritesWhatItReads) {
     EXPECT_NO_THROW(writeStereoCalibration(c, path, true));
 }
 
+// What the calibration fuzzer (tests/fuzz/CalibrationFuzz.cpp) found: each input must be refused
+// with a one-line InputError naming the file, not crash or escape as another exception.
+
+std::string parseMessage(const std::string& text) {
+    return messageOf([&] { parseStereoCalibration(text, "c.txt"); });
+}
+
+TEST(StereoCalibration, MessagesQuoteInputBytesPrintably) {
+    const std::string message = parseMessage("cam0=[1038 0 322 ; 0 1038 24\x01\x1b[2J ; 0 0 1]\ncam1=[1 0 4; 0 1 3; 0 0 1]\n");
+    EXPECT_NE(message.find("'cam0' is not a number: '24\\x01\\x1b[2J'"), std::string::npos) << message;
+    const std::string line = parseMessage("cam0=[1 0 2; 0 1 3; 0 0 1]\nbase\rline\n");
+    EXPECT_NE(line.find("line 'base\\x0dline' is not key=value"), std::string::npos) << line;
+}
+
 }  // namespace
 }  // namespace landsite
