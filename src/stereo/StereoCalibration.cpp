@@ -152,6 +152,18 @@ StereoCalibration parseRowMajorLines(const std::string& text, const std::string&
     return c;
 }
 
+// The largest matrix a calibration holds is Q (4x4) or a distortion of 14 coefficients.
+constexpr int kMaxMatrixSide = 16;
+
+// OpenCV allocates an !!opencv-matrix's rows x cols before it counts the data, so a mistyped or
+// hostile size would make it allocate gigabytes: the shape is checked first.
+bool hasCalibrationMatrixShape(const cv::FileNode& node) {
+    const cv::FileNode rows = node["rows"], cols = node["cols"];
+    if (!node.isMap() || !rows.isInt() || !cols.isInt()) return false;
+    const int r = static_cast<int>(rows), c = static_cast<int>(cols);
+    return r >= 1 && r <= kMaxMatrixSide && c >= 1 && c <= kMaxMatrixSide;
+}
+
 cv::Mat readMatrix(const cv::FileStorage& fs, const char* key, const std::string& name, int rows) {
     cv::Mat m;
     const cv::FileNode node = fs[key];
@@ -165,7 +177,7 @@ cv::Mat readMatrix(const cv::FileStorage& fs, const char* key, const std::string
             }
             m = cv::Mat(values, true).reshape(1, 1);
             if (rows > 1 && !values.empty() && values.size() % rows == 0) m = m.reshape(1, rows);
-        } else {
+        } else if (hasCalibrationMatrixShape(node)) {
             node >> m;
         }
     } catch (const cv::Exception&) {

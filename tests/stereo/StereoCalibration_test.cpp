@@ -177,5 +177,15 @@ TEST(StereoCalibration, MessagesQuoteInputBytesPrintably) {
     EXPECT_NE(line.find("line 'base\\x0dline' is not key=value"), std::string::npos) << line;
 }
 
+TEST(StereoCalibration, MatrixSizesAreCheckedBeforeOpenCvAllocatesThem) {
+    // OpenCV allocated rows x cols (gigabytes) before counting the data.
+    for (const char* size : {"rows: 3\n   cols: 2147483647\n", "rows: 100000\n   cols: 100000\n", "rows: 3\n   cols:g3\n",
+                             "rows: 17\n   cols: 1\n"}) {
+        const std::string text = std::string("%YAML:1.0\nP1: !!opencv-matrix\n   ") + size +
+                                 "   dt: d\n   data: [ 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17 ]\n";
+        EXPECT_EQ(parseMessage(text), "c.txt: 'P1' is not a matrix") << size;
+    }
+}
+
 }  // namespace
 }  // namespace landsite
