@@ -6,6 +6,7 @@
 #include <map>
 #include <optional>
 #include <sstream>
+#include <string_view>
 #include <vector>
 
 #include <opencv2/calib3d.hpp>
@@ -201,11 +202,33 @@ void expectDistortion(cv::Mat& d, const char* key, const std::string& name) {
     d = d.reshape(1, 1);
 }
 
+bool startsWithXmlSignature(const std::string& text) {
+    const std::string_view bom = "\xef\xbb\xbf";
+    std::string_view start = text;
+    if (start.substr(0, bom.size()) == bom) start.remove_prefix(bom.size());
+    return start.substr(0, 5) == "<?xml";
+}
+
+// OpenCV 4.6's XML parser dereferences a null pointer when the text ends inside a tag
+// (`<P1 type_id=`), and it reads only up to a NUL byte, which can end the text there: such text is
+// refused before OpenCV sees it. A calibration is text, and a whole XML one ends with its closing tag.
+void refuseWhatFileStorageCrashesOn(const std::string& text, const std::string& name) {
+    if (text.find('\0') != std::string::npos) fail(name, "holds a NUL byte: not a calibration file");
+    const std::string_view closing = "</opencv_storage>";
+    const std::string end = trim(text);
+    if (startsWithXmlSignature(text) &&
+        (end.size() < closing.size() || end.compare(end.size() - closing.size(), closing.size(), closing) != 0))
+        fail(name, "is cut short: an OpenCV XML file ends with </opencv_storage>");
+}
+
 StereoCalibration parseFileStorage(const std::string& text, const std::string& name) {
+    refuseWhatFileStorageCrashesOn(text, name);
     cv::FileStorage fs;
     try {
         fs.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
-    } catch (const cv::Exception& e) {
+    } catch (const std::exception&) {
+        // OpenCV's parser throws cv::Exception for what it finds malformed, and std::length_error
+        // and the like where its own checks fall short (an !!opencv-matrix entry without a name).
         fail(name, "not an OpenCV calibration file (YAML/XML) nor a Middlebury calib.txt");
     }
     if (!fs.isOpened()) fail(name, "not an OpenCV calibration file (YAML/XML) nor a Middlebury calib.txt");

@@ -187,5 +187,26 @@ TEST(StereoCalibration, MatrixSizesAreCheckedBeforeOpenCvAllocatesThem) {
     }
 }
 
+TEST(StereoCalibration, WhatOpenCvsParserThrowsOrCrashesOnIsAnInputError) {
+    // An !!opencv-matrix entry without a name: std::length_error from inside OpenCV.
+    EXPECT_EQ(parseMessage("%YAML:1.0\nM1: !!opencv-matrix\n   rows: 3\n   : [ 1 ]\n"),
+              "c.txt: not an OpenCV calibration file (YAML/XML) nor a Middlebury calib.txt");
+    // XML cut short inside a tag: OpenCV 4.6 dereferences a null pointer.
+    const std::string xml = "<?xml version=\"1.0\"?>\n<opencv_storage>\n<P1 type_id=";
+    EXPECT_EQ(parseMessage(xml), "c.txt: is cut short: an OpenCV XML file ends with </opencv_storage>");
+    EXPECT_EQ(parseMessage(xml + " \n"), "c.txt: is cut short: an OpenCV XML file ends with </opencv_storage>");
+    // A NUL byte ends OpenCV's reading there, which cuts the XML short the same way.
+    EXPECT_EQ(parseMessage(xml + std::string(1, '\0') + "\"opencv-matrix\"></P1></opencv_storage>"),
+              "c.txt: holds a NUL byte: not a calibration file");
+    // A whole XML file is still read.
+    const std::string whole =
+        "<?xml version=\"1.0\"?>\n<opencv_storage>\n"
+        "<P1 type_id=\"opencv-matrix\"><rows>3</rows><cols>4</cols><dt>d</dt>"
+        "<data>500 0 320 0 0 500 240 0 0 0 1 0</data></P1>\n"
+        "<P2 type_id=\"opencv-matrix\"><rows>3</rows><cols>4</cols><dt>d</dt>"
+        "<data>500 0 320 -60 0 500 240 0 0 0 1 0</data></P2>\n</opencv_storage>\n";
+    EXPECT_NEAR(parseStereoCalibration(whole, "c.xml").geometry().baseline, 0.12, 1e-12);
+}
+
 }  // namespace
 }  // namespace landsite
