@@ -94,6 +94,13 @@ cv::Mat disparityToDepth(const RectifiedGeometry& g) {
     return q;
 }
 
+// Numbers that are each finite can still overflow in the products the projections and Q are made
+// of (f times the baseline, one over a tiny baseline).
+void requireFiniteProjections(const StereoCalibration& c, const std::string& name) {
+    for (const cv::Mat* m : {&c.P1, &c.P2, &c.Q})
+        if (!m->empty() && !cv::checkRange(*m)) fail(name, "holds numbers too large to project with");
+}
+
 bool looksLikeMiddlebury(const std::string& text) {
     std::istringstream in(text);
     std::string line;
@@ -147,9 +154,12 @@ StereoCalibration parseRowMajorLines(const std::string& text, const std::string&
     for (auto [key, target] : {std::pair{roi ? "P1_roi" : "P1", &c.P1}, {roi ? "P2_roi" : "P2", &c.P2}}) {
         const auto n = numbersAfter(text, key);
         if (!n || n->size() != 12) fail(name, std::string("'") + key + "' should be 12 numbers (a 3x4 projection, by rows)");
+        for (const double v : *n)
+            if (!std::isfinite(v)) fail(name, std::string("'") + key + "' holds a number that is not finite");
         *target = cv::Mat(*n, true).reshape(1, 3);
     }
     c.Q = disparityToDepth(c.geometry());
+    requireFiniteProjections(c, name);
     return c;
 }
 
@@ -186,6 +196,7 @@ cv::Mat readMatrix(const cv::FileStorage& fs, const char* key, const std::string
     }
     if (m.empty()) fail(name, std::string("'") + key + "' is not a matrix");
     m.convertTo(m, CV_64F);
+    if (!cv::checkRange(m)) fail(name, std::string("'") + key + "' holds a number that is not finite");
     return m;
 }
 
@@ -292,6 +303,7 @@ StereoCalibration parseFileStorage(const std::string& text, const std::string& n
     if (c.hasRectification()) {
         const RectifiedGeometry g = c.geometry();  // validates P1 P2
         if (c.Q.empty()) c.Q = disparityToDepth(g);
+        requireFiniteProjections(c, name);
     }
     return c;
 }
@@ -323,6 +335,8 @@ RectifiedGeometry StereoCalibration::geometry() const {
     if (!(g.baseline > 0))
         fail(name, "P2 puts the second camera to the left of the first (P2[0][3] must be negative: "
                    "is the pair swapped?)");
+    if (!std::isfinite(g.baseline) || !std::isfinite(g.cx_left) || !std::isfinite(g.cx_right) || !std::isfinite(g.cy))
+        fail(name, "P1 and P2 hold numbers that are not finite or too large");
     return g;
 }
 
@@ -378,6 +392,7 @@ StereoCalibration parseMiddleburyCalibration(const std::string& text, const std:
         if (n < 1 || n > 4096) fail(name, "'ndisp' must be between 1 and 4096");
         c.num_disparities = static_cast<int>(n);
     }
+    requireFiniteProjections(c, name);
     return c;
 }
 
@@ -408,6 +423,7 @@ void completeRectification(StereoCalibration& c, cv::Size size) {
     }
     c.image_size = size;
     (void)c.geometry();  // a vertical or swapped rig fails here, with its reason
+    requireFiniteProjections(c, c.source);
 }
 
 void writeStereoCalibration(const StereoCalibration& c, const std::filesystem::path& path, bool overwrite) {

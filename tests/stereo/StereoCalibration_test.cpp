@@ -208,5 +208,19 @@ TEST(StereoCalibration, WhatOpenCvsParserThrowsOrCrashesOnIsAnInputError) {
     EXPECT_NEAR(parseStereoCalibration(whole, "c.xml").geometry().baseline, 0.12, 1e-12);
 }
 
+TEST(StereoCalibration, NumbersThatAreNotFiniteAreRefused) {
+    const std::string p1 = "P1: !!opencv-matrix\n   rows: 3\n   cols: 4\n   dt: d\n   data: [ 500, 0, 320, 0, 0, 500, 240, 0, 0, 0, 1, 0 ]\n";
+    // The third row, which the geometry does not read, let .inf through.
+    EXPECT_EQ(parseMessage("%YAML:1.0\n" + p1 + "P2: [ 500, 0, 320, -60, 0, 500, 240, 0, 0, .inf, 1, 0 ]\n"),
+              "c.txt: 'P2' holds a number that is not finite");
+    EXPECT_EQ(parseMessage("%YAML:1.0\n" + p1 + "P2: [ 500, 0, .nan, -60, 0, 500, 240, 0, 0, 0, 1, 0 ]\n"),
+              "c.txt: 'P2' holds a number that is not finite");
+    EXPECT_EQ(parseMessage("P1: 700 0 600 0 0 700 180 0 0 0 1 0\nP2: 700 0 nan -380 0 700 180 0 0 0 1 0\n"),
+              "c.txt: 'P2' holds a number that is not finite");
+    // Finite numbers whose product overflows: f times the baseline.
+    EXPECT_EQ(parseMessage("cam0=[1e300 0 2; 0 1e300 3; 0 0 1]\ncam1=[1e300 0 4; 0 1e300 3; 0 0 1]\nbaseline=1e300\n"),
+              "c.txt: holds numbers too large to project with");
+}
+
 }  // namespace
 }  // namespace landsite
