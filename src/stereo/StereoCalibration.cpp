@@ -163,6 +163,9 @@ StereoCalibration parseRowMajorLines(const std::string& text, const std::string&
     return c;
 }
 
+// The data set's limit: images the stereo pipeline makes must fit it.
+constexpr int kMaxImageSide = 1 << 15;
+
 // The largest matrix a calibration holds is Q (4x4) or a distortion of 14 coefficients.
 constexpr int kMaxMatrixSide = 16;
 
@@ -384,7 +387,8 @@ StereoCalibration parseMiddleburyCalibration(const std::string& text, const std:
     if (values.count("width") || values.count("height")) {
         const double w = parseNumber(get("width"), name, "width");
         const double h = parseNumber(get("height"), name, "height");
-        if (!(w >= 1 && h >= 1)) fail(name, "'width' and 'height' must be positive");
+        if (!(w >= 1 && h >= 1 && w <= kMaxImageSide && h <= kMaxImageSide))
+            fail(name, "'width' and 'height' must be positive, at most " + std::to_string(kMaxImageSide));
         c.image_size = cv::Size(static_cast<int>(w), static_cast<int>(h));
     }
     if (values.count("ndisp")) {

@@ -222,5 +222,13 @@ TEST(StereoCalibration, NumbersThatAreNotFiniteAreRefused) {
               "c.txt: holds numbers too large to project with");
 }
 
+TEST(StereoCalibration, MiddleburyImageSizeIsBounded) {
+    const std::string cams = "cam0=[1 0 2; 0 1 3; 0 0 1]\ncam1=[1 0 4; 0 1 3; 0 0 1]\nbaseline=5\n";
+    // 1e300 was converted to int: undefined behaviour.
+    EXPECT_EQ(parseMessage(cams + "width=1e300\nheight=5\n"), "c.txt: 'width' and 'height' must be positive, at most 32768");
+    EXPECT_EQ(parseMessage(cams + "width=5\nheight=0\n"), "c.txt: 'width' and 'height' must be positive, at most 32768");
+    EXPECT_EQ(parseStereoCalibration(cams + "width=32768\nheight=5\n", "c.txt").image_size, cv::Size(32768, 5));
+}
+
 }  // namespace
 }  // namespace landsite
