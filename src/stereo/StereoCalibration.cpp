@@ -6,12 +6,14 @@
 #include <map>
 #include <optional>
 #include <sstream>
+#include <string_view>
 #include <vector>
 
 #include <opencv2/calib3d.hpp>
 
 #include "landsite/core/Error.h"
 #include "landsite/io/InputFile.h"
+#include "landsite/io/InputText.h"
 #include "landsite/io/AtomicFile.h"
 
 namespace landsite {
@@ -36,7 +38,7 @@ double parseNumber(const std::string& token, const std::string& name, const std:
         if (used != t.size() || !std::isfinite(v)) throw std::invalid_argument(t);
         return v;
     } catch (const std::exception&) {
-        fail(name, "'" + key + "' is not a number: '" + t + "'");
+        fail(name, "'" + key + "' is not a number: " + quotedInput(t));
     }
 }
 
@@ -92,6 +94,13 @@ cv::Mat disparityToDepth(const RectifiedGeometry& g) {
     return q;
 }
 
+// Numbers that are each finite can still overflow in the products the projections and Q are made
+// of (f times the baseline, one over a tiny baseline).
+void requireFiniteProjections(const StereoCalibration& c, const std::string& name) {
+    for (const cv::Mat* m : {&c.P1, &c.P2, &c.Q})
+        if (!m->empty() && !cv::checkRange(*m)) fail(name, "holds numbers too large to project with");
+}
+
 bool looksLikeMiddlebury(const std::string& text) {
     std::istringstream in(text);
     std::string line;
@@ -145,10 +154,28 @@ StereoCalibration parseRowMajorLines(const std::string& text, const std::string&
     for (auto [key, target] : {std::pair{roi ? "P1_roi" : "P1", &c.P1}, {roi ? "P2_roi" : "P2", &c.P2}}) {
         const auto n = numbersAfter(text, key);
         if (!n || n->size() != 12) fail(name, std::string("'") + key + "' should be 12 numbers (a 3x4 projection, by rows)");
+        for (const double v : *n)
+            if (!std::isfinite(v)) fail(name, std::string("'") + key + "' holds a number that is not finite");
         *target = cv::Mat(*n, true).reshape(1, 3);
     }
     c.Q = disparityToDepth(c.geometry());
+    requireFiniteProjections(c, name);
     return c;
+}
+
+// The data set's limit: images the stereo pipeline makes must fit it.
+constexpr int kMaxImageSide = 1 << 15;
+
+// The largest matrix a calibration holds is Q (4x4) or a distortion of 14 coefficients.
+constexpr int kMaxMatrixSide = 16;
+
+// OpenCV allocates an !!opencv-matrix's rows x cols before it counts the data, so a mistyped or
+// hostile size would make it allocate gigabytes: the shape is checked first.
+bool hasCalibrationMatrixShape(const cv::FileNode& node) {
+    const cv::FileNode rows = node["rows"], cols = node["cols"];
+    if (!node.isMap() || !rows.isInt() || !cols.isInt()) return false;
+    const int r = static_cast<int>(rows), c = static_cast<int>(cols);
+    return r >= 1 && r <= kMaxMatrixSide && c >= 1 && c <= kMaxMatrixSide;
 }
 
 cv::Mat readMatrix(const cv::FileStorage& fs, const char* key, const std::string& name, int rows) {
@@ -164,7 +191,7 @@ cv::Mat readMatrix(const cv::FileStorage& fs, const char* key, const std::string
             }
             m = cv::Mat(values, true).reshape(1, 1);
             if (rows > 1 && !values.empty() && values.size() % rows == 0) m = m.reshape(1, rows);
-        } else {
+        } else if (hasCalibrationMatrixShape(node)) {
             node >> m;
         }
     } catch (const cv::Exception&) {
@@ -172,6 +199,7 @@ cv::Mat readMatrix(const cv::FileStorage& fs, const char* key, const std::string
     }
     if (m.empty()) fail(name, std::string("'") + key + "' is not a matrix");
     m.convertTo(m, CV_64F);
+    if (!cv::checkRange(m)) fail(name, std::string("'") + key + "' holds a number that is not finite");
     return m;
 }
 
@@ -188,11 +216,33 @@ void expectDistortion(cv::Mat& d, const char* key, const std::string& name) {
     d = d.reshape(1, 1);
 }
 
+bool startsWithXmlSignature(const std::string& text) {
+    const std::string_view bom = "\xef\xbb\xbf";
+    std::string_view start = text;
+    if (start.substr(0, bom.size()) == bom) start.remove_prefix(bom.size());
+    return start.substr(0, 5) == "<?xml";
+}
+
+// OpenCV 4.6's XML parser dereferences a null pointer when the text ends inside a tag
+// (`<P1 type_id=`), and it reads only up to a NUL byte, which can end the text there: such text is
+// refused before OpenCV sees it. A calibration is text, and a whole XML one ends with its closing tag.
+void refuseWhatFileStorageCrashesOn(const std::string& text, const std::string& name) {
+    if (text.find('\0') != std::string::npos) fail(name, "holds a NUL byte: not a calibration file");
+    const std::string_view closing = "</opencv_storage>";
+    const std::string end = trim(text);
+    if (startsWithXmlSignature(text) &&
+        (end.size() < closing.size() || end.compare(end.size() - closing.size(), closing.size(), closing) != 0))
+        fail(name, "is cut short: an OpenCV XML file ends with </opencv_storage>");
+}
+
 StereoCalibration parseFileStorage(const std::string& text, const std::string& name) {
+    refuseWhatFileStorageCrashesOn(text, name);
     cv::FileStorage fs;
     try {
         fs.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
-    } catch (const cv::Exception& e) {
+    } catch (const std::exception&) {
+        // OpenCV's parser throws cv::Exception for what it finds malformed, and std::length_error
+        // and the like where its own checks fall short (an !!opencv-matrix entry without a name).
         fail(name, "not an OpenCV calibration file (YAML/XML) nor a Middlebury calib.txt");
     }
     if (!fs.isOpened()) fail(name, "not an OpenCV calibration file (YAML/XML) nor a Middlebury calib.txt");
@@ -256,6 +306,7 @@ StereoCalibration parseFileStorage(const std::string& text, const std::string& n
     if (c.hasRectification()) {
         const RectifiedGeometry g = c.geometry();  // validates P1 P2
         if (c.Q.empty()) c.Q = disparityToDepth(g);
+        requireFiniteProjections(c, name);
     }
     return c;
 }
@@ -287,6 +338,8 @@ RectifiedGeometry StereoCalibration::geometry() const {
     if (!(g.baseline > 0))
         fail(name, "P2 puts the second camera to the left of the first (P2[0][3] must be negative: "
                    "is the pair swapped?)");
+    if (!std::isfinite(g.baseline) || !std::isfinite(g.cx_left) || !std::isfinite(g.cx_right) || !std::isfinite(g.cy))
+        fail(name, "P1 and P2 hold numbers that are not finite or too large");
     return g;
 }
 
@@ -298,7 +351,7 @@ StereoCalibration parseMiddleburyCalibration(const std::string& text, const std:
         line = trim(line);
         if (line.empty() || line[0] == '#') continue;
         const auto eq = line.find('=');
-        if (eq == std::string::npos) fail(name, "line '" + line + "' is not key=value");
+        if (eq == std::string::npos) fail(name, "line " + quotedInput(line) + " is not key=value");
         values[trim(line.substr(0, eq))] = trim(line.substr(eq + 1));
     }
     auto get = [&](const char* key) -> const std::string& {
@@ -334,7 +387,8 @@ StereoCalibration parseMiddleburyCalibration(const std::string& text, const std:
     if (values.count("width") || values.count("height")) {
         const double w = parseNumber(get("width"), name, "width");
         const double h = parseNumber(get("height"), name, "height");
-        if (!(w >= 1 && h >= 1)) fail(name, "'width' and 'height' must be positive");
+        if (!(w >= 1 && h >= 1 && w <= kMaxImageSide && h <= kMaxImageSide))
+            fail(name, "'width' and 'height' must be positive, at most " + std::to_string(kMaxImageSide));
         c.image_size = cv::Size(static_cast<int>(w), static_cast<int>(h));
     }
     if (values.count("ndisp")) {
@@ -342,12 +396,11 @@ StereoCalibration parseMiddleburyCalibration(const std::string& text, const std:
         if (n < 1 || n > 4096) fail(name, "'ndisp' must be between 1 and 4096");
         c.num_disparities = static_cast<int>(n);
     }
+    requireFiniteProjections(c, name);
     return c;
 }
 
-StereoCalibration readStereoCalibration(const std::filesystem::path& path) {
-    const std::string text = readText(path);
-    const std::string name = path.string();
+StereoCalibration parseStereoCalibration(const std::string& text, const std::string& name) {
     if (trim(text).empty()) fail(name, "is empty");
     if (looksLikeMiddlebury(text)) return parseMiddleburyCalibration(text, name);
     if (looksLikeRowMajorLines(text)) return parseRowMajorLines(text, name);
@@ -356,6 +409,10 @@ StereoCalibration readStereoCalibration(const std::filesystem::path& path) {
     } catch (const cv::Exception& e) {
         fail(name, "not a readable OpenCV calibration file: " + e.err);
     }
+}
+
+StereoCalibration readStereoCalibration(const std::filesystem::path& path) {
+    return parseStereoCalibration(readText(path), path.string());
 }
 
 void completeRectification(StereoCalibration& c, cv::Size size) {
@@ -370,6 +427,7 @@ void completeRectification(StereoCalibration& c, cv::Size size) {
     }
     c.image_size = size;
     (void)c.geometry();  // a vertical or swapped rig fails here, with its reason
+    requireFiniteProjections(c, c.source);
 }
 
 void writeStereoCalibration(const StereoCalibration& c, const std::filesystem::path& path, bool overwrite) {

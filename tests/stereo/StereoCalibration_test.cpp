@@ -163,5 +163,72 @@ TEST(StereoCalibration, WritesWhatItReads) {
     EXPECT_NO_THROW(writeStereoCalibration(c, path, true));
 }
 
+// What the calibration fuzzer (tests/fuzz/CalibrationFuzz.cpp) found: each input must be refused
+// with a one-line InputError naming the file, not crash or escape as another exception.
+
+std::string parseMessage(const std::string& text) {
+    return messageOf([&] { parseStereoCalibration(text, "c.txt"); });
+}
+
+TEST(StereoCalibration, MessagesQuoteInputBytesPrintably) {
+    const std::string message = parseMessage("cam0=[1038 0 322 ; 0 1038 24\x01\x1b[2J ; 0 0 1]\ncam1=[1 0 4; 0 1 3; 0 0 1]\n");
+    EXPECT_NE(message.find("'cam0' is not a number: '24\\x01\\x1b[2J'"), std::string::npos) << message;
+    const std::string line = parseMessage("cam0=[1 0 2; 0 1 3; 0 0 1]\nbase\rline\n");
+    EXPECT_NE(line.find("line 'base\\x0dline' is not key=value"), std::string::npos) << line;
+}
+
+TEST(StereoCalibration, MatrixSizesAreCheckedBeforeOpenCvAllocatesThem) {
+    // OpenCV allocated rows x cols (gigabytes) before counting the data.
+    for (const char* size : {"rows: 3\n   cols: 2147483647\n", "rows: 100000\n   cols: 100000\n", "rows: 3\n   cols:g3\n",
+                             "rows: 17\n   cols: 1\n"}) {
+        const std::string text = std::string("%YAML:1.0\nP1: !!opencv-matrix\n   ") + size +
+                                 "   dt: d\n   data: [ 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17 ]\n";
+        EXPECT_EQ(parseMessage(text), "c.txt: 'P1' is not a matrix") << size;
+    }
+}
+
+TEST(StereoCalibration, WhatOpenCvsParserThrowsOrCrashesOnIsAnInputError) {
+    // An !!opencv-matrix entry without a name: std::length_error from inside OpenCV.
+    EXPECT_EQ(parseMessage("%YAML:1.0\nM1: !!opencv-matrix\n   rows: 3\n   : [ 1 ]\n"),
+              "c.txt: not an OpenCV calibration file (YAML/XML) nor a Middlebury calib.txt");
+    // XML cut short inside a tag: OpenCV 4.6 dereferences a null pointer.
+    const std::string xml = "<?xml version=\"1.0\"?>\n<opencv_storage>\n<P1 type_id=";
+    EXPECT_EQ(parseMessage(xml), "c.txt: is cut short: an OpenCV XML file ends with </opencv_storage>");
+    EXPECT_EQ(parseMessage(xml + " \n"), "c.txt: is cut short: an OpenCV XML file ends with </opencv_storage>");
+    // A NUL byte ends OpenCV's reading there, which cuts the XML short the same way.
+    EXPECT_EQ(parseMessage(xml + std::string(1, '\0') + "\"opencv-matrix\"></P1></opencv_storage>"),
+              "c.txt: holds a NUL byte: not a calibration file");
+    // A whole XML file is still read.
+    const std::string whole =
+        "<?xml version=\"1.0\"?>\n<opencv_storage>\n"
+        "<P1 type_id=\"opencv-matrix\"><rows>3</rows><cols>4</cols><dt>d</dt>"
+        "<data>500 0 320 0 0 500 240 0 0 0 1 0</data></P1>\n"
+        "<P2 type_id=\"opencv-matrix\"><rows>3</rows><cols>4</cols><dt>d</dt>"
+        "<data>500 0 320 -60 0 500 240 0 0 0 1 0</data></P2>\n</opencv_storage>\n";
+    EXPECT_NEAR(parseStereoCalibration(whole, "c.xml").geometry().baseline, 0.12, 1e-12);
+}
+
+TEST(StereoCalibration, NumbersThatAreNotFiniteAreRefused) {
+    const std::string p1 = "P1: !!opencv-matrix\n   rows: 3\n   cols: 4\n   dt: d\n   data: [ 500, 0, 320, 0, 0, 500, 240, 0, 0, 0, 1, 0 ]\n";
+    // The third row, which the geometry does not read, let .inf through.
+    EXPECT_EQ(parseMessage("%YAML:1.0\n" + p1 + "P2: [ 500, 0, 320, -60, 0, 500, 240, 0, 0, .inf, 1, 0 ]\n"),
+              "c.txt: 'P2' holds a number that is not finite");
+    EXPECT_EQ(parseMessage("%YAML:1.0\n" + p1 + "P2: [ 500, 0, .nan, -60, 0, 500, 240, 0, 0, 0, 1, 0 ]\n"),
+              "c.txt: 'P2' holds a number that is not finite");
+    EXPECT_EQ(parseMessage("P1: 700 0 600 0 0 700 180 0 0 0 1 0\nP2: 700 0 nan -380 0 700 180 0 0 0 1 0\n"),
+              "c.txt: 'P2' holds a number that is not finite");
+    // Finite numbers whose product overflows: f times the baseline.
+    EXPECT_EQ(parseMessage("cam0=[1e300 0 2; 0 1e300 3; 0 0 1]\ncam1=[1e300 0 4; 0 1e300 3; 0 0 1]\nbaseline=1e300\n"),
+              "c.txt: holds numbers too large to project with");
+}
+
+TEST(StereoCalibration, MiddleburyImageSizeIsBounded) {
+    const std::string cams = "cam0=[1 0 2; 0 1 3; 0 0 1]\ncam1=[1 0 4; 0 1 3; 0 0 1]\nbaseline=5\n";
+    // 1e300 was converted to int: undefined behaviour.
+    EXPECT_EQ(parseMessage(cams + "width=1e300\nheight=5\n"), "c.txt: 'width' and 'height' must be positive, at most 32768");
+    EXPECT_EQ(parseMessage(cams + "width=5\nheight=0\n"), "c.txt: 'width' and 'height' must be positive, at most 32768");
+    EXPECT_EQ(parseStereoCalibration(cams + "width=32768\nheight=5\n", "c.txt").image_size, cv::Size(32768, 5));
+}
+
 }  // namespace
 }  // namespace landsite
