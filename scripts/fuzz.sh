@@ -40,8 +40,8 @@ cmake -S "$root" -B "$build" \
     -DLANDSITE_BUILD_BENCHMARKS=OFF >/dev/null
 
 # Each fuzzer, landsite_fuzz_TARGET, with the longest input it is given.
-targets=(dataset calibration poses)
-declare -A max_len=([dataset]=4096 [calibration]=4096 [poses]=1024)
+targets=(dataset calibration poses cloud)
+declare -A max_len=([dataset]=4096 [calibration]=4096 [poses]=1024 [cloud]=4096)
 cmake --build "$build" -j"${LANDSITE_FUZZ_JOBS:-2}" --target "${targets[@]/#/landsite_fuzz_}"
 
 share=$(( seconds / ${#targets[@]} ))
@@ -235,6 +235,46 @@ cat >"$work/poses/dict" <<'DICT'
 "-0"
 "nan"
 "inf"
+DICT
+
+# Cloud seeds: PCD in its three data kinds and PLY in ascii and binary, as PCL and landsite write them.
+seeds="$work/cloud/seeds"
+pcd_header() {  # DATA kind, WIDTH, HEIGHT
+    printf '# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS x y z rgb\nSIZE 4 4 4 4\nTYPE F F F F\nCOUNT 1 1 1 1\nWIDTH %s\nHEIGHT %s\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS %s\nDATA %s\n' "$2" "$3" "$(( $2 * $3 ))" "$1"
+}
+{ pcd_header ascii 2 2; printf '1 2 3 4.2108e+06\nnan nan nan 0\n0.5 0.25 2 1.5e-38\n-1 -1 4 0\n'; } >"$seeds/organised-ascii.pcd"
+{ pcd_header binary 2 1; printf '\x00\x00\x80\x3f\x00\x00\x00\x40\x00\x00\x40\x40\x00\x00\xff\x00\x00\x00\xc0\x7f\x00\x00\xc0\x7f\x00\x00\xc0\x7f\x00\xff\x00\x00'; } >"$seeds/binary.pcd"
+# binary_compressed: sizes (compressed 9, uncompressed 16) then an LZF literal run of 16 bytes would
+# need 17; this one is a short literal block the decoder may refuse, enough to reach the path.
+{ pcd_header binary_compressed 1 1; printf '\x11\x00\x00\x00\x10\x00\x00\x00\x0f\x00\x00\x80\x3f\x00\x00\x00\x40\x00\x00\x40\x40\x00\x00\xff\x00'; } >"$seeds/compressed.pcd"
+printf 'ply\nformat ascii 1.0\ncomment landsite organised 2 1\nelement vertex 2\nproperty float x\nproperty float y\nproperty float z\nproperty uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n1 2 3 255 0 0\nnan 1 1 0 255 0\n' >"$seeds/ascii.ply"
+printf 'ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\nproperty int disparity\nend_header\n\x00\x00\x80\x3f\x00\x00\x00\x40\x00\x00\x40\x40\x10\x00\x00\x00' >"$seeds/binary.ply"
+cat >"$work/cloud/dict" <<'DICT'
+"FIELDS"
+"SIZE"
+"TYPE"
+"COUNT"
+"WIDTH"
+"HEIGHT"
+"POINTS"
+"DATA"
+"binary_compressed"
+"binary"
+"ascii"
+"rgb"
+"rgba"
+"# landsite time="
+" zd="
+"ply"
+"format binary_little_endian 1.0"
+"format binary_big_endian 1.0"
+"element vertex"
+"property float"
+"property uchar"
+"property list uchar int vertex_indices"
+"comment landsite organised"
+"end_header"
+"nan"
 DICT
 
 failed=()

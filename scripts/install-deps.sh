@@ -11,6 +11,7 @@ packages=(
   libglfw3-dev libepoxy-dev libimgui-dev libstb-dev libegl-dev libgl1-mesa-dri libegl1
   xvfb xdotool x11-apps
   clang libclang-rt-14-dev
+  libopen3d-dev liblzf-dev
 )
 
 missing=()

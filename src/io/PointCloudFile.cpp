@@ -17,6 +17,7 @@
 #include "landsite/core/Module.h"
 #include "landsite/io/DataSet.h"
 #include "landsite/io/InputFile.h"
+#include "landsite/io/InputText.h"
 
 namespace landsite {
 namespace {
@@ -48,9 +49,9 @@ bool wholeNumber(const std::string& text, std::int64_t& value) {
 std::int64_t count(const std::string& text, const std::string& name, int line, const char* what, std::int64_t lo,
                    std::int64_t hi) {
     std::int64_t v = 0;
-    if (!wholeNumber(text, v)) fail(name, line, std::string(what) + " must be a whole number, got '" + text + "'");
+    if (!wholeNumber(text, v)) fail(name, line, std::string(what) + " must be a whole number, got " + quotedInput(text));
     if (v < lo || v > hi)
-        fail(name, line, std::string(what) + " must be " + std::to_string(lo) + " to " + std::to_string(hi) + ", got " + text);
+        fail(name, line, std::string(what) + " must be " + std::to_string(lo) + " to " + std::to_string(hi) + ", got " + quotedInput(text));
     return v;
 }
 
@@ -182,7 +183,7 @@ PcdHeader parsePcdHeader(std::string_view file, const std::string& name) {
             h.types.clear();
             for (const std::string& v : values) {
                 if (v.size() != 1 || std::string("FUI").find(v[0]) == std::string::npos)
-                    fail(name, n, "unknown field TYPE '" + v + "' (F, U or I)");
+                    fail(name, n, "unknown field TYPE " + quotedInput(v) + " (F, U or I)");
                 h.types.push_back(v[0]);
             }
             has_type = true;
@@ -203,10 +204,10 @@ PcdHeader parsePcdHeader(std::string_view file, const std::string& name) {
             if (values[0] == "ascii") h.data = PcdHeader::Data::Ascii;
             else if (values[0] == "binary") h.data = PcdHeader::Data::Binary;
             else if (values[0] == "binary_compressed") h.data = PcdHeader::Data::BinaryCompressed;
-            else fail(name, n, "unknown DATA '" + values[0] + "' (ascii, binary or binary_compressed)");
+            else fail(name, n, "unknown DATA " + quotedInput(values[0]) + " (ascii, binary or binary_compressed)");
             has_data = true;
         } else {
-            fail(name, n, "unknown header line '" + key + "'");
+            fail(name, n, "unknown header line " + quotedInput(key));
         }
     }
     if (!has_data) fail(name, 0, "the header has no DATA line");
@@ -222,7 +223,8 @@ PcdHeader parsePcdHeader(std::string_view file, const std::string& name) {
     for (std::size_t k = 0; k < fields; ++k) {
         const int s = h.sizes[k];
         const bool ok = h.types[k] == 'F' ? (s == 4 || s == 8) : (s == 1 || s == 2 || s == 4 || s == 8);
-        if (!ok) fail(name, 0, "field " + h.fields[k] + ": TYPE " + h.types[k] + " cannot have SIZE " + std::to_string(s));
+        if (!ok)
+            fail(name, 0, "field " + quotedInput(h.fields[k]) + ": TYPE " + h.types[k] + " cannot have SIZE " + std::to_string(s));
     }
     for (const char* axis : {"x", "y", "z"}) {
         const int k = fieldIndex(h.fields, axis);
@@ -301,7 +303,7 @@ PlyHeader parsePlyHeader(std::string_view file, const std::string& name) {
             if (w[1] == "ascii") h.data = PlyHeader::Data::Ascii;
             else if (w[1] == "binary_little_endian") h.data = PlyHeader::Data::BinaryLittleEndian;
             else if (w[1] == "binary_big_endian") h.data = PlyHeader::Data::BinaryBigEndian;
-            else fail(name, n, "unknown format '" + w[1] + "'");
+            else fail(name, n, "unknown format " + quotedInput(w[1]));
             has_format = true;
         } else if (w[0] == "element") {
             if (w.size() != 3) fail(name, n, "expected 'element <name> <count>'");
@@ -322,7 +324,7 @@ PlyHeader parsePlyHeader(std::string_view file, const std::string& name) {
             const auto size_of = [&](const std::string& t) {
                 for (const auto& [type, size] : kTypes)
                     if (type == t) return size;
-                fail(name, n, "unknown property type '" + t + "'");
+                fail(name, n, "unknown property type " + quotedInput(t));
             };
             if (w.size() == 5 && w[1] == "list") {
                 size_of(w[2]);
@@ -341,7 +343,7 @@ PlyHeader parsePlyHeader(std::string_view file, const std::string& name) {
         } else if (w[0] == "end_header") {
             ended = true;
         } else {
-            fail(name, n, "unknown header line '" + w[0] + "'");
+            fail(name, n, "unknown header line " + quotedInput(w[0]));
         }
     }
     if (!ended) fail(name, 0, "the header has no end_header line");
@@ -447,11 +449,16 @@ Scene sceneFromCloud(const DecodedCloud& cloud, std::int64_t width, std::int64_t
 
 namespace {
 
-std::string readWholeFile(const std::filesystem::path& path) {
-    requireRegularFile(path, "a point cloud");
-    std::ifstream in(path, std::ios::binary);
+// Up to `limit` bytes of the file, in one read.
+std::string readFileBytes(const std::filesystem::path& path, std::size_t limit) {
+    std::ifstream in(path, std::ios::binary | std::ios::ate);
     if (!in) throw InputError(path.string() + ": cannot be read");
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    const auto size = static_cast<std::size_t>(std::max<std::streamoff>(0, in.tellg()));
+    std::string bytes(std::min(size, limit), '\0');
+    in.seekg(0);
+    in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    bytes.resize(static_cast<std::size_t>(in.gcount()));
+    return bytes;
 }
 
 DecodedCloud decodeWithOpen3d(const std::filesystem::path& path, const char* format) {
@@ -499,9 +506,12 @@ bool isSceneFileName(const std::filesystem::path& path) {
 
 Scene readScene(const std::filesystem::path& path) {
     const std::string name = path.string();
-    const std::string file = readWholeFile(path);
-    switch (sniffCloudFormat(std::string_view(file).substr(0, 4096), name)) {
-        case CloudFormat::DataSet: return parseDataSet(file.data(), file.size(), name);
+    requireRegularFile(path, "a point cloud");
+    const CloudFormat format = sniffCloudFormat(readFileBytes(path, 4096), name);
+    if (format == CloudFormat::DataSet) return readDataSet(path);  // its own reader, at its own speed
+    const std::string file = readFileBytes(path, std::numeric_limits<std::size_t>::max());
+    switch (format) {
+        case CloudFormat::DataSet: break;
         case CloudFormat::Pcd: {
             const PcdHeader h = parsePcdHeader(file, name);
             const DecodedCloud cloud = decodeWithOpen3d(path, "pcd");

@@ -11,7 +11,13 @@
 #include <random>
 #include <string>
 
+#include <cstring>
+#include <fstream>
+
+#include <liblzf/lzf.h>
+
 #include "landsite/io/DataSet.h"
+#include "landsite/io/PointCloudFile.h"
 
 namespace {
 
@@ -25,8 +31,7 @@ float sixDigits(double value) {
 // A cloud like the Bumblebee's: ground sloping away from 1.5 m at the bottom of a 640 x 480 image
 // to 5 m at the top, `count` of the pixels valid (chosen evenly at random, in scan order as
 // Triclops gives them), disparities in Triclops' 1/256 pixel units, colours from the image.
-landsite::Scene thesisLikeScene(std::size_t count) {
-    constexpr int kWidth = 640, kHeight = 480;
+landsite::Scene thesisLikeScene(std::size_t count, int kWidth = 640, int kHeight = 480) {
     constexpr double kFocalPixels = 400.0, kBaselineMetres = 0.12;
     std::mt19937 random(static_cast<unsigned>(count));
     std::normal_distribution<double> noise(0.0, 0.01);
@@ -144,6 +149,52 @@ void thesisSizes(benchmark::internal::Benchmark* benchmark) {
     for (const int points : {68110, 95994, 120612, 214971}) benchmark->Arg(points);
     benchmark->Unit(benchmark::kMillisecond);
 }
+
+// PCD and PLY through readScene (header checks, then Open3D in its module), beside the thesis's
+// reader on the same points (issue 12): a full 640 x 480 organised cloud as binary_compressed PCD,
+// as PCL writes Kinect and stereo clouds, and a million-point binary PLY.
+std::string compressedPcd(const landsite::Scene& scene) {
+    const std::string binary = landsite::formatPcd(scene);
+    const std::size_t header_end = binary.find("DATA binary\n") + 12;
+    std::string header = binary.substr(0, header_end);
+    header.replace(header.find("DATA binary"), 11, "DATA binary_compressed");
+    const std::string body = binary.substr(header_end);
+    constexpr std::size_t kFields = 5, kPointBytes = 20;
+    const std::size_t n = body.size() / kPointBytes;
+    std::string fieldwise(body.size(), '\0');
+    for (std::size_t k = 0; k < n; ++k)
+        for (std::size_t f = 0; f < kFields; ++f) std::memcpy(&fieldwise[(f * n + k) * 4], &body[k * kPointBytes + f * 4], 4);
+    std::string packed(fieldwise.size() + fieldwise.size() / 16 + 64, '\0');
+    const unsigned size = lzf_compress(fieldwise.data(), fieldwise.size(), packed.data(), packed.size());
+    const std::uint32_t sizes[2] = {size, static_cast<std::uint32_t>(fieldwise.size())};
+    return header + std::string(reinterpret_cast<const char*>(sizes), 8) + packed.substr(0, size);
+}
+
+enum class FileKind { DataSet, CompressedPcd, BinaryPly };
+
+void BM_ReadScene(benchmark::State& state, FileKind kind) {
+    BenchFolder folder;
+    const std::size_t points = static_cast<std::size_t>(state.range(0));
+    const int side_w = points > 307200 ? 1000 : 640, side_h = points > 307200 ? 1000 : 480;
+    const landsite::Scene scene = thesisLikeScene(points, side_w, side_h);
+    const auto path = folder.path() / "scene";
+    {
+        std::ofstream out(path, std::ios::binary);
+        out << (kind == FileKind::DataSet         ? landsite::formatDataSet(scene)
+                : kind == FileKind::CompressedPcd ? compressedPcd(scene)
+                                                  : landsite::formatPly(scene));
+    }
+    for (auto _ : state) {
+        landsite::Scene back = landsite::readScene(path);
+        benchmark::DoNotOptimize(back.points.data());
+        if (back.points.size() != scene.points.size()) state.SkipWithError("point count differs");
+    }
+    reportSize(state, scene.points.size(), std::filesystem::file_size(path));
+}
+
+BENCHMARK_CAPTURE(BM_ReadScene, thesis_data_set, FileKind::DataSet)->Arg(307200)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ReadScene, pcd_binary_compressed, FileKind::CompressedPcd)->Arg(307200)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ReadScene, ply_binary, FileKind::BinaryPly)->Arg(1000000)->Unit(benchmark::kMillisecond);
 
 BENCHMARK(BM_ReadDataSet)->Apply(thesisSizes);
 BENCHMARK(BM_ParseDataSet)->Apply(thesisSizes);
