@@ -28,9 +28,6 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(FastFloat QUIET)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 
-# Where the renderer finds its GLSL files at run time: next to the source tree for a build, with an
-# environment override (LANDSITE_SHADER_DIR) for an installed copy.
-set(LANDSITE_SHADER_DIR "${CMAKE_CURRENT_SOURCE_DIR}/shaders")
 set(LANDSITE_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
 # One static library per layer of docs/architecture.md; each layer's folder says what it links.
@@ -57,8 +54,7 @@ if(LANDSITE_BUILD_TESTS)
     target_compile_definitions(${name} PRIVATE
       LANDSITE_SOURCE_DIR="${LANDSITE_SOURCE_DIR}"
       LANDSITE_BINARY_DIR="${CMAKE_BINARY_DIR}")
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-      PROPERTIES ENVIRONMENT "LANDSITE_SHADER_DIR=${LANDSITE_SHADER_DIR}")
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
   endfunction()
   foreach(layer IN ITEMS core io analysis synth report stereo capture evaluation render headless app cli)
     if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/tests/${layer}/CMakeLists.txt")

@@ -8,5 +8,4 @@ foreach(layer IN ITEMS core io analysis synth report stereo capture evaluation r
 endforeach()
 # The landsite binary lands at build/landsite as the README says.
 set_target_properties(landsite PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-target_compile_definitions(landsite PRIVATE LANDSITE_SHADER_DIR="${LANDSITE_SHADER_DIR}"
-  LANDSITE_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(landsite PRIVATE LANDSITE_VERSION="${PROJECT_VERSION}")

@@ -22,6 +22,7 @@
 #include "landsite/io/DataSet.h"
 #include "landsite/render/Camera.h"
 #include "landsite/render/Renderer.h"
+#include "landsite/render/Shaders.h"
 #include "landsite/report/Overlay.h"
 
 namespace landsite::cli {
@@ -148,7 +149,7 @@ void runRender(const RenderArgs& a) {
     view.camera.perspective = !a.ortho;
 
     OffscreenContext context(OffscreenOptions{width, height, a.samples});
-    Renderer renderer(findShaderDir(LANDSITE_SHADER_DIR));
+    Renderer renderer(shaderDirOverride());
     renderer.setScene(scene, analysis);
     renderer.draw(view, width, height);
     glFinish();

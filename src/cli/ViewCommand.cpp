@@ -9,7 +9,7 @@
 #include "landsite/app/Viewer.h"
 #include "landsite/capture/FrameSources.h"
 #include "landsite/core/Error.h"
-#include "landsite/render/Renderer.h"
+#include "landsite/render/Shaders.h"
 
 namespace landsite::cli {
 namespace {
@@ -59,7 +59,7 @@ void runView(const ViewArgs& a) {
     } else if (!a.calib.empty()) {
         throw OptionsError("--calib needs --source");
     }
-    options.shader_dir = findShaderDir(LANDSITE_SHADER_DIR);
+    options.shader_dir = shaderDirOverride();
     app::runViewer(options);
 }
 

@@ -3,6 +3,21 @@
 # or EGL's), so this library links no window system.
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 find_package(glm CONFIG QUIET)
+
+# The GLSL files, compiled in as a generated table (include/landsite/render/Shaders.h) so that an
+# installed landsite reads no file at run time. The glob is checked at every build, so a new
+# shader joins the table; an edited one regenerates it.
+file(GLOB LANDSITE_SHADER_FILES CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/shaders/*.vert ${PROJECT_SOURCE_DIR}/shaders/*.frag)
+set(LANDSITE_SHADER_TABLE ${CMAKE_CURRENT_BINARY_DIR}/ShaderTable.cpp)
+add_custom_command(
+  OUTPUT ${LANDSITE_SHADER_TABLE}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${LANDSITE_SHADER_TABLE} "-DSHADERS=${LANDSITE_SHADER_FILES}"
+          -P ${PROJECT_SOURCE_DIR}/cmake/EmbedShaders.cmake
+  DEPENDS ${LANDSITE_SHADER_FILES} ${PROJECT_SOURCE_DIR}/cmake/EmbedShaders.cmake
+  COMMENT "Compiling shaders/ into the renderer"
+  VERBATIM)
+
 add_library(landsite_render STATIC
   BitmapFont.cpp
   Camera.cpp
@@ -12,6 +27,8 @@ add_library(landsite_render STATIC
   Renderer.cpp
   SceneBuffers.cpp
   ShaderProgram.cpp
+  Shaders.cpp
+  ${LANDSITE_SHADER_TABLE}
   ViewModel.cpp
   ViewState.cpp)
 target_include_directories(landsite_render PUBLIC ${PROJECT_SOURCE_DIR}/include)

@@ -4,9 +4,9 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
-#include <cstdlib>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <epoxy/gl.h>
@@ -142,12 +142,6 @@ private:
 
 }  // namespace
 
-std::filesystem::path findShaderDir(const std::filesystem::path& built_in) {
-    const char* env = std::getenv("LANDSITE_SHADER_DIR");
-    if (env && *env) return env;
-    return built_in;
-}
-
 struct Renderer::Impl {
     ShaderProgram cell2d, plane, cell_id, points, points_id, ui, ring;
     GLuint quad_vao = 0, quad_vbo = 0, ui_vao = 0, ui_vbo = 0, ring_vao = 0, ring_vbo = 0;
@@ -170,20 +164,26 @@ struct Renderer::Impl {
     // Each ring in window pixels as last drawn, for the labels and the colour bar.
     std::vector<std::vector<WindowPoint>> ring_windows;
 
-    Impl(const std::filesystem::path& dir) {
+    explicit Impl(const std::optional<std::filesystem::path>& shader_dir) {
         GLint major = 0, minor = 0;
         glGetIntegerv(GL_MAJOR_VERSION, &major);
         glGetIntegerv(GL_MINOR_VERSION, &minor);
         if (major * 10 + minor < 33)
             throw Error("the renderer needs OpenGL 3.3 core; this context is " +
                         std::to_string(major) + "." + std::to_string(minor));
-        cell2d = ShaderProgram(dir / "cell.vert", dir / "cell2d.frag");
-        plane = ShaderProgram(dir / "cell.vert", dir / "plane.frag");
-        cell_id = ShaderProgram(dir / "cell.vert", dir / "id.frag");
-        points = ShaderProgram(dir / "points.vert", dir / "points.frag");
-        points_id = ShaderProgram(dir / "points.vert", dir / "id.frag");
-        ui = ShaderProgram(dir / "ui.vert", dir / "ui.frag");
-        ring = ShaderProgram(dir / "ring.vert", dir / "ring.frag");
+        // The vertex shader is loaded first: the order in which a call's arguments are evaluated
+        // is unspecified, and a folder lacking both files should get the same error every time.
+        auto program = [&](std::string_view vertex, std::string_view fragment) {
+            const ShaderSource vertex_source = loadShader(vertex, shader_dir);
+            return ShaderProgram(vertex_source, loadShader(fragment, shader_dir));
+        };
+        cell2d = program("cell.vert", "cell2d.frag");
+        plane = program("cell.vert", "plane.frag");
+        cell_id = program("cell.vert", "id.frag");
+        points = program("points.vert", "points.frag");
+        points_id = program("points.vert", "id.frag");
+        ui = program("ui.vert", "ui.frag");
+        ring = program("ring.vert", "ring.frag");
 
         glGenVertexArrays(1, &quad_vao);
         glGenBuffers(1, &quad_vbo);
@@ -738,7 +738,8 @@ void keepForView(const GridAnalysis& from, GridAnalysis& kept) {
 
 }  // namespace
 
-Renderer::Renderer(std::filesystem::path shader_dir) : impl_(std::make_unique<Impl>(shader_dir)) {}
+Renderer::Renderer(std::optional<std::filesystem::path> shader_dir)
+    : impl_(std::make_unique<Impl>(shader_dir)) {}
 Renderer::~Renderer() = default;
 
 void Renderer::setScene(const Scene& scene, const GridAnalysis& analysis) {

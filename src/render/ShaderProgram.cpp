@@ -6,47 +6,59 @@
 #include <utility>
 
 #include "landsite/core/Error.h"
+#include "landsite/render/Shaders.h"
 
 namespace landsite {
 namespace {
 
-std::string readSource(const std::filesystem::path& file) {
+std::string readShaderFile(const std::filesystem::path& file) {
     std::ifstream in(file, std::ios::binary);
     if (!in)
         throw Error("cannot read shader " + file.string() +
-                    " (set LANDSITE_SHADER_DIR to the folder holding the .vert and .frag files)");
+                    " (LANDSITE_SHADER_DIR must name a folder holding every .vert and .frag file of "
+                    "shaders/; unset it to use the built-in shaders)");
     std::ostringstream text;
     text << in.rdbuf();
     return text.str();
 }
 
-GLuint compile(GLenum kind, const std::filesystem::path& file) {
-    const std::string source = readSource(file);
+GLuint compile(GLenum kind, const ShaderSource& source) {
     const GLuint shader = glCreateShader(kind);
-    const char* text = source.c_str();
-    glShaderSource(shader, 1, &text, nullptr);
+    const char* text = source.text.data();
+    const auto length = static_cast<GLint>(source.text.size());
+    glShaderSource(shader, 1, &text, &length);
     glCompileShader(shader);
     GLint ok = GL_FALSE;
     glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
     if (ok != GL_TRUE) {
-        GLint length = 0;
-        glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
-        std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
-        glGetShaderInfoLog(shader, length, nullptr, log.data());
+        GLint log_length = 0;
+        glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &log_length);
+        std::string log(static_cast<std::size_t>(std::max(log_length, 1)), '\0');
+        glGetShaderInfoLog(shader, log_length, nullptr, log.data());
         glDeleteShader(shader);
-        throw Error("shader " + file.string() + " does not compile: " + log.c_str());
+        throw Error("shader " + source.name + " does not compile: " + log.c_str());
     }
     return shader;
 }
 
 }  // namespace
 
-ShaderProgram::ShaderProgram(const std::filesystem::path& vertex_file,
-                             const std::filesystem::path& fragment_file) {
-    const GLuint vs = compile(GL_VERTEX_SHADER, vertex_file);
+ShaderSource loadShader(std::string_view name, const std::optional<std::filesystem::path>& dir) {
+    if (dir) {
+        const std::filesystem::path file = *dir / name;
+        return {file.string(), readShaderFile(file)};
+    }
+    const std::optional<std::string_view> text = builtInShader(name);
+    // Only a renderer asking for a name that shaders/ lacks gets here: a bug, not a user's error.
+    if (!text) throw Error("no shader " + std::string(name) + " is built in (shaders/ has none of that name)");
+    return {std::string(name) + " (built in)", std::string(*text)};
+}
+
+ShaderProgram::ShaderProgram(const ShaderSource& vertex, const ShaderSource& fragment) {
+    const GLuint vs = compile(GL_VERTEX_SHADER, vertex);
     GLuint fs = 0;
     try {
-        fs = compile(GL_FRAGMENT_SHADER, fragment_file);
+        fs = compile(GL_FRAGMENT_SHADER, fragment);
     } catch (...) {
         glDeleteShader(vs);
         throw;
@@ -66,8 +78,7 @@ ShaderProgram::ShaderProgram(const std::filesystem::path& vertex_file,
         glGetProgramInfoLog(program_, length, nullptr, log.data());
         glDeleteProgram(program_);
         program_ = 0;
-        throw Error("shaders " + vertex_file.string() + " + " + fragment_file.string() +
-                    " do not link: " + log.c_str());
+        throw Error("shaders " + vertex.name + " + " + fragment.name + " do not link: " + log.c_str());
     }
 }
 

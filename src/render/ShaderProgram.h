@@ -1,17 +1,29 @@
 #pragma once
-// A linked GLSL program built from two files of the shader folder. Private to the renderer.
+// A linked GLSL program built from two shaders of shaders/. Private to the renderer.
 #include <filesystem>
+#include <optional>
 #include <string>
+#include <string_view>
 
 #include <epoxy/gl.h>
 
 namespace landsite {
 
+// A shader's text and what an error message calls it.
+struct ShaderSource {
+    std::string name;  // "cell.vert (built in)", or the file it was read from
+    std::string text;
+};
+
+// shaders/<name>: the built-in text, or the file in `dir` when one is given (shaderDirOverride()).
+// Throws Error naming the file when `dir` lacks it.
+ShaderSource loadShader(std::string_view name, const std::optional<std::filesystem::path>& dir);
+
 class ShaderProgram {
 public:
     ShaderProgram() = default;
-    // Throws Error naming the file and quoting the driver's log.
-    ShaderProgram(const std::filesystem::path& vertex_file, const std::filesystem::path& fragment_file);
+    // Throws Error naming the shader and quoting the driver's log.
+    ShaderProgram(const ShaderSource& vertex, const ShaderSource& fragment);
     ~ShaderProgram();
     ShaderProgram(ShaderProgram&& other) noexcept;
     ShaderProgram& operator=(ShaderProgram&& other) noexcept;

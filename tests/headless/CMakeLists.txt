@@ -9,4 +9,3 @@ landsite_add_test(landsite_headless_tests
 # Frame times of the renderer on clouds made in memory (docs/performance.md, "Rendering").
 add_executable(landsite_render_bench RenderBench.cpp)
 target_link_libraries(landsite_render_bench PRIVATE landsite_headless landsite_render)
-target_compile_definitions(landsite_render_bench PRIVATE LANDSITE_SHADER_DIR="${LANDSITE_SHADER_DIR}")

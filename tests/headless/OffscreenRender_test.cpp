@@ -1,6 +1,8 @@
 // The renderer's pictures, read back from an EGL offscreen framebuffer and checked pixel by pixel
 // against what the view model, the colour map and an independent GLM projection say.
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -8,6 +10,8 @@
 #include <epoxy/gl.h>
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
+
+#include "common/TempFolder.h"
 
 #include "landsite/analysis/GridAnalysis.h"
 #include "landsite/headless/OffscreenContext.h"
@@ -106,9 +110,8 @@ AnalysisOptions foldOptions() {
     return options;
 }
 
-std::filesystem::path shaderDir() { return findShaderDir(LANDSITE_SOURCE_DIR "/shaders"); }
-
-// One context and renderer per test; skips when the machine has no EGL at all.
+// One context and renderer per test; skips when the machine has no EGL at all. The renderer has
+// the built-in shaders, as an installed landsite does: no test here needs shaders/ at run time.
 class OffscreenRender : public ::testing::Test {
 protected:
     void SetUp() override {
@@ -117,7 +120,7 @@ protected:
         } catch (const EglUnavailable& e) {
             GTEST_SKIP() << "no EGL on this machine: " << e.what();
         }
-        renderer_ = std::make_unique<Renderer>(shaderDir());
+        renderer_ = std::make_unique<Renderer>();
     }
 
     Picture render(const ViewState& view, int width = kW, int height = kH) {
@@ -674,7 +677,25 @@ TEST_F(OffscreenRender, MissingShaderFolderIsAnErrorNamingTheFile) {
         Renderer bad("/nonexistent/shaders");
         FAIL() << "no error";
     } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("cell.vert"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("/nonexistent/shaders/cell.vert"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("LANDSITE_SHADER_DIR"), std::string::npos) << e.what();
+    }
+}
+
+// A shader folder given replaces the built-in text: a fragment shader broken there is the one the
+// error names.
+TEST_F(OffscreenRender, AShaderFolderReplacesTheBuiltInShaders) {
+    test::TempFolder dir;
+    for (const auto& entry : std::filesystem::directory_iterator(LANDSITE_SOURCE_DIR "/shaders"))
+        std::filesystem::copy_file(entry.path(), dir / entry.path().filename().string());
+    Renderer same(dir.path());
+    std::ofstream(dir / "cell2d.frag", std::ios::trunc) << "#version 330 core\nnot glsl\n";
+    try {
+        Renderer broken(dir.path());
+        FAIL() << "no error";
+    } catch (const Error& e) {
+        const std::string m = e.what();
+        EXPECT_NE(m.find((dir / "cell2d.frag").string() + " does not compile"), std::string::npos) << m;
     }
 }
 

@@ -16,6 +16,7 @@
 #include "landsite/headless/OffscreenContext.h"
 #include "landsite/render/Camera.h"
 #include "landsite/render/Renderer.h"
+#include "landsite/render/Shaders.h"
 
 namespace {
 
@@ -78,7 +79,7 @@ int main(int argc, char** argv) {
     const int width = 1280, height = 960;
     try {
         landsite::OffscreenContext context(landsite::OffscreenOptions{width, height, samples});
-        landsite::Renderer renderer(landsite::findShaderDir(LANDSITE_SHADER_DIR));
+        landsite::Renderer renderer(landsite::shaderDirOverride());
         std::printf("renderer: %s, %dx%d, %dx MSAA, %d frames each\n", context.glRenderer().c_str(), width,
                     height, samples, frames);
         for (std::size_t count : {std::size_t{214971}, std::size_t{1000000}, std::size_t{5000000}}) {

@@ -16,7 +16,8 @@ struct ViewerOptions {
     AnalysisOptions analysis;          // the limits to start with
     int width = 1400, height = 860;    // the window, screen coordinates
     std::filesystem::path output_dir = ".";  // screenshots (F12 / K) and saved data sets (O)
-    std::filesystem::path shader_dir;  // where the renderer's GLSL files are
+    // unset: the renderer's built-in shaders; else a folder of .vert and .frag files replacing them
+    std::optional<std::filesystem::path> shader_dir;
     bool vsync = true;
     std::optional<CaptureSetup> capture;  // --source: what C and L take frames from
     // The 3D view's point budget (ViewState::max_points; 0: every point). Unset: every point, or

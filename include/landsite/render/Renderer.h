@@ -16,10 +16,10 @@ namespace landsite {
 
 class Renderer {
 public:
-    // Compiles and links the shaders in shader_dir (*.vert, *.frag). Throws Error naming the file
-    // and the driver's log when one is missing or does not compile, or when the context is older
-    // than OpenGL 3.3.
-    explicit Renderer(std::filesystem::path shader_dir);
+    // Compiles and links the shaders: those built in (Shaders.h), or the files of shader_dir when
+    // one is given (shaderDirOverride()). Throws Error naming the shader and quoting the driver's
+    // log when one is missing or does not compile, or when the context is older than OpenGL 3.3.
+    explicit Renderer(std::optional<std::filesystem::path> shader_dir = std::nullopt);
     ~Renderer();
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
@@ -60,9 +60,5 @@ private:
 
 // The background colour the renderer clears to (linear 0..1 RGB).
 inline constexpr float kBackground[3] = {0.09f, 0.10f, 0.12f};
-
-// Where the shaders are: $LANDSITE_SHADER_DIR when it is set and not empty, else `built_in` (the
-// executables pass the compile definition LANDSITE_SHADER_DIR, the source tree's shaders/).
-std::filesystem::path findShaderDir(const std::filesystem::path& built_in);
 
 }  // namespace landsite
