@@ -28,6 +28,12 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(FastFloat QUIET)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 
+# The installed layout (cmake --install, and the Debian package of cmake/Packaging.cmake):
+# BINDIR/landsite, the V4L2 camera module in LIBDIR/landsite (private to landsite, so not on the
+# loader's path), the README and docs in DOCDIR. The shaders are compiled in (src/render).
+include(GNUInstallDirs)
+set(LANDSITE_INSTALL_MODULEDIR "${CMAKE_INSTALL_LIBDIR}/landsite")
+
 set(LANDSITE_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
 # One static library per layer of docs/architecture.md; each layer's folder says what it links.
@@ -71,3 +77,7 @@ endif()
 if(LANDSITE_BUILD_FUZZERS AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz/CMakeLists.txt")
   add_subdirectory(tests/fuzz)
 endif()
+
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+# Under docs/ as in the source tree, so that the README's references still lead somewhere.
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs FILES_MATCHING PATTERN "*.md")

@@ -30,8 +30,10 @@ using MakeV4l2CameraFn = V4l2Camera* (*)();
 inline constexpr const char* kV4l2CameraEntry = "landsite_make_v4l2_camera";
 inline constexpr const char* kV4l2ModuleName = "liblandsite_v4l2.so";
 
-// A camera from the module, found in $LANDSITE_MODULE_DIR, beside the running executable, or in
-// the build tree this binary came from. Throws DeviceError saying what is missing.
+// A camera from the module, found in $LANDSITE_MODULE_DIR, beside the running executable (the
+// build tree's landsite), in ../lib/landsite from it (an installed landsite: the relative path
+// is GNUInstallDirs' LIBDIR/landsite seen from BINDIR), or, for a program inside the build tree
+// (a test), in the build tree. Throws DeviceError saying what is missing.
 std::unique_ptr<V4l2Camera> loadV4l2Camera();
 
 }  // namespace landsite

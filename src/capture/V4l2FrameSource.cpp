@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include <dlfcn.h>
@@ -13,16 +14,48 @@
 
 namespace landsite {
 
-std::unique_ptr<V4l2Camera> loadV4l2Camera() {
+namespace {
+
+// Whether `path` is `folder` or lies under it.
+bool isWithin(const std::filesystem::path& path, const std::filesystem::path& folder) {
+    const std::filesystem::path relative = path.lexically_relative(folder);
+    return !relative.empty() && *relative.begin() != "..";
+}
+
+// Where the module may be, in the order tried (V4l2Camera.h).
+std::vector<std::filesystem::path> moduleFolders() {
     namespace fs = std::filesystem;
     std::vector<fs::path> places;
     if (const char* dir = std::getenv("LANDSITE_MODULE_DIR"); dir && *dir) places.emplace_back(dir);
     std::error_code ec;
     const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-    if (!ec) places.push_back(self.parent_path());
-#ifdef LANDSITE_MODULE_BUILD_DIR
-    places.emplace_back(LANDSITE_MODULE_BUILD_DIR);
+    if (ec) return places;
+    const fs::path bin = self.parent_path();
+    places.push_back(bin);
+#ifdef LANDSITE_MODULE_INSTALL_DIR
+    places.push_back((bin / LANDSITE_MODULE_INSTALL_DIR).lexically_normal());
 #endif
+#ifdef LANDSITE_MODULE_BUILD_DIR
+    // Only a program of the build tree (a test) may take the build's module: an installed copy
+    // must never load a stale one from wherever it was built.
+    const fs::path build = fs::weakly_canonical(LANDSITE_MODULE_BUILD_DIR, ec);
+    if (!ec && isWithin(self, build)) places.push_back(build);
+#endif
+    return places;
+}
+
+std::string listed(const std::vector<std::filesystem::path>& places) {
+    std::string out;
+    for (const std::filesystem::path& dir : places) out += (out.empty() ? "" : ", ") + dir.string();
+    return out.empty() ? "any folder" : out;
+}
+
+}  // namespace
+
+std::unique_ptr<V4l2Camera> loadV4l2Camera() {
+    namespace fs = std::filesystem;
+    const std::vector<fs::path> places = moduleFolders();
+    std::error_code ec;
     std::string tried;
     for (const fs::path& dir : places) {
         const fs::path file = dir / kV4l2ModuleName;
@@ -37,8 +70,8 @@ std::unique_ptr<V4l2Camera> loadV4l2Camera() {
             return std::unique_ptr<V4l2Camera>(make());
         tried = file.string() + ": no " + kV4l2CameraEntry;
     }
-    throw DeviceError(std::string("V4L2 capture needs ") + kV4l2ModuleName +
-                      (tried.empty() ? " beside the landsite executable (or in $LANDSITE_MODULE_DIR)" : " (" + tried + ")"));
+    if (tried.empty()) tried = "not in " + listed(places) + "; $LANDSITE_MODULE_DIR may name its folder";
+    throw DeviceError(std::string("V4L2 capture needs ") + kV4l2ModuleName + " (" + tried + ")");
 }
 
 void V4l2Options::check() const {

@@ -9,3 +9,6 @@ endforeach()
 # The landsite binary lands at build/landsite as the README says.
 set_target_properties(landsite PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_compile_definitions(landsite PRIVATE LANDSITE_VERSION="${PROJECT_VERSION}")
+# Every landsite library is static and the rest come from the system's library folders, so the
+# installed binary needs no RPATH: CMake drops the build tree's (if any) on install.
+install(TARGETS landsite RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
