@@ -33,6 +33,10 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 # loader's path), the README and docs in DOCDIR. The shaders are compiled in (src/render).
 include(GNUInstallDirs)
 set(LANDSITE_INSTALL_MODULEDIR "${CMAKE_INSTALL_LIBDIR}/landsite")
+# Installing and packaging take what the last build made, as `cmake --install` always does:
+# otherwise cpack would first build every test and benchmark. Build `landsite` first
+# (scripts/package-check.sh does).
+set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY ON)
 
 set(LANDSITE_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
@@ -81,3 +85,4 @@ endif()
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 # Under docs/ as in the source tree, so that the README's references still lead somewhere.
 install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs FILES_MATCHING PATTERN "*.md")
+include(cmake/Packaging.cmake)
