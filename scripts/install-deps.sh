@@ -11,6 +11,8 @@ packages=(
   libglfw3-dev libepoxy-dev libimgui-dev libstb-dev libegl-dev libgl1-mesa-dri libegl1
   xvfb xdotool x11-apps
   clang libclang-rt-14-dev
+  # cpack -G DEB's dependency list (dpkg-shlibdeps, file) and scripts/package-check.sh's checks
+  dpkg-dev file binutils util-linux
 )
 
 missing=()
