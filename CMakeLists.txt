@@ -28,9 +28,16 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(FastFloat QUIET)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 
-# Where the renderer finds its GLSL files at run time: next to the source tree for a build, with an
-# environment override (LANDSITE_SHADER_DIR) for an installed copy.
-set(LANDSITE_SHADER_DIR "${CMAKE_CURRENT_SOURCE_DIR}/shaders")
+# The installed layout (cmake --install, and the Debian package of cmake/Packaging.cmake):
+# BINDIR/landsite, the V4L2 camera module in LIBDIR/landsite (private to landsite, so not on the
+# loader's path), the README and docs in DOCDIR. The shaders are compiled in (src/render).
+include(GNUInstallDirs)
+set(LANDSITE_INSTALL_MODULEDIR "${CMAKE_INSTALL_LIBDIR}/landsite")
+# Installing and packaging take what the last build made, as `cmake --install` always does:
+# otherwise cpack would first build every test and benchmark. Build `landsite` first
+# (scripts/package-check.sh does).
+set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY ON)
+
 set(LANDSITE_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
 # One static library per layer of docs/architecture.md; each layer's folder says what it links.
@@ -57,8 +64,7 @@ if(LANDSITE_BUILD_TESTS)
     target_compile_definitions(${name} PRIVATE
       LANDSITE_SOURCE_DIR="${LANDSITE_SOURCE_DIR}"
       LANDSITE_BINARY_DIR="${CMAKE_BINARY_DIR}")
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-      PROPERTIES ENVIRONMENT "LANDSITE_SHADER_DIR=${LANDSITE_SHADER_DIR}")
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
   endfunction()
   foreach(layer IN ITEMS core io analysis synth report stereo capture evaluation render headless app cli)
     if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/tests/${layer}/CMakeLists.txt")
@@ -75,3 +81,8 @@ endif()
 if(LANDSITE_BUILD_FUZZERS AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz/CMakeLists.txt")
   add_subdirectory(tests/fuzz)
 endif()
+
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+# Under docs/ as in the source tree, so that the README's references still lead somewhere.
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs FILES_MATCHING PATTERN "*.md")
+include(cmake/Packaging.cmake)

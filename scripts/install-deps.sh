@@ -11,7 +11,10 @@ packages=(
   libglfw3-dev libepoxy-dev libimgui-dev libstb-dev libegl-dev libgl1-mesa-dri libegl1
   xvfb xdotool x11-apps
   clang libclang-rt-14-dev
+  # PCD and PLY (Open3D, in a module) and binary_compressed PCD in tests and benchmarks (liblzf)
   libopen3d-dev liblzf-dev
+  # cpack -G DEB's dependency list (dpkg-shlibdeps, file) and scripts/package-check.sh's checks
+  dpkg-dev file binutils util-linux
 )
 
 missing=()
