@@ -53,6 +53,15 @@ check_module() {
     *"cannot be opened as a V4L2 camera"*) ok "$name: the V4L2 module loads" ;;
     *) fail "$name: the V4L2 module does not load: $out" ;;
   esac
+  # And its Open3D module: a PCD written and read back (reading is Open3D's).
+  if out=$(cd "$tmp" && "$landsite" synth --size 80x60 -o "$tmp/cloud-$2.ppm" >/dev/null &&
+           "$landsite" convert "$tmp/cloud-$2.ppm" "$tmp/cloud-$2.pcd" >/dev/null &&
+           "$landsite" convert "$tmp/cloud-$2.pcd" "$tmp/back-$2.ppm" 2>&1) &&
+     cmp -s "$tmp/cloud-$2.ppm" "$tmp/back-$2.ppm"; then
+    ok "$name: the Open3D module loads (a PCD round trip is exact)"
+  else
+    fail "$name: the Open3D module does not load or the round trip differs: $out"
+  fi
 }
 
 # What the loader sees: no RPATH or RUNPATH (the system's folders serve every library).
@@ -67,12 +76,13 @@ check_no_rpath() {
 # --- cmake --install
 prefix="$tmp/prefix"
 cmake --install build --prefix "$prefix" >/dev/null
-for f in bin/landsite lib/landsite/liblandsite_v4l2.so share/doc/landsite/README.md; do
+for f in bin/landsite lib/landsite/liblandsite_v4l2.so lib/landsite/liblandsite_open3d.so share/doc/landsite/README.md; do
   [ -f "$prefix/$f" ] || fail "cmake --install gave no $f"
 done
 ok "cmake --install: $(cd "$prefix" && find . -type f ! -path './share/doc/landsite/docs/*' | sort | tr '\n' ' ')"
 check_no_rpath "$prefix/bin/landsite"
 check_no_rpath "$prefix/lib/landsite/liblandsite_v4l2.so"
+check_no_rpath "$prefix/lib/landsite/liblandsite_open3d.so"
 shader_paths=$(strings "$prefix/bin/landsite" | grep -cF "$src/shaders" || true)
 [ "$shader_paths" -eq 0 ] || fail "bin/landsite names $src/shaders $shader_paths times"
 ok "bin/landsite names no shader folder of the source tree ($src/shaders: 0 times)"
@@ -123,6 +133,7 @@ ok "every package in Depends is a Debian package"
 root="$tmp/root"
 dpkg-deb -x "$deb" "$root"
 [ -f "$root/usr/lib/landsite/liblandsite_v4l2.so" ] || fail "the package has no usr/lib/landsite/liblandsite_v4l2.so"
+[ -f "$root/usr/lib/landsite/liblandsite_open3d.so" ] || fail "the package has no usr/lib/landsite/liblandsite_open3d.so"
 check_no_rpath "$root/usr/bin/landsite"
 check_render "$root/usr/bin/landsite" deb
 check_module "$root/usr/bin/landsite" deb

@@ -26,11 +26,5 @@ add_library(landsite_v4l2 MODULE V4l2CameraModule.cpp)
 target_include_directories(landsite_v4l2 PRIVATE ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(landsite_v4l2 PRIVATE opencv_core opencv_videoio)
 set_target_properties(landsite_v4l2 PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR} PREFIX "lib")
-# The installed module's folder as seen from the installed executable's: relative, so that the
-# prefix may be chosen at install time (cmake --install --prefix, the package's /usr).
-file(RELATIVE_PATH LANDSITE_MODULE_FROM_BINDIR ${CMAKE_INSTALL_FULL_BINDIR}
-  ${CMAKE_INSTALL_FULL_LIBDIR}/landsite)
-target_compile_definitions(landsite_capture PRIVATE LANDSITE_MODULE_BUILD_DIR="${CMAKE_BINARY_DIR}"
-  LANDSITE_MODULE_INSTALL_DIR="${LANDSITE_MODULE_FROM_BINDIR}")
 install(TARGETS landsite_v4l2 LIBRARY DESTINATION ${LANDSITE_INSTALL_MODULEDIR})
 add_dependencies(landsite_capture landsite_v4l2)

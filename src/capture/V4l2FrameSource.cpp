@@ -6,72 +6,20 @@
 #include <string>
 #include <vector>
 
-#include <dlfcn.h>
 #include <unistd.h>
 
 #include "V4l2Camera.h"
 #include "landsite/capture/DeviceError.h"
+#include "landsite/core/Module.h"
 
 namespace landsite {
 
-namespace {
-
-// Whether `path` is `folder` or lies under it.
-bool isWithin(const std::filesystem::path& path, const std::filesystem::path& folder) {
-    const std::filesystem::path relative = path.lexically_relative(folder);
-    return !relative.empty() && *relative.begin() != "..";
-}
-
-// Where the module may be, in the order tried (V4l2Camera.h).
-std::vector<std::filesystem::path> moduleFolders() {
-    namespace fs = std::filesystem;
-    std::vector<fs::path> places;
-    if (const char* dir = std::getenv("LANDSITE_MODULE_DIR"); dir && *dir) places.emplace_back(dir);
-    std::error_code ec;
-    const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-    if (ec) return places;
-    const fs::path bin = self.parent_path();
-    places.push_back(bin);
-#ifdef LANDSITE_MODULE_INSTALL_DIR
-    places.push_back((bin / LANDSITE_MODULE_INSTALL_DIR).lexically_normal());
-#endif
-#ifdef LANDSITE_MODULE_BUILD_DIR
-    // Only a program of the build tree (a test) may take the build's module: an installed copy
-    // must never load a stale one from wherever it was built.
-    const fs::path build = fs::weakly_canonical(LANDSITE_MODULE_BUILD_DIR, ec);
-    if (!ec && isWithin(self, build)) places.push_back(build);
-#endif
-    return places;
-}
-
-std::string listed(const std::vector<std::filesystem::path>& places) {
-    std::string out;
-    for (const std::filesystem::path& dir : places) out += (out.empty() ? "" : ", ") + dir.string();
-    return out.empty() ? "any folder" : out;
-}
-
-}  // namespace
-
 std::unique_ptr<V4l2Camera> loadV4l2Camera() {
-    namespace fs = std::filesystem;
-    const std::vector<fs::path> places = moduleFolders();
-    std::error_code ec;
-    std::string tried;
-    for (const fs::path& dir : places) {
-        const fs::path file = dir / kV4l2ModuleName;
-        if (!fs::exists(file, ec)) continue;
-        void* module = ::dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
-        if (!module) {
-            tried = file.string() + ": " + ::dlerror();
-            continue;
-        }
-        // The module stays loaded for the process: cameras made by it may outlive any one source.
-        if (auto make = reinterpret_cast<MakeV4l2CameraFn>(::dlsym(module, kV4l2CameraEntry)))
-            return std::unique_ptr<V4l2Camera>(make());
-        tried = file.string() + ": no " + kV4l2CameraEntry;
-    }
-    if (tried.empty()) tried = "not in " + listed(places) + "; $LANDSITE_MODULE_DIR may name its folder";
-    throw DeviceError(std::string("V4L2 capture needs ") + kV4l2ModuleName + " (" + tried + ")");
+    std::string why;
+    // The module stays loaded for the process: cameras made by it may outlive any one source.
+    if (auto make = reinterpret_cast<MakeV4l2CameraFn>(findModuleEntry(kV4l2ModuleName, kV4l2CameraEntry, why)))
+        return std::unique_ptr<V4l2Camera>(make());
+    throw DeviceError("V4L2 capture needs " + why);
 }
 
 void V4l2Options::check() const {

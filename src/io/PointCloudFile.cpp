@@ -464,14 +464,8 @@ std::string readFileBytes(const std::filesystem::path& path, std::size_t limit) 
 DecodedCloud decodeWithOpen3d(const std::filesystem::path& path, const char* format) {
     static DecodeCloudFn decode = nullptr;
     static std::string missing;
-    if (!decode && missing.empty()) {
-#ifdef LANDSITE_MODULE_BUILD_DIR
-        const std::string build_dir = LANDSITE_MODULE_BUILD_DIR;
-#else
-        const std::string build_dir;
-#endif
-        decode = reinterpret_cast<DecodeCloudFn>(findModuleEntry(kOpen3dModuleName, kDecodeCloudEntry, build_dir, missing));
-    }
+    if (!decode && missing.empty())
+        decode = reinterpret_cast<DecodeCloudFn>(findModuleEntry(kOpen3dModuleName, kDecodeCloudEntry, missing));
     if (!decode) throw InputError(path.string() + ": reading " + format + " needs " + missing);
     DecodedCloud cloud;
     std::string error;

@@ -7,10 +7,11 @@
 namespace landsite {
 
 // The address of `entry` in the module file `name` ("liblandsite_open3d.so"), looked for in
-// $LANDSITE_MODULE_DIR, beside the running executable, and in `build_dir` (the build tree the
-// binary came from; empty: not looked in). The module stays loaded for the process. nullptr with
-// `why` set ("... beside the landsite executable (or in $LANDSITE_MODULE_DIR)") when it is missing.
-void* findModuleEntry(const std::string& name, const std::string& entry, const std::string& build_dir,
-                      std::string& why);
+// $LANDSITE_MODULE_DIR, beside the running executable, in the installed module folder (LIBDIR/
+// landsite, found relative to the executable) and, for a program of the build tree only (a test),
+// in the build folder: an installed copy never loads a stale module from where it was built. The
+// module stays loaded for the process. nullptr with `why` set (what was tried, where) when it
+// cannot be loaded.
+void* findModuleEntry(const std::string& name, const std::string& entry, std::string& why);
 
 }  // namespace landsite
