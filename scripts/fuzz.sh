@@ -249,7 +249,12 @@ pcd_header() {  # DATA kind, WIDTH, HEIGHT
 { pcd_header binary_compressed 1 1; printf '\x11\x00\x00\x00\x10\x00\x00\x00\x0f\x00\x00\x80\x3f\x00\x00\x00\x40\x00\x00\x40\x40\x00\x00\xff\x00'; } >"$seeds/compressed.pcd"
 printf 'ply\nformat ascii 1.0\ncomment landsite organised 2 1\nelement vertex 2\nproperty float x\nproperty float y\nproperty float z\nproperty uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n1 2 3 255 0 0\nnan 1 1 0 255 0\n' >"$seeds/ascii.ply"
 printf 'ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\nproperty int disparity\nend_header\n\x00\x00\x80\x3f\x00\x00\x00\x40\x00\x00\x40\x40\x10\x00\x00\x00' >"$seeds/binary.ply"
+printf '# landsite depth 1\ndepth = d.png\ncolor = c.png\nfx = 525\nfy = 525\ncx = 319.5\ncy = 239.5\ndepth_scale = 5000\nbaseline = 0.05\ntime = 7\n' >"$seeds/frame.depth"
 cat >"$work/cloud/dict" <<'DICT'
+"# landsite depth 1"
+"depth = "
+"color = "
+"fx = "
 "FIELDS"
 "SIZE"
 "TYPE"

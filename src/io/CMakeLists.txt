@@ -4,6 +4,7 @@ add_library(landsite_io STATIC
   AtomicFile.cpp
   DataSetReader.cpp
   DataSetWriter.cpp
+  DepthScene.cpp
   ImageCodec.cpp
   InputFile.cpp
   InputText.cpp

@@ -16,6 +16,7 @@
 #include "landsite/core/Error.h"
 #include "landsite/core/Module.h"
 #include "landsite/io/DataSet.h"
+#include "landsite/io/DepthScene.h"
 #include "landsite/io/InputFile.h"
 #include "landsite/io/InputText.h"
 
@@ -125,6 +126,7 @@ const char* toString(CloudFormat format) {
         case CloudFormat::DataSet: return "the thesis's data set";
         case CloudFormat::Pcd: return "PCD";
         case CloudFormat::Ply: return "PLY";
+        case CloudFormat::DepthScene: return "a depth scene";
     }
     return "?";
 }
@@ -132,6 +134,7 @@ const char* toString(CloudFormat format) {
 CloudFormat sniffCloudFormat(std::string_view head, const std::string& name) {
     if (head.substr(0, 2) == "P6") return CloudFormat::DataSet;
     if (head.substr(0, 4) == "ply\n" || head.substr(0, 5) == "ply\r\n") return CloudFormat::Ply;
+    if (head.substr(0, std::strlen(kDepthSceneMagic)) == kDepthSceneMagic) return CloudFormat::DepthScene;
     // PCL writes "# .PCD v0.7 ..." first; the comment is optional, VERSION or FIELDS then opens it.
     HeaderLines lines(head);
     std::string_view line;
@@ -144,7 +147,7 @@ CloudFormat sniffCloudFormat(std::string_view head, const std::string& name) {
         if (w[0] == "VERSION" || w[0] == "FIELDS") return CloudFormat::Pcd;
         break;
     }
-    throw InputError(name + ": not a point cloud landsite reads (the thesis's data set, PCD or PLY)");
+    throw InputError(name + ": not a point cloud landsite reads (the thesis's data set, PCD, PLY or a depth scene)");
 }
 
 std::size_t PcdHeader::pointBytes() const {
@@ -495,7 +498,7 @@ std::int64_t modificationTime(const std::filesystem::path& path) {
 bool isSceneFileName(const std::filesystem::path& path) {
     std::string ext = path.extension().string();
     for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return ext == ".ppm" || ext == ".pcd" || ext == ".ply";
+    return ext == ".ppm" || ext == ".pcd" || ext == ".ply" || ext == ".depth";
 }
 
 Scene readScene(const std::filesystem::path& path) {
@@ -506,6 +509,7 @@ Scene readScene(const std::filesystem::path& path) {
     const std::string file = readFileBytes(path, std::numeric_limits<std::size_t>::max());
     switch (format) {
         case CloudFormat::DataSet: break;
+        case CloudFormat::DepthScene: return readDepthScene(path, file);
         case CloudFormat::Pcd: {
             const PcdHeader h = parsePcdHeader(file, name);
             const DecodedCloud cloud = decodeWithOpen3d(path, "pcd");

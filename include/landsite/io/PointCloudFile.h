@@ -1,7 +1,8 @@
 #pragma once
 // The point clouds users have, beside the thesis's data set: PCD (PCL's; ascii, binary and
-// binary_compressed) and PLY (ascii and binary). One reader picks the format from the file's first
-// bytes, not its name, and gives a Scene as the thesis's files do (docs/dataset-format.md).
+// binary_compressed), PLY (ascii and binary) and a depth camera's frame (io/DepthScene.h). One
+// reader picks the format from the file's first bytes, not its name, and gives a Scene as the
+// thesis's files do (docs/dataset-format.md).
 //
 // Headers are checked here, strictly and before any data is read: Open3D, which decodes the data
 // (in the module liblandsite_open3d.so, loaded for the first such file), takes a PCD with a wrong
@@ -19,7 +20,7 @@
 
 namespace landsite {
 
-enum class CloudFormat { DataSet, Pcd, Ply };
+enum class CloudFormat { DataSet, Pcd, Ply, DepthScene };
 const char* toString(CloudFormat format);
 
 // From the first bytes of a file; throws InputError naming `name` and the formats it knows.
@@ -75,7 +76,7 @@ struct DecodedCloud {
 Scene sceneFromCloud(const DecodedCloud& cloud, std::int64_t width, std::int64_t height, std::int64_t timestamp,
                      double zd = 0, const std::array<double, 3>& up = {0, 0, 1}, int max_side = 640);
 
-// Whether a file's name says it is a scene landsite reads (.ppm, .pcd, .ply, any case): what a
+// Whether a file's name says it is a scene landsite reads (.ppm, .pcd, .ply, .depth, any case): what a
 // folder's listing offers and a descent's folder plays. Reading still goes by content.
 bool isSceneFileName(const std::filesystem::path& path);
 
