@@ -61,7 +61,7 @@ void ViewerSession::open(const std::filesystem::path& path) {
         loaded.options_version = version;
         try {
             auto start = std::chrono::steady_clock::now();
-            auto scene = std::make_shared<Scene>(readScene(path));
+            auto scene = std::make_shared<Scene>(readScene(path, {options.up.x(), options.up.y(), options.up.z()}));
             loaded.read_ms = millisecondsSince(start);
             analysing->store(true);
             start = std::chrono::steady_clock::now();

@@ -140,7 +140,7 @@ void runSequence(const AnalyzeArgs& a) {
     std::vector<SequenceFrame> frames;
     GridAnalysis analysis;
     for (std::size_t k = 0; k < files.size(); ++k) {
-        const Scene scene = readScene(files[k]);
+        const Scene scene = readScene(files[k], {options.up.x(), options.up.y(), options.up.z()});
         if (k == 0) weighMemory(scene, options);  // a descent's frames are alike
         analyzeScene(scene, a.flags.forDataSet(options, files[k].string()), analysis);
         memory.add(analysis.elevation, offsets[k]);
@@ -182,7 +182,8 @@ void runAnalyze(const AnalyzeArgs& a) {
     const AnalysisOptions scene_options = a.flags.forDataSet(options, a.scene);  // a bad sidecar fails first too
 
     auto start = std::chrono::steady_clock::now();
-    const Scene scene = readScene(a.scene);
+    const Eigen::Vector3d& up = scene_options.up;  // an unorganised cloud is seen down it
+    const Scene scene = readScene(a.scene, {up.x(), up.y(), up.z()});
     ReportTiming timing;
     timing.load_ms = millisecondsSince(start);
     weighMemory(scene, scene_options);

@@ -130,8 +130,10 @@ void runRender(const RenderArgs& a) {
         view.selection.insert({r, c});
     }
 
-    const Scene scene = readScene(a.scene);
-    const GridAnalysis analysis = analyzeScene(scene, a.flags.forDataSet(options, a.scene));
+    const AnalysisOptions scene_options = a.flags.forDataSet(options, a.scene);
+    const Eigen::Vector3d& up = scene_options.up;  // an unorganised cloud is seen down it
+    const Scene scene = readScene(a.scene, {up.x(), up.y(), up.z()});
+    const GridAnalysis analysis = analyzeScene(scene, scene_options);
 
     int width = scene.width() > 0 ? scene.width() : 1024, height = scene.height() > 0 ? scene.height() : 768;
     if (!a.size.empty()) std::tie(width, height) = parseSize(a.size);

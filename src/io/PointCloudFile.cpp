@@ -425,8 +425,11 @@ Scene sceneFromCloud(const DecodedCloud& cloud, std::int64_t width, std::int64_t
         scene.image = Image(1, 1);
         return scene;
     }
+    // About one point a pixel, so that the picture is not a sprinkle of dots, and at most
+    // `max_side` pixels on the long side.
     const double span = std::max({hi_u - lo_u, hi_v - lo_v, 1e-6});
-    const double pixel = span / (max_side - 1);
+    const double area = std::max(hi_u - lo_u, 1e-6) * std::max(hi_v - lo_v, 1e-6);
+    const double pixel = std::max(span / (max_side - 1), std::sqrt(area / static_cast<double>(used.size())));
     const int w = std::max(1, static_cast<int>(std::floor((hi_u - lo_u) / pixel)) + 1);
     const int h = std::max(1, static_cast<int>(std::floor((hi_v - lo_v) / pixel)) + 1);
     scene.image = Image(w, h);
@@ -501,7 +504,7 @@ bool isSceneFileName(const std::filesystem::path& path) {
     return ext == ".ppm" || ext == ".pcd" || ext == ".ply" || ext == ".depth";
 }
 
-Scene readScene(const std::filesystem::path& path) {
+Scene readScene(const std::filesystem::path& path, const std::array<double, 3>& up) {
     const std::string name = path.string();
     requireRegularFile(path, "a point cloud");
     const CloudFormat format = sniffCloudFormat(readFileBytes(path, 4096), name);
@@ -517,7 +520,7 @@ Scene readScene(const std::filesystem::path& path) {
                 throw InputError(name + ": Open3D read " + std::to_string(cloud.xyz.size() / 3) + " points, the header says " +
                                  std::to_string(h.points));
             Scene scene = sceneFromCloud(cloud, h.organised() ? h.width : 0, h.height,
-                                         h.timestamp ? h.timestamp : modificationTime(path), h.zd);
+                                         h.timestamp ? h.timestamp : modificationTime(path), h.zd, up);
             const int field = fieldIndex(h.fields, "disparity");
             if (field >= 0 && h.data == PcdHeader::Data::Binary && h.organised() && h.types[field] == 'I' &&
                 h.sizes[field] == 4 && h.counts[field] == 1) {
@@ -534,7 +537,7 @@ Scene readScene(const std::filesystem::path& path) {
                 throw InputError(name + ": Open3D read " + std::to_string(cloud.xyz.size() / 3) + " vertices, the header says " +
                                  std::to_string(h.vertices));
             Scene scene = sceneFromCloud(cloud, h.organised_width, h.organised_height,
-                                         h.timestamp ? h.timestamp : modificationTime(path), h.zd);
+                                         h.timestamp ? h.timestamp : modificationTime(path), h.zd, up);
             const auto field = std::find(h.properties.begin(), h.properties.end(), "disparity");
             const std::size_t index = static_cast<std::size_t>(field - h.properties.begin());
             if (field != h.properties.end() && h.data == PlyHeader::Data::BinaryLittleEndian &&

@@ -259,7 +259,8 @@ TEST(PointCloudFile, TwoPointsOnOnePixelCannotBeOrganised) {
 }
 
 // An unorganised cloud (a scanner's, a photogrammetry mesh's vertices) is seen straight down the
-// vertical: a 2 m x 1 m patch becomes a 640 x 320 image, each point on the pixel above it.
+// vertical: a 2 m x 1 m patch of points 1 cm apart becomes a 202 x 101 image (about one point a
+// pixel), each point on the pixel above it, x along the image's columns.
 TEST(PointCloudFile, AnUnorganisedCloudIsSeenStraightDownTheVertical) {
     DecodedCloud cloud;
     for (int a = 0; a <= 200; ++a)
@@ -271,18 +272,31 @@ TEST(PointCloudFile, AnUnorganisedCloudIsSeenStraightDownTheVertical) {
     cloud.rgb.insert(cloud.rgb.end(), {0, 0, 0});
     const Scene s = sceneFromCloud(cloud, 0, 1, 42);
     EXPECT_EQ(s.timestamp, 42);
-    EXPECT_EQ(s.width(), 640);
-    EXPECT_EQ(s.height(), 320);
+    EXPECT_NEAR(s.width(), 201, 1);
+    EXPECT_NEAR(s.height(), 101, 1);
     ASSERT_EQ(s.points.size(), 201u * 101u);
     const Point& far_corner = s.points[200 * 101 + 100];
-    EXPECT_EQ(far_corner.j, 639);
-    EXPECT_EQ(far_corner.i, 319);
+    EXPECT_EQ(far_corner.j, s.width() - 1);
+    EXPECT_EQ(far_corner.i, s.height() - 1);
     EXPECT_EQ(s.points[0].i, 0);
     EXPECT_EQ(s.points[0].j, 0);
     const Point& middle = s.points[100 * 101 + 50];
-    EXPECT_NEAR(middle.j, 319.5, 1.0);
-    EXPECT_NEAR(middle.i, 159.5, 1.0);
-    EXPECT_EQ(s.image.rgb[3 * (static_cast<std::size_t>(far_corner.i) * 640 + far_corner.j)], 200);
+    EXPECT_NEAR(middle.j, s.width() / 2.0, 1.5);
+    EXPECT_NEAR(middle.i, s.height() / 2.0, 1.5);
+    EXPECT_EQ(s.image.rgb[3 * (static_cast<std::size_t>(far_corner.i) * s.width() + far_corner.j)], 200);
+    // A dense cloud is held to 640 pixels on the long side.
+    DecodedCloud dense;
+    for (int a = 0; a <= 1000; ++a)
+        for (int b = 0; b <= 10; ++b) dense.xyz.insert(dense.xyz.end(), {a * 0.001f, b * 0.0001f, 3.0f});
+    EXPECT_EQ(sceneFromCloud(dense, 0, 1, 0).width(), 640);
+
+    // A sparse cloud gets a coarser pixel: 11 x 6 points 10 cm apart over 1 m x 0.5 m, about one a pixel.
+    DecodedCloud sparse;
+    for (int a = 0; a <= 10; ++a)
+        for (int b = 0; b <= 5; ++b) sparse.xyz.insert(sparse.xyz.end(), {a * 0.1f, b * 0.1f, 3.0f});
+    const Scene coarse = sceneFromCloud(sparse, 0, 1, 0);
+    EXPECT_NEAR(coarse.width() * coarse.height(), 66, 25);
+    EXPECT_EQ(coarse.points.size(), 66u);
 }
 
 }  // namespace

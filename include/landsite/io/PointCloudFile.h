@@ -69,8 +69,8 @@ struct DecodedCloud {
 
 // The scene of a decoded cloud. Organised (width x height > 0): point k is pixel (k / width,
 // k mod width), the image is the points' colours. Unorganised: the points seen straight down `up`
-// by an orthographic camera, the image at most `max_side` pixels on its long side; each point gets
-// the pixel it falls in. A stereo cloud's depth and disparity share one product z * d (f B in the
+// by an orthographic camera whose pixel holds about one point, the image at most `max_side` pixels
+// on its long side; each point gets the pixel it falls in. A stereo cloud's depth and disparity share one product z * d (f B in the
 // thesis's disparity units): with `zd` > 0 each point's disparity is zd / z, as landsite's writers
 // record it; without, disparities are unknown (0) and the analysis assumes its noise model.
 Scene sceneFromCloud(const DecodedCloud& cloud, std::int64_t width, std::int64_t height, std::int64_t timestamp,
@@ -80,8 +80,9 @@ Scene sceneFromCloud(const DecodedCloud& cloud, std::int64_t width, std::int64_t
 // folder's listing offers and a descent's folder plays. Reading still goes by content.
 bool isSceneFileName(const std::filesystem::path& path);
 
-// Any of the three formats, by content. Throws InputError naming the file and what is wrong.
-Scene readScene(const std::filesystem::path& path);
+// Any of the formats, by content; an unorganised cloud is seen down `up` (the analysis's --up).
+// Throws InputError naming the file and what is wrong.
+Scene readScene(const std::filesystem::path& path, const std::array<double, 3>& up = {0, 0, 1});
 
 // An organised binary PCD (x y z rgb disparity, W x H of the image, NaN where a pixel has no point)
 // and a binary little-endian PLY of the same points, both with the timestamp in a comment. The
