@@ -591,54 +591,60 @@ void put(std::string& out, T value) {
 
 }  // namespace
 
-std::string formatPcd(const Scene& scene) {
-    const std::vector<const Point*> at = pointsByPixel(scene, "PCD");
-    const std::size_t n = at.size();
-    std::ostringstream header;
-    header.precision(17);
-    header << "# .PCD v0.7 - Point Cloud Data file format\n# landsite time=" << scene.timestamp;
-    if (const double zd = medianDepthTimesDisparity(scene); zd > 0) header << " zd=" << zd;
-    header << "\nVERSION 0.7\nFIELDS x y z rgb disparity\nSIZE 4 4 4 4 4\nTYPE F F F F I\nCOUNT 1 1 1 1 1\nWIDTH "
-           << scene.width()
-           << "\nHEIGHT " << scene.height() << "\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " << n << "\nDATA binary\n";
-    std::string out = header.str();
-    out.reserve(out.size() + 20 * n);
+namespace {
+
+// "landsite time=<s> zd=<z * d>": what landsite's writers add to a header's comment.
+std::string landsiteComment(const Scene& scene) {
+    std::ostringstream text;
+    text.precision(17);
+    text << "landsite time=" << scene.timestamp;
+    if (const double zd = medianDepthTimesDisparity(scene); zd > 0) text << " zd=" << zd;
+    return text.str();
+}
+
+enum class ColourLayout { PackedFloat, ThreeBytes };  // PCD's rgb field; PLY's red green blue
+
+// Every pixel in scan order: x y z (NaN without a point), its colour, its disparity (0 without).
+void appendPixels(std::string& out, const Scene& scene, const std::vector<const Point*>& at, ColourLayout layout) {
+    out.reserve(out.size() + 20 * at.size());
     const float nan = std::numeric_limits<float>::quiet_NaN();
-    for (std::size_t k = 0; k < n; ++k) {
+    for (std::size_t k = 0; k < at.size(); ++k) {
         const Point* p = at[k];
         put(out, p ? p->x : nan);
         put(out, p ? p->y : nan);
         put(out, p ? p->z : nan);
         const auto c = pixelColour(scene, p, k);
-        // PCL's packed colour: the bytes of 0x00RRGGBB read as a float.
-        put(out, static_cast<std::uint32_t>(c[0]) << 16 | static_cast<std::uint32_t>(c[1]) << 8 | c[2]);
+        if (layout == ColourLayout::PackedFloat)  // PCL's: the bytes of 0x00RRGGBB read as a float
+            put(out, static_cast<std::uint32_t>(c[0]) << 16 | static_cast<std::uint32_t>(c[1]) << 8 | c[2]);
+        else
+            out.append(reinterpret_cast<const char*>(c.data()), 3);
         put(out, p ? p->d : std::int32_t{0});
     }
+}
+
+}  // namespace
+
+std::string formatPcd(const Scene& scene) {
+    const std::vector<const Point*> at = pointsByPixel(scene, "PCD");
+    std::ostringstream header;
+    header << "# .PCD v0.7 - Point Cloud Data file format\n# " << landsiteComment(scene)
+           << "\nVERSION 0.7\nFIELDS x y z rgb disparity\nSIZE 4 4 4 4 4\nTYPE F F F F I\nCOUNT 1 1 1 1 1\nWIDTH "
+           << scene.width() << "\nHEIGHT " << scene.height() << "\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " << at.size()
+           << "\nDATA binary\n";
+    std::string out = header.str();
+    appendPixels(out, scene, at, ColourLayout::PackedFloat);
     return out;
 }
 
 std::string formatPly(const Scene& scene) {
     const std::vector<const Point*> at = pointsByPixel(scene, "PLY");
-    const std::size_t n = at.size();
     std::ostringstream header;
-    header.precision(17);
-    header << "ply\nformat binary_little_endian 1.0\ncomment landsite time=" << scene.timestamp;
-    if (const double zd = medianDepthTimesDisparity(scene); zd > 0) header << " zd=" << zd;
-    header << "\ncomment landsite organised " << scene.width() << ' ' << scene.height() << "\nelement vertex " << n
+    header << "ply\nformat binary_little_endian 1.0\ncomment " << landsiteComment(scene) << "\ncomment landsite organised "
+           << scene.width() << ' ' << scene.height() << "\nelement vertex " << at.size()
            << "\nproperty float x\nproperty float y\nproperty float z\nproperty uchar red\nproperty uchar green\n"
               "property uchar blue\nproperty int disparity\nend_header\n";
     std::string out = header.str();
-    out.reserve(out.size() + 19 * n);
-    const float nan = std::numeric_limits<float>::quiet_NaN();
-    for (std::size_t k = 0; k < n; ++k) {
-        const Point* p = at[k];
-        put(out, p ? p->x : nan);
-        put(out, p ? p->y : nan);
-        put(out, p ? p->z : nan);
-        const auto c = pixelColour(scene, p, k);
-        out.append(reinterpret_cast<const char*>(c.data()), 3);
-        put(out, p ? p->d : std::int32_t{0});
-    }
+    appendPixels(out, scene, at, ColourLayout::ThreeBytes);
     return out;
 }
 

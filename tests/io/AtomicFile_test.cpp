@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "common/FileSizeLimit.h"
 #include "common/TempFolder.h"
 #include "landsite/core/Error.h"
 
@@ -101,16 +102,12 @@ TEST(WriteFileAtomically, AFolderInTheWayIsRefusedAndLeavesNoTemporaryFile) {
 TEST(WriteFileAtomically, FailedWriteLeavesNoTemporaryFile) {
     TempFolder folder;
     const auto path = folder / "big.bin";
-    // A file size limit makes write(2) fail part way (EFBIG) instead of raising SIGXFSZ.
-    rlimit saved{};
-    ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &saved), 0);
-    const auto previousHandler = std::signal(SIGXFSZ, SIG_IGN);
-    rlimit small = saved;
-    small.rlim_cur = 4096;
-    ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
-    const std::string message = writeError(path, std::string(100000, 'x'), false);
-    setrlimit(RLIMIT_FSIZE, &saved);
-    std::signal(SIGXFSZ, previousHandler);
+    std::string message;
+    {
+        test::FileSizeLimit limit(4096);
+        ASSERT_TRUE(limit.ok());
+        message = writeError(path, std::string(100000, 'x'), false);
+    }
 
     EXPECT_EQ(message, path.string() + ": cannot write it: File too large");
     EXPECT_TRUE(folder.names().empty());

@@ -14,6 +14,7 @@
 #include <thread>
 #include <vector>
 
+#include "common/FileSizeLimit.h"
 #include "common/TempFolder.h"
 #include "landsite/core/Error.h"
 
@@ -99,23 +100,19 @@ TEST(OutputSet, ANameTakenWhilePlacingTakesBackTheFilesPlacedBefore) {
 TEST(OutputSet, AWriteThatFailsLeavesEveryTargetAsItWas) {
     TempFolder folder;
     std::ofstream(folder / "kept.json") << "old";
-    rlimit saved{};
-    ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &saved), 0);
-    const auto previous = std::signal(SIGXFSZ, SIG_IGN);
-    rlimit small = saved;
-    small.rlim_cur = 65536;
-    ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
     std::string message;
-    try {
-        OutputSet set(true);
-        set.add((folder / "kept.json").string(), "new");
-        set.add((folder / "picture.png").string(), std::string(200000, 'p'));
-        set.place();
-    } catch (const InputError& e) {
-        message = e.what();
+    {
+        test::FileSizeLimit limit(65536);
+        ASSERT_TRUE(limit.ok());
+        try {
+            OutputSet set(true);
+            set.add((folder / "kept.json").string(), "new");
+            set.add((folder / "picture.png").string(), std::string(200000, 'p'));
+            set.place();
+        } catch (const InputError& e) {
+            message = e.what();
+        }
     }
-    setrlimit(RLIMIT_FSIZE, &saved);
-    std::signal(SIGXFSZ, previous);
     EXPECT_EQ(message, (folder / "picture.png").string() + ": cannot write it: File too large");
     EXPECT_EQ(folder.names(), std::vector<std::string>{"kept.json"});
     EXPECT_EQ(contents(folder / "kept.json"), "old");
