@@ -375,6 +375,20 @@ Scene sceneFromCloud(const DecodedCloud& cloud, std::int64_t width, std::int64_t
     const auto finite = [&](std::size_t k) {
         return std::isfinite(cloud.xyz[3 * k]) && std::isfinite(cloud.xyz[3 * k + 1]) && std::isfinite(cloud.xyz[3 * k + 2]);
     };
+    // Point k of the cloud on pixel (i, j).
+    const auto pointAt = [&](std::size_t k, int i, int j) {
+        Point p;
+        p.x = cloud.xyz[3 * k];
+        p.y = cloud.xyz[3 * k + 1];
+        p.z = cloud.xyz[3 * k + 2];
+        p.r = colour(k, 0);
+        p.g = colour(k, 1);
+        p.b = colour(k, 2);
+        p.i = i;
+        p.j = j;
+        p.d = disparityOf(p.z, zd);
+        return p;
+    };
     Scene scene;
     scene.timestamp = timestamp;
     if (width > 0 && width * height == static_cast<std::int64_t>(n)) {
@@ -382,17 +396,8 @@ Scene sceneFromCloud(const DecodedCloud& cloud, std::int64_t width, std::int64_t
         for (std::size_t k = 0; k < n; ++k) {
             for (int c = 0; c < 3; ++c) scene.image.rgb[3 * k + c] = static_cast<std::uint16_t>(colour(k, c));
             if (!finite(k)) continue;
-            Point p;
-            p.x = cloud.xyz[3 * k];
-            p.y = cloud.xyz[3 * k + 1];
-            p.z = cloud.xyz[3 * k + 2];
-            p.r = colour(k, 0);
-            p.g = colour(k, 1);
-            p.b = colour(k, 2);
-            p.i = static_cast<std::int32_t>(k / static_cast<std::size_t>(width));
-            p.j = static_cast<std::int32_t>(k % static_cast<std::size_t>(width));
-            p.d = disparityOf(p.z, zd);
-            scene.points.push_back(p);
+            scene.points.push_back(pointAt(k, static_cast<int>(k / static_cast<std::size_t>(width)),
+                                           static_cast<int>(k % static_cast<std::size_t>(width))));
         }
         return scene;
     }
@@ -434,16 +439,8 @@ Scene sceneFromCloud(const DecodedCloud& cloud, std::int64_t width, std::int64_t
     const int h = std::max(1, static_cast<int>(std::floor((hi_v - lo_v) / pixel)) + 1);
     scene.image = Image(w, h);
     for (const std::size_t k : used) {
-        Point p;
-        p.x = cloud.xyz[3 * k];
-        p.y = cloud.xyz[3 * k + 1];
-        p.z = cloud.xyz[3 * k + 2];
-        p.r = colour(k, 0);
-        p.g = colour(k, 1);
-        p.b = colour(k, 2);
-        p.j = std::min(w - 1, static_cast<int>((across(k, a) - lo_u) / pixel));
-        p.i = std::min(h - 1, static_cast<int>((across(k, b) - lo_v) / pixel));
-        p.d = disparityOf(p.z, zd);
+        const Point p = pointAt(k, std::min(h - 1, static_cast<int>((across(k, b) - lo_v) / pixel)),
+                                std::min(w - 1, static_cast<int>((across(k, a) - lo_u) / pixel)));
         const std::size_t at = 3 * (static_cast<std::size_t>(p.i) * w + p.j);
         scene.image.rgb[at] = static_cast<std::uint16_t>(p.r);
         scene.image.rgb[at + 1] = static_cast<std::uint16_t>(p.g);
