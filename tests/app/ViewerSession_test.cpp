@@ -10,6 +10,7 @@
 #include "TestScene.h"
 #include "landsite/core/Error.h"
 #include "landsite/io/DataSet.h"
+#include "landsite/io/PointCloudFile.h"
 #include "landsite/render/Camera.h"
 
 namespace landsite::app {
@@ -76,6 +77,22 @@ TEST_F(ViewerSessionTest, OpeningRunsInTheBackgroundAndFitsTheHomePose) {
     // The test scene is flat in the middle and steep on the right.
     EXPECT_EQ(session.analysis()->cell(2, 2).verdict, Verdict::Safe);
     EXPECT_EQ(session.analysis()->cell(2, 4).verdict, Verdict::Unsafe);
+}
+
+// The panel's Open and a dropped file take PCD and PLY clouds as they take data sets (issue 12).
+TEST_F(ViewerSessionTest, OpensPcdAndPlyCloudsAsDataSets) {
+    for (const char* name : {"ramp.pcd", "ramp.ply"}) {
+        const std::filesystem::path cloud = folder / name;
+        const std::string bytes = cloud.extension() == ".pcd" ? formatPcd(test::makeRampScene()) : formatPly(test::makeRampScene());
+        std::ofstream(cloud, std::ios::binary) << bytes;
+        ViewerSession session(fiveByFive(), folder.path());
+        session.open(cloud);
+        settle(session);
+        ASSERT_NE(session.scene(), nullptr) << name << ": " << session.messages().back().text;
+        EXPECT_EQ(session.scene()->points.size(), test::makeRampScene().points.size()) << name;
+        EXPECT_EQ(session.analysis()->cell(2, 2).verdict, Verdict::Safe) << name;
+        EXPECT_EQ(session.analysis()->cell(2, 4).verdict, Verdict::Unsafe) << name;
+    }
 }
 
 TEST_F(ViewerSessionTest, AFileThatFailsToLoadLeavesTheSceneAndSaysWhy) {
