@@ -139,9 +139,17 @@ Scene sceneFromDepth(const DecodedImage& depth, const DecodedImage* color, const
 Scene readDepthScene(const std::filesystem::path& path, const std::string& text) {
     const std::string name = path.string();
     DepthSceneFile spec = parseDepthSceneFile(text, name, path.parent_path());
-    const DecodedImage depth = decodeImageFile(spec.depth);
+    // The file the user named comes first, the image it names after it.
+    const auto decode = [&](const std::filesystem::path& image) {
+        try {
+            return decodeImageFile(image);
+        } catch (const InputError& e) {
+            throw InputError(name + ": " + e.what());
+        }
+    };
+    const DecodedImage depth = decode(spec.depth);
     DecodedImage color;
-    if (!spec.color.empty()) color = decodeImageFile(spec.color);
+    if (!spec.color.empty()) color = decode(spec.color);
     if (spec.time == 0) {
         struct stat info {};
         if (::stat(spec.depth.c_str(), &info) == 0) spec.time = info.st_mtime;

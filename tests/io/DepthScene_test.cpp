@@ -92,7 +92,8 @@ TEST(DepthScene, BadFilesEachGetTheirError) {
     EXPECT_EQ(readError(folder, head + "depth = frame-depth.png\nfx = -5\nfy = 1\ncx = 0\ncy = 0\n"),
               name + ": line 3: fx must be a positive number, got '-5'");
     // A missing image is named (paths are relative to the .depth file's folder).
-    EXPECT_EQ(readError(folder, head + "depth = missing.png\n" + kIntrinsics).rfind((folder / "missing.png").string(), 0), 0u);
+    EXPECT_EQ(readError(folder, head + "depth = missing.png\n" + kIntrinsics),
+              name + ": " + (folder / "missing.png").string() + ": no such file");
     cv::imwrite((folder / "small-color.png").string(), cv::Mat(10, 10, CV_8UC3));
     EXPECT_EQ(readError(folder, head + "depth = frame-depth.png\ncolor = small-color.png\n" + kIntrinsics),
               name + ": the colour image is 10x10, the depth image 64x48");
