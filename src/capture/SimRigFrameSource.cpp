@@ -9,7 +9,7 @@
 #include <opencv2/core.hpp>
 
 #include "landsite/core/Error.h"
-#include "landsite/synth/SyntheticScene.h"
+#include "landsite/synth/SceneLayout.h"
 
 namespace landsite {
 namespace {
@@ -26,14 +26,10 @@ std::vector<SceneObject> sceneObjects(const SimRigOptions& o, const StereoCamera
     spec.baseline_m = o.baseline_m;
     spec.camera_height_m = height;
     spec.tilt_deg = o.tilt_deg;
-    // Only the layout is wanted: no dropout, no noise work.
-    spec.noise_px = 0;
-    spec.dropout = 0;
-    spec.low_texture_fraction = 0;
-    std::vector<SceneObject> objects = makeScene(spec).truth.objects;
+    std::vector<SceneObject> objects = synth::buildLayout(spec).objects;
     if (o.clutter) {
         spec.scene = SynthSceneKind::Obstacles;
-        for (const SceneObject& obj : makeScene(spec).truth.objects)
+        for (const SceneObject& obj : synth::buildLayout(spec).objects)
             if (obj.label == SurfaceLabel::Barrel || obj.label == SurfaceLabel::Debris) {
                 SceneObject copy = obj;
                 copy.id = static_cast<int>(objects.size());

@@ -1,4 +1,4 @@
-#include "ConvexSolid.h"
+#include "landsite/synth/ConvexSolid.h"
 
 #include <algorithm>
 #include <cmath>

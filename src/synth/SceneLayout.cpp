@@ -1,4 +1,4 @@
-#include "SceneLayout.h"
+#include "landsite/synth/SceneLayout.h"
 
 #include <algorithm>
 #include <cmath>

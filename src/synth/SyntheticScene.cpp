@@ -5,8 +5,8 @@
 #include <limits>
 #include <string>
 
-#include "ConvexSolid.h"
-#include "SceneLayout.h"
+#include "landsite/synth/ConvexSolid.h"
+#include "landsite/synth/SceneLayout.h"
 #include "SurfaceTexture.h"
 #include "SynthRandom.h"
 #include "landsite/core/Error.h"

@@ -2,7 +2,8 @@
 // The primitives of the ray caster. Every object of a synthetic scene is convex (the ground is a
 // half space, boxes and wedges are cut by planes, a half barrel is a cylinder cut by planes), so a
 // ray enters it where the last of its boundaries is crossed inward and leaves where the first is
-// crossed outward: one intersection routine for every shape.
+// crossed outward: one intersection routine for every shape. Public, with the layouts
+// (SceneLayout.h) that hold these solids.
 #include <optional>
 #include <vector>
 

@@ -1,8 +1,9 @@
 #pragma once
 // Where things are in each preset: the objects of the ground truth and the solids the rays hit.
+// Public, so that a scene's objects can be had without rendering it.
 #include <vector>
 
-#include "ConvexSolid.h"
+#include "landsite/synth/ConvexSolid.h"
 #include "landsite/synth/GroundTruth.h"
 #include "landsite/synth/SynthSpec.h"
 
