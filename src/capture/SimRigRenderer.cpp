@@ -13,7 +13,6 @@ namespace landsite {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kEpsilon = 1e-9;
 
 // Smooth value noise on an integer lattice, hashed with the seed: the same point always has the
 // same value, whichever eye looks at it.
@@ -82,26 +81,18 @@ Eigen::Vector3d mix(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double t
 SimRigRenderer::SimRigRenderer(std::vector<SceneObject> objects, std::uint64_t seed)
     : objects_(std::move(objects)), seed_(seed) {
     for (const SceneObject& o : objects_) {
-        if (o.shape != "plane" && o.shape != "box" && o.shape != "wedge" && o.shape != "half_cylinder")
-            throw InputError("sim rig: cannot render a '" + o.shape + "' (" + o.name + ")");
-        Solid s;
-        s.sphere_radius = kInf;
-        s.axes = o.axes;
-        s.to_local = o.axes.transpose();
-        s.centre = o.centre;
-        s.size = o.size;
-        s.shape = o.shape == "plane" ? Shape::Plane
-                  : o.shape == "box"   ? Shape::Box
-                  : o.shape == "wedge" ? Shape::Wedge
-                                       : Shape::HalfCylinder;
-        if (s.shape == Shape::Box) {
-            s.sphere_centre = o.centre;
+        solids_.push_back(synth::solidOf(o));
+        Placement p;
+        p.to_local = o.axes.transpose();
+        p.sphere_radius = kInf;
+        if (o.shape == "box") {
+            p.sphere_centre = o.centre;
         } else {
             // Wedges and half barrels stand on their footprint's centre.
-            s.sphere_centre = o.centre + o.axes.col(2) * (0.5 * o.size.z());
+            p.sphere_centre = o.centre + o.axes.col(2) * (0.5 * o.size.z());
         }
-        if (s.shape != Shape::Plane) s.sphere_radius = 0.5 * o.size.norm() + 1e-6;
-        solids_.push_back(s);
+        if (o.shape != "plane") p.sphere_radius = 0.5 * o.size.norm() + 1e-6;
+        placements_.push_back(p);
     }
 }
 
@@ -109,86 +100,21 @@ std::optional<SimRigRenderer::Hit> SimRigRenderer::cast(const Eigen::Vector3d& o
                                                         const Eigen::Vector3d& direction) const {
     std::optional<Hit> best;
     for (std::size_t k = 0; k < solids_.size(); ++k) {
-        const Solid& s = solids_[k];
-        if (std::isfinite(s.sphere_radius)) {
-            const Eigen::Vector3d oc = s.sphere_centre - origin;
+        const Placement& p = placements_[k];
+        if (std::isfinite(p.sphere_radius)) {
+            const Eigen::Vector3d oc = p.sphere_centre - origin;
             const double along = oc.dot(direction) / direction.squaredNorm();
             const double miss2 = (oc - along * direction).squaredNorm();
-            if (miss2 > s.sphere_radius * s.sphere_radius) continue;
-            if (best && along * direction.norm() - s.sphere_radius > best->t * direction.norm()) continue;
+            if (miss2 > p.sphere_radius * p.sphere_radius) continue;
+            if (best && along * direction.norm() - p.sphere_radius > best->t * direction.norm()) continue;
         }
-        // The ray in the object's frame; the solid is an intersection of half spaces (and a
-        // cylinder), entered where the last boundary is crossed inward.
-        const Eigen::Vector3d p = s.to_local * (origin - s.centre);
-        const Eigen::Vector3d d = s.to_local * direction;
-        double t_in = -kInf, t_out = kInf;
-        Eigen::Vector3d n_in = Eigen::Vector3d::Zero();
-        bool miss = false;
-        auto halfSpace = [&](const Eigen::Vector3d& n, double offset) {  // n . X <= offset inside
-            const double denom = n.dot(d), dist = n.dot(p) - offset;
-            if (std::abs(denom) < kEpsilon) {
-                if (dist > 0) miss = true;
-                return;
-            }
-            const double t = -dist / denom;
-            if (denom < 0) {
-                if (t > t_in) {
-                    t_in = t;
-                    n_in = n;
-                }
-            } else {
-                t_out = std::min(t_out, t);
-            }
-        };
-        const Eigen::Vector3d half = 0.5 * s.size;
-        if (s.shape == Shape::Plane) {
-            halfSpace(Eigen::Vector3d::UnitZ(), 0.0);  // local z is the ground's normal, out of it
-        } else if (s.shape == Shape::Box) {
-            for (int a = 0; a < 3; ++a) {
-                halfSpace(Eigen::Vector3d::Unit(a), half[a]);
-                halfSpace(-Eigen::Vector3d::Unit(a), half[a]);
-            }
-        } else if (s.shape == Shape::Wedge) {
-            const double length = s.size.x(), top = s.size.z();
-            halfSpace(Eigen::Vector3d::UnitX(), half.x());
-            halfSpace(-Eigen::Vector3d::UnitX(), half.x());
-            halfSpace(Eigen::Vector3d::UnitY(), half.y());
-            halfSpace(-Eigen::Vector3d::UnitY(), half.y());
-            halfSpace(-Eigen::Vector3d::UnitZ(), 0.0);
-            // The top rises from the ground at -length/2 to `top` at +length/2.
-            halfSpace(Eigen::Vector3d(-top, 0, length).normalized(), 0.5 * length * top / std::hypot(top, length));
-        } else {  // half_cylinder: |u| <= length/2, w >= 0, v^2 + w^2 <= r^2
-            const double r = s.size.z();
-            halfSpace(Eigen::Vector3d::UnitX(), half.x());
-            halfSpace(-Eigen::Vector3d::UnitX(), half.x());
-            halfSpace(-Eigen::Vector3d::UnitZ(), 0.0);
-            const double a = d.y() * d.y() + d.z() * d.z();
-            const double b = 2 * (p.y() * d.y() + p.z() * d.z());
-            const double c = p.y() * p.y() + p.z() * p.z() - r * r;
-            if (a < kEpsilon) {
-                if (c > 0) miss = true;
-            } else {
-                const double disc = b * b - 4 * a * c;
-                if (disc < 0) {
-                    miss = true;
-                } else {
-                    const double root = std::sqrt(disc);
-                    const double t0 = (-b - root) / (2 * a), t1 = (-b + root) / (2 * a);
-                    if (t0 > t_in) {
-                        t_in = t0;
-                        n_in = Eigen::Vector3d(0, p.y() + t0 * d.y(), p.z() + t0 * d.z()) / r;
-                    }
-                    t_out = std::min(t_out, t1);
-                }
-            }
-        }
-        if (miss || t_in > t_out || t_in <= kEpsilon || !std::isfinite(t_in)) continue;
-        if (best && t_in >= best->t) continue;
+        const auto entry = solids_[k].intersect(origin, direction);
+        if (!entry || (best && entry->t >= best->t)) continue;
         Hit hit;
-        hit.t = t_in;
+        hit.t = entry->t;
         hit.object = static_cast<int>(k);
-        hit.point = origin + t_in * direction;
-        hit.normal = (s.axes * n_in).normalized();
+        hit.point = origin + entry->t * direction;
+        hit.normal = entry->normal.normalized();
         best = hit;
     }
     return best;
@@ -196,8 +122,8 @@ std::optional<SimRigRenderer::Hit> SimRigRenderer::cast(const Eigen::Vector3d& o
 
 Eigen::Vector3d SimRigRenderer::colour(const Hit& hit) const {
     const SceneObject& o = objects_[static_cast<std::size_t>(hit.object)];
-    const Solid& s = solids_[static_cast<std::size_t>(hit.object)];
-    const Eigen::Vector3d q = s.to_local * (hit.point - s.centre);  // the point in the object's frame
+    const Placement& p = placements_[static_cast<std::size_t>(hit.object)];
+    const Eigen::Vector3d q = p.to_local * (hit.point - o.centre);  // the point in the object's frame
     const std::uint64_t seed = seed_ + 7919 * static_cast<std::uint64_t>(o.id + 1);
     // Fine grain at 4-6 mm, a few pixels at the heights the thesis flew: what block matching needs.
     const double fine = o.label == SurfaceLabel::Ground ? 0.0 : fractal(q, 0.006, 3, seed);

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "landsite/core/Error.h"
+
 namespace landsite::synth {
 
 ConvexSolid::ConvexSolid(int object_id, std::vector<HalfSpace> planes,
@@ -11,17 +13,22 @@ ConvexSolid::ConvexSolid(int object_id, std::vector<HalfSpace> planes,
     : object_id_(object_id), planes_(std::move(planes)), cylinder_(cylinder), hull_(std::move(hull)) {}
 
 std::optional<RayHit> ConvexSolid::intersect(const Eigen::Vector3d& direction) const {
+    return intersect(Eigen::Vector3d::Zero(), direction);
+}
+
+std::optional<RayHit> ConvexSolid::intersect(const Eigen::Vector3d& eye, const Eigen::Vector3d& direction) const {
     constexpr double kInf = std::numeric_limits<double>::infinity();
     double t_in = -kInf, t_out = kInf;
     Eigen::Vector3d n_in = Eigen::Vector3d::Zero();
 
     for (const HalfSpace& h : planes_) {
         const double along = h.normal.dot(direction);
+        const double offset = h.offset - h.normal.dot(eye);  // of the plane from the eye
         if (std::abs(along) < 1e-15) {
-            if (h.offset < 0.0) return std::nullopt;  // parallel and the camera outside it
+            if (offset < 0.0) return std::nullopt;  // parallel and the eye outside it
             continue;
         }
-        const double t = h.offset / along;
+        const double t = offset / along;
         if (along < 0.0) {
             if (t > t_in) {
                 t_in = t;
@@ -35,7 +42,7 @@ std::optional<RayHit> ConvexSolid::intersect(const Eigen::Vector3d& direction) c
 
     if (cylinder_) {
         const InfiniteCylinder& c = *cylinder_;
-        const Eigen::Vector3d w = -c.origin;  // camera centre relative to the axis origin
+        const Eigen::Vector3d w = eye - c.origin;  // the eye relative to the axis origin
         const Eigen::Vector3d d_across = direction - direction.dot(c.axis) * c.axis;
         const Eigen::Vector3d w_across = w - w.dot(c.axis) * c.axis;
         const double a = d_across.squaredNorm();
@@ -87,6 +94,54 @@ void ConvexSolid::rotate(const Eigen::Matrix3d& r) {
         cylinder_->axis = r * cylinder_->axis;
     }
     for (Eigen::Vector3d& p : hull_) p = r * p;
+}
+
+ConvexSolid solidOf(const SceneObject& object) {
+    const Eigen::Vector3d& c = object.centre;
+    const Eigen::Vector3d a0 = object.axes.col(0), a1 = object.axes.col(1), a2 = object.axes.col(2);
+    const Eigen::Vector3d half = 0.5 * object.size;
+    std::vector<HalfSpace> planes;
+    std::vector<Eigen::Vector3d> hull;
+    // Footprints centred on c, between the ground (a2 . (X - c) = 0) and `top` above it.
+    auto footprintHull = [&](double half_width, double top) {
+        for (double u : {-1.0, 1.0})
+            for (double v : {-1.0, 1.0})
+                for (double h : {0.0, top}) hull.push_back(c + u * half.x() * a0 + v * half_width * a1 + h * a2);
+    };
+    if (object.shape == "plane") {
+        planes.push_back(HalfSpace::through(a2, c));  // a2 is the ground's normal, out of it
+        return ConvexSolid(object.id, std::move(planes));
+    }
+    if (object.shape == "box") {
+        for (int k = 0; k < 3; ++k) {
+            const Eigen::Vector3d a = object.axes.col(k);
+            planes.push_back(HalfSpace::through(a, c + half[k] * a));
+            planes.push_back(HalfSpace::through(-a, c - half[k] * a));
+        }
+        for (double u : {-1.0, 1.0})
+            for (double v : {-1.0, 1.0})
+                for (double w : {-1.0, 1.0}) hull.push_back(c + u * half.x() * a0 + v * half.y() * a1 + w * half.z() * a2);
+        return ConvexSolid(object.id, std::move(planes), std::nullopt, std::move(hull));
+    }
+    if (object.shape == "wedge") {
+        // The top rises along a0 from the ground at -length/2 to size.z at +length/2.
+        const double length = object.size.x(), top = object.size.z();
+        const Eigen::Vector3d top_normal = object.axes * Eigen::Vector3d(-top, 0, length).normalized();
+        planes = {HalfSpace::through(top_normal, c - half.x() * a0), HalfSpace::through(-a2, c),
+                  HalfSpace::through(a0, c + half.x() * a0),          HalfSpace::through(-a0, c - half.x() * a0),
+                  HalfSpace::through(a1, c + half.y() * a1),          HalfSpace::through(-a1, c - half.y() * a1)};
+        footprintHull(half.y(), top);
+        return ConvexSolid(object.id, std::move(planes), std::nullopt, std::move(hull));
+    }
+    if (object.shape == "half_cylinder") {
+        // Lying on its cut face along a0, of radius size.z.
+        const double radius = object.size.z();
+        planes = {HalfSpace::through(a0, c + half.x() * a0), HalfSpace::through(-a0, c - half.x() * a0),
+                  HalfSpace::through(-a2, c)};
+        footprintHull(radius, radius);
+        return ConvexSolid(object.id, std::move(planes), InfiniteCylinder{c, a0, radius}, std::move(hull));
+    }
+    throw InputError("no solid for a '" + object.shape + "' (" + object.name + ")");
 }
 
 }  // namespace landsite::synth

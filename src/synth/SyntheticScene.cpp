@@ -113,8 +113,8 @@ Rendering render(const SynthSpec& spec, const SceneLayout& layout, const StereoC
             int id = -1;
             for (std::size_t k = 0; k < layout.solids.size(); ++k) {
                 if (!rects[k].contains(i, j)) continue;
-                if (const auto hit = layout.solids[k].intersect(ray); hit && hit->depth < best) {
-                    best = hit->depth;
+                if (const auto hit = layout.solids[k].intersect(ray); hit && hit->t < best) {
+                    best = hit->t;
                     normal = hit->normal;
                     id = layout.solids[k].objectId();
                 }

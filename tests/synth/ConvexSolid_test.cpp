@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include "landsite/core/Error.h"
+#include "landsite/synth/SceneLayout.h"
+
 namespace landsite::synth {
 namespace {
 
@@ -28,7 +31,7 @@ TEST(ConvexSolid, RayEntersABoxThroughTheFaceFacingTheCamera) {
     const ConvexSolid box = unitBoxAtDepthTwo();
     const auto hit = box.intersect({0.1, -0.2, 1.0});
     ASSERT_TRUE(hit);
-    EXPECT_DOUBLE_EQ(hit->depth, 2.0);
+    EXPECT_DOUBLE_EQ(hit->t, 2.0);
     EXPECT_NEAR((hit->normal - Eigen::Vector3d(0, 0, -1)).norm(), 0.0, 1e-12);
     EXPECT_EQ(box.objectId(), 7);
 }
@@ -43,12 +46,12 @@ TEST(ConvexSolid, SlantedRayEntersThroughTheSideFace) {
     // x / z = 0.45: x = 0.9 at z = 2 (short of the top), x = 1 at z = 1 / 0.45, inside [2, 3].
     const auto side = box.intersect({0.45, 0.0, 1.0});
     ASSERT_TRUE(side);
-    EXPECT_NEAR(side->depth, 1.0 / 0.45, 1e-12);
+    EXPECT_NEAR(side->t, 1.0 / 0.45, 1e-12);
     EXPECT_NEAR((side->normal - Eigen::Vector3d(-1, 0, 0)).norm(), 0.0, 1e-12);
     // x / z = 0.6: x = 1.2 at z = 2, so the top is entered.
     const auto top = box.intersect({0.6, 0.0, 1.0});
     ASSERT_TRUE(top);
-    EXPECT_DOUBLE_EQ(top->depth, 2.0);
+    EXPECT_DOUBLE_EQ(top->t, 2.0);
     EXPECT_NEAR((top->normal - Eigen::Vector3d(0, 0, -1)).norm(), 0.0, 1e-12);
     // x / z = 0.3: x reaches only 0.9 at z = 3: a miss.
     EXPECT_FALSE(box.intersect({0.3, 0.0, 1.0}));
@@ -58,7 +61,7 @@ TEST(ConvexSolid, HalfSpaceBehindTheCameraIsMissed) {
     const ConvexSolid ground(0, {HalfSpace::through({0, 0, -1}, {0, 0, 2.44})});
     const auto hit = ground.intersect({0.3, 0.2, 1.0});
     ASSERT_TRUE(hit);
-    EXPECT_NEAR(hit->depth, 2.44, 1e-12);
+    EXPECT_NEAR(hit->t, 2.44, 1e-12);
     // The same plane behind the camera (z = -1) is never hit by a forward ray.
     const ConvexSolid behind(0, {HalfSpace::through({0, 0, 1}, {0, 0, -1.0})});
     EXPECT_FALSE(behind.intersect({0.0, 0.0, 1.0}));
@@ -74,7 +77,7 @@ TEST(ConvexSolid, HalfCylinderIsHitOnItsCurvedSurface) {
     // Straight down the middle: the crest at z = 2.5, normal toward the camera.
     auto hit = barrel.intersect({0, 0, 1});
     ASSERT_TRUE(hit);
-    EXPECT_NEAR(hit->depth, 2.5, 1e-12);
+    EXPECT_NEAR(hit->t, 2.5, 1e-12);
     EXPECT_NEAR((hit->normal - Eigen::Vector3d(0, 0, -1)).norm(), 0.0, 1e-12);
     // A ray in the y-z plane: solve (t*s)^2 + (t - 3)^2 = 0.25 for the nearer root.
     const double s = 0.1;
@@ -82,7 +85,7 @@ TEST(ConvexSolid, HalfCylinderIsHitOnItsCurvedSurface) {
     const double t = (-b - std::sqrt(b * b - 4 * a * c)) / (2 * a);
     hit = barrel.intersect({0, s, 1});
     ASSERT_TRUE(hit);
-    EXPECT_NEAR(hit->depth, t, 1e-12);
+    EXPECT_NEAR(hit->t, t, 1e-12);
     EXPECT_NEAR(hit->normal.norm(), 1.0, 1e-12);
     EXPECT_NEAR(hit->normal.y() / hit->normal.z(), (t * s) / (t - 3.0), 1e-9);
     // Past the end cap: x / z = 0.5 leaves the slab x <= 1 at z = 2, before the curved surface
@@ -104,6 +107,46 @@ TEST(ConvexSolid, PixelRectCoversTheProjection) {
     const PixelRect all = unbounded.pixelRect(camera);
     EXPECT_TRUE(all.contains(0, 0));
     EXPECT_TRUE(all.contains(camera.height - 1, camera.width - 1));
+}
+
+TEST(ConvexSolid, RayFromAnotherEyeMeetsTheSamePoint) {
+    const ConvexSolid box = unitBoxAtDepthTwo();
+    // The near face's point (0.1, -0.2, 2), seen from the centre and from 0.12 m to the left.
+    const Eigen::Vector3d point(0.1, -0.2, 2.0), eye(-0.12, 0.0, 0.0);
+    const auto hit = box.intersect(eye, point - eye);
+    ASSERT_TRUE(hit);
+    EXPECT_NEAR(hit->t, 1.0, 1e-12);
+    EXPECT_NEAR((hit->normal - Eigen::Vector3d(0, 0, -1)).norm(), 0.0, 1e-12);
+    // Looking away from the box, from beside it, misses it.
+    EXPECT_FALSE(box.intersect(eye, eye - point));
+    // From inside the box the entry is behind the eye: a miss.
+    EXPECT_FALSE(box.intersect(Eigen::Vector3d(0, 0, 2.5), Eigen::Vector3d(0, 0, 1)));
+}
+
+TEST(ConvexSolid, SolidOfAnObjectIsTheLayoutsSolid) {
+    SynthSpec spec;
+    spec.scene = SynthSceneKind::Obstacles;
+    const SceneLayout layout = buildLayout(spec);
+    const StereoCamera camera;
+    for (const SceneObject& object : layout.objects) {
+        const ConvexSolid solid = solidOf(object);
+        const ConvexSolid& laid = layout.solids[static_cast<std::size_t>(object.id)];
+        EXPECT_EQ(solid.objectId(), object.id);
+        for (int i = 0; i < camera.height; i += 16)
+            for (int j = 0; j < camera.width; j += 16) {
+                const auto a = solid.intersect(camera.ray(i, j)), b = laid.intersect(camera.ray(i, j));
+                ASSERT_EQ(bool(a), bool(b)) << object.name << " at " << i << ", " << j;
+                if (!a) continue;
+                EXPECT_NEAR(a->t, b->t, 1e-9) << object.name;
+                EXPECT_NEAR((a->normal - b->normal).norm(), 0.0, 1e-9) << object.name;
+            }
+    }
+}
+
+TEST(ConvexSolid, SolidOfAnUnknownShapeIsRefused) {
+    SceneObject cone;
+    cone.shape = "cone";
+    EXPECT_THROW(solidOf(cone), InputError);
 }
 
 }  // namespace

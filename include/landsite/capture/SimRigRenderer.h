@@ -1,9 +1,9 @@
 #pragma once
 // The images a stereo rig would see of one of synth's scenes: each pixel's rays are cast from the
-// camera's eye against the scene's objects (synth's public SceneObject descriptions: ground plane,
-// boxes, wedges, half barrels) and coloured by a texture that is a function of the surface point,
-// so that the two views agree as a real scene's would. synth casts rays from the reference eye
-// only and keeps its colours private, hence this small caster over its public description.
+// camera's eye at synth's solids for the scene's objects (ground plane, boxes, wedges, half
+// barrels) and coloured by a texture that is a function of the surface point, so that the two
+// views agree as a real scene's would. The texture is the rig's own, finer than synth's surface
+// colours (4-6 mm grain, what block matching needs at the heights the thesis flew).
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
+#include "landsite/synth/ConvexSolid.h"
 #include "landsite/synth/GroundTruth.h"
 #include "landsite/synth/StereoCamera.h"
 
@@ -41,17 +42,16 @@ public:
     const std::vector<SceneObject>& objects() const { return objects_; }
 
 private:
-    // An object as the caster sees it: its frame (axes as columns, origin at `centre`) and a
-    // bounding sphere to skip it quickly (infinite radius for the ground).
-    enum class Shape { Plane, Box, Wedge, HalfCylinder };
-    struct Solid {
-        Eigen::Matrix3d axes, to_local;
-        Eigen::Vector3d centre, size, sphere_centre;
+    // What the caster keeps beside each object's solid: a bounding sphere to skip it quickly
+    // (infinite radius for the ground) and the turn into the object's frame, where its texture lies.
+    struct Placement {
+        Eigen::Matrix3d to_local;
+        Eigen::Vector3d sphere_centre;
         double sphere_radius = 0;
-        Shape shape = Shape::Plane;
     };
     std::vector<SceneObject> objects_;
-    std::vector<Solid> solids_;
+    std::vector<synth::ConvexSolid> solids_;
+    std::vector<Placement> placements_;
     std::uint64_t seed_;
 };
 

@@ -2,13 +2,14 @@
 // The primitives of the ray caster. Every object of a synthetic scene is convex (the ground is a
 // half space, boxes and wedges are cut by planes, a half barrel is a cylinder cut by planes), so a
 // ray enters it where the last of its boundaries is crossed inward and leaves where the first is
-// crossed outward: one intersection routine for every shape. Public, with the layouts
-// (SceneLayout.h) that hold these solids.
+// crossed outward: one intersection routine for every shape. Public, so that other renderers (the
+// capture layer's sim rig) cast rays at synth's scenes from their own eyes.
 #include <optional>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "landsite/synth/GroundTruth.h"
 #include "landsite/synth/StereoCamera.h"
 
 namespace landsite::synth {
@@ -28,7 +29,7 @@ struct InfiniteCylinder {  // |X - origin| measured across `axis` <= radius insi
 };
 
 struct RayHit {
-    double depth;            // z of the hit; the ray's direction has z = 1
+    double t;                // the hit is eye + t * direction: its z from the camera centre when direction.z = 1
     Eigen::Vector3d normal;  // unit, out of the solid at the entry
 };
 
@@ -48,6 +49,8 @@ public:
     void rotate(const Eigen::Matrix3d& r);
     // The entry of the ray from the camera centre along `direction` (z = 1), if it hits.
     std::optional<RayHit> intersect(const Eigen::Vector3d& direction) const;
+    // The entry of the ray from `eye` along `direction`, if it hits in front of the eye.
+    std::optional<RayHit> intersect(const Eigen::Vector3d& eye, const Eigen::Vector3d& direction) const;
     // Pixels that can see the solid: the projection of its hull points, or the whole image when
     // it has none (the ground) or reaches behind the camera.
     PixelRect pixelRect(const StereoCamera& camera) const;
@@ -58,5 +61,10 @@ private:
     std::optional<InfiniteCylinder> cylinder_;
     std::vector<Eigen::Vector3d> hull_;  // points whose convex hull holds the solid
 };
+
+// The solid that `object` describes (its shape, frame and size, as the ground truth gives them):
+// scenes read back or put together from objects are cast at as the layouts are. Throws InputError
+// for a shape that is not "plane", "box", "wedge" or "half_cylinder".
+ConvexSolid solidOf(const SceneObject& object);
 
 }  // namespace landsite::synth
