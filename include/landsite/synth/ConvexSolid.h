@@ -29,7 +29,9 @@ struct InfiniteCylinder {  // |X - origin| measured across `axis` <= radius insi
 };
 
 struct RayHit {
-    double t;                // the hit is eye + t * direction: its z from the camera centre when direction.z = 1
+    // The hit is eye + t * direction: from the camera centre along a direction with z = 1, t is
+    // the hit's depth.
+    double t;
     Eigen::Vector3d normal;  // unit, out of the solid at the entry
 };
 
