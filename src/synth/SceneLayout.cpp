@@ -39,7 +39,7 @@ public:
         o.top_normal = normal;
         o.slope_deg = spec_.ground_tilt_deg;
         layout_.ground_normal = normal;
-        layout_.solids.emplace_back(o.id, std::vector<HalfSpace>{HalfSpace::through(normal, o.centre)});
+        layout_.solids.push_back(solidOf(o));
         layout_.objects.push_back(o);
     }
 
@@ -74,7 +74,6 @@ public:
         const double s = std::sin(radians(slope_deg)), c = std::cos(radians(slope_deg));
         const double top = length * std::tan(radians(slope_deg));
         const Eigen::Vector3d centre = ground(x, y);
-        const Eigen::Vector3d low_edge = centre - 0.5 * length * e1;
         const Eigen::Vector3d top_normal = -s * e1 + c * up_;
 
         SceneObject o = object(label, "wedge", name);
@@ -87,19 +86,7 @@ public:
         o.slope_deg = slope_deg;
         o.height_m = top;
 
-        std::vector<HalfSpace> planes{
-            HalfSpace::through(top_normal, low_edge),
-            HalfSpace::through(-up_, centre),
-            HalfSpace::through(e1, centre + 0.5 * length * e1),
-            HalfSpace::through(-e1, low_edge),
-            HalfSpace::through(e2, centre + 0.5 * width * e2),
-            HalfSpace::through(-e2, centre - 0.5 * width * e2),
-        };
-        std::vector<Eigen::Vector3d> hull;
-        for (double u : {-0.5, 0.5})
-            for (double v : {-0.5, 0.5})
-                for (double h : {0.0, top}) hull.push_back(centre + u * length * e1 + v * width * e2 + h * up_);
-        layout_.solids.emplace_back(o.id, std::move(planes), std::nullopt, std::move(hull));
+        layout_.solids.push_back(solidOf(o));
         layout_.objects.push_back(o);
     }
 
@@ -117,18 +104,7 @@ public:
         o.top_normal = up_;
         o.slope_deg = 0.0;  // along the crest; the sides curve down to vertical
         o.height_m = radius;
-
-        std::vector<HalfSpace> planes{
-            HalfSpace::through(axis, origin + 0.5 * length * axis),
-            HalfSpace::through(-axis, origin - 0.5 * length * axis),
-            HalfSpace::through(-up_, origin),
-        };
-        std::vector<Eigen::Vector3d> hull;
-        for (double u : {-0.5, 0.5})
-            for (double v : {-1.0, 1.0})
-                for (double h : {0.0, radius}) hull.push_back(origin + u * length * axis + v * radius * across + h * up_);
-        layout_.solids.emplace_back(o.id, std::move(planes), InfiniteCylinder{origin, axis, radius},
-                                    std::move(hull));
+        layout_.solids.push_back(solidOf(o));
         layout_.objects.push_back(o);
     }
 
@@ -188,24 +164,16 @@ private:
         o.top_normal = a2;
         o.slope_deg = std::acos(std::clamp(a2.dot(up_), -1.0, 1.0)) * 180.0 / kPi;
 
-        std::vector<HalfSpace> planes;
-        std::vector<Eigen::Vector3d> hull;
         const Eigen::Vector3d half = 0.5 * size;
-        for (int k = 0; k < 3; ++k) {
-            const Eigen::Vector3d a = o.axes.col(k);
-            planes.push_back(HalfSpace::through(a, centre + half[k] * a));
-            planes.push_back(HalfSpace::through(-a, centre - half[k] * a));
-        }
         double highest = -1e300;
         for (double u : {-1.0, 1.0})
             for (double v : {-1.0, 1.0})
                 for (double w : {-1.0, 1.0}) {
                     const Eigen::Vector3d corner = centre + u * half[0] * a0 + v * half[1] * a1 + w * half[2] * a2;
-                    hull.push_back(corner);
                     highest = std::max(highest, spec_.camera_height_m + up_.dot(corner));
                 }
         o.height_m = highest;
-        layout_.solids.emplace_back(o.id, std::move(planes), std::nullopt, std::move(hull));
+        layout_.solids.push_back(solidOf(o));
         layout_.objects.push_back(o);
     }
 

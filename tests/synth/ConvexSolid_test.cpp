@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include "landsite/core/Error.h"
-#include "landsite/synth/SceneLayout.h"
 
 namespace landsite::synth {
 namespace {
@@ -123,24 +122,42 @@ TEST(ConvexSolid, RayFromAnotherEyeMeetsTheSamePoint) {
     EXPECT_FALSE(box.intersect(Eigen::Vector3d(0, 0, 2.5), Eigen::Vector3d(0, 0, 1)));
 }
 
-TEST(ConvexSolid, SolidOfAnObjectIsTheLayoutsSolid) {
-    SynthSpec spec;
-    spec.scene = SynthSceneKind::Obstacles;
-    const SceneLayout layout = buildLayout(spec);
-    const StereoCamera camera;
-    for (const SceneObject& object : layout.objects) {
-        const ConvexSolid solid = solidOf(object);
-        const ConvexSolid& laid = layout.solids[static_cast<std::size_t>(object.id)];
-        EXPECT_EQ(solid.objectId(), object.id);
-        for (int i = 0; i < camera.height; i += 16)
-            for (int j = 0; j < camera.width; j += 16) {
-                const auto a = solid.intersect(camera.ray(i, j)), b = laid.intersect(camera.ray(i, j));
-                ASSERT_EQ(bool(a), bool(b)) << object.name << " at " << i << ", " << j;
-                if (!a) continue;
-                EXPECT_NEAR(a->t, b->t, 1e-9) << object.name;
-                EXPECT_NEAR((a->normal - b->normal).norm(), 0.0, 1e-9) << object.name;
-            }
-    }
+// An object standing on the ground 2 m below the camera, its local z up (toward the camera).
+SceneObject standing(const std::string& shape, const Eigen::Vector3d& centre, const Eigen::Vector3d& size) {
+    SceneObject o;
+    o.id = 3;
+    o.shape = shape;
+    o.centre = centre;
+    o.axes.col(0) = Eigen::Vector3d(1, 0, 0);
+    o.axes.col(1) = Eigen::Vector3d(0, -1, 0);
+    o.axes.col(2) = Eigen::Vector3d(0, 0, -1);
+    o.size = size;
+    return o;
+}
+
+TEST(ConvexSolid, SolidOfAnObjectHasItsShape) {
+    const auto ground = solidOf(standing("plane", {0, 0, 2.0}, Eigen::Vector3d::Zero())).intersect({0.3, 0.1, 1});
+    ASSERT_TRUE(ground);
+    EXPECT_NEAR(ground->t, 2.0, 1e-12);
+    EXPECT_NEAR((ground->normal - Eigen::Vector3d(0, 0, -1)).norm(), 0.0, 1e-12);
+
+    const ConvexSolid box = solidOf(standing("box", {0.5, 0, 1.9}, {0.2, 0.2, 0.2}));
+    EXPECT_EQ(box.objectId(), 3);
+    const auto top = box.intersect({0.5 / 1.8, 0, 1});
+    ASSERT_TRUE(top);
+    EXPECT_NEAR(top->t, 1.8, 1e-12);
+
+    // Rising 0.3 m over its 0.4 m along x: the top is sloped atan(0.3 / 0.4), 0.15 m up mid-way.
+    const auto wedge = solidOf(standing("wedge", {-0.5, 0, 2.0}, {0.4, 0.2, 0.3})).intersect({-0.5 / 1.85, 0, 1});
+    ASSERT_TRUE(wedge);
+    EXPECT_NEAR(wedge->t, 1.85, 1e-12);
+    EXPECT_NEAR(std::acos(-wedge->normal.z()), std::atan(0.3 / 0.4), 1e-12);
+
+    // Lying along x, radius 0.25: the crest is 0.25 m up.
+    const auto barrel = solidOf(standing("half_cylinder", {0, 0.6, 2.0}, {0.5, 0.5, 0.25})).intersect({0, 0.6 / 1.75, 1});
+    ASSERT_TRUE(barrel);
+    EXPECT_NEAR(barrel->t, 1.75, 1e-12);
+    EXPECT_NEAR((barrel->normal - Eigen::Vector3d(0, 0, -1)).norm(), 0.0, 1e-12);
 }
 
 TEST(ConvexSolid, SolidOfAnUnknownShapeIsRefused) {

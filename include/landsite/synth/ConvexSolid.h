@@ -64,9 +64,9 @@ private:
     std::vector<Eigen::Vector3d> hull_;  // points whose convex hull holds the solid
 };
 
-// The solid that `object` describes (its shape, frame and size, as the ground truth gives them):
-// scenes read back or put together from objects are cast at as the layouts are. Throws InputError
-// for a shape that is not "plane", "box", "wedge" or "half_cylinder".
+// The solid that `object` describes (its shape, frame and size, as the ground truth gives them),
+// so that the layouts and scenes read back or put together from objects get the same solids.
+// Throws InputError for a shape that is not "plane", "box", "wedge" or "half_cylinder".
 ConvexSolid solidOf(const SceneObject& object);
 
 }  // namespace landsite::synth
