@@ -5,8 +5,8 @@
 #include <limits>
 #include <string>
 
-#include "ConvexSolid.h"
-#include "SceneLayout.h"
+#include "landsite/synth/ConvexSolid.h"
+#include "landsite/synth/SceneLayout.h"
 #include "SurfaceTexture.h"
 #include "SynthRandom.h"
 #include "landsite/core/Error.h"
@@ -113,8 +113,8 @@ Rendering render(const SynthSpec& spec, const SceneLayout& layout, const StereoC
             int id = -1;
             for (std::size_t k = 0; k < layout.solids.size(); ++k) {
                 if (!rects[k].contains(i, j)) continue;
-                if (const auto hit = layout.solids[k].intersect(ray); hit && hit->depth < best) {
-                    best = hit->depth;
+                if (const auto hit = layout.solids[k].intersect(ray); hit && hit->t < best) {
+                    best = hit->t;
                     normal = hit->normal;
                     id = layout.solids[k].objectId();
                 }

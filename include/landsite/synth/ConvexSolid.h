@@ -2,12 +2,14 @@
 // The primitives of the ray caster. Every object of a synthetic scene is convex (the ground is a
 // half space, boxes and wedges are cut by planes, a half barrel is a cylinder cut by planes), so a
 // ray enters it where the last of its boundaries is crossed inward and leaves where the first is
-// crossed outward: one intersection routine for every shape.
+// crossed outward: one intersection routine for every shape. Public, so that other renderers (the
+// capture layer's sim rig) cast rays at synth's scenes from their own eyes.
 #include <optional>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "landsite/synth/GroundTruth.h"
 #include "landsite/synth/StereoCamera.h"
 
 namespace landsite::synth {
@@ -27,7 +29,9 @@ struct InfiniteCylinder {  // |X - origin| measured across `axis` <= radius insi
 };
 
 struct RayHit {
-    double depth;            // z of the hit; the ray's direction has z = 1
+    // The hit is eye + t * direction: from the camera centre along a direction with z = 1, t is
+    // the hit's depth.
+    double t;
     Eigen::Vector3d normal;  // unit, out of the solid at the entry
 };
 
@@ -47,6 +51,8 @@ public:
     void rotate(const Eigen::Matrix3d& r);
     // The entry of the ray from the camera centre along `direction` (z = 1), if it hits.
     std::optional<RayHit> intersect(const Eigen::Vector3d& direction) const;
+    // The entry of the ray from `eye` along `direction`, if it hits in front of the eye.
+    std::optional<RayHit> intersect(const Eigen::Vector3d& eye, const Eigen::Vector3d& direction) const;
     // Pixels that can see the solid: the projection of its hull points, or the whole image when
     // it has none (the ground) or reaches behind the camera.
     PixelRect pixelRect(const StereoCamera& camera) const;
@@ -57,5 +63,10 @@ private:
     std::optional<InfiniteCylinder> cylinder_;
     std::vector<Eigen::Vector3d> hull_;  // points whose convex hull holds the solid
 };
+
+// The solid that `object` describes (its shape, frame and size, as the ground truth gives them),
+// so that the layouts and scenes read back or put together from objects get the same solids.
+// Throws InputError for a shape that is not "plane", "box", "wedge" or "half_cylinder".
+ConvexSolid solidOf(const SceneObject& object);
 
 }  // namespace landsite::synth
