@@ -6,6 +6,7 @@
 
 #include "landsite/analysis/GroundMap.h"
 #include "landsite/core/Point.h"
+#include "landsite/core/Units.h"
 
 namespace landsite {
 namespace {
@@ -85,7 +86,7 @@ double normalQuantile(double p) {
             ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1);
     }
     const double e = normalCdf(x) - p;
-    const double u = e * std::sqrt(2 * 3.14159265358979323846) * std::exp(0.5 * x * x);
+    const double u = e * std::sqrt(2 * kPi) * std::exp(0.5 * x * x);
     return x - u / (1 + 0.5 * x * u);
 }
 

@@ -8,11 +8,11 @@
 #include <string>
 
 #include "landsite/analysis/LandingSites.h"
+#include "landsite/core/Units.h"
 
 namespace landsite {
 namespace {
 
-constexpr double kDegreesPerRadian = 57.295779513082320876798;
 constexpr float kInfinity = std::numeric_limits<float>::infinity();
 // log P for a cell that cannot be under a site (unknown): far below any confidence.
 constexpr double kLogImpossible = -50.0;
@@ -99,7 +99,7 @@ std::pair<double, double> slopeOf(const WindowPlane& p, double resolution) {
         const Eigen::Vector2d dir(gx / g, gy / g);
         sigma_g = std::sqrt(std::max(0.0, dir.dot(cov * dir)));
     }
-    return {std::atan(g) * kDegreesPerRadian, sigma_g / (1 + g * g) * kDegreesPerRadian};
+    return {degrees(std::atan(g)), degrees(sigma_g / (1 + g * g))};
 }
 
 // Sums of a layer over the disc of `radius` cells about any cell, from row-wise prefix sums: O(rows).

@@ -7,12 +7,12 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "landsite/core/Units.h"
+
 namespace landsite {
 namespace {
 
 using Eigen::Vector3d;
-
-constexpr double kDegreesPerRadian = 57.295779513082320876798;
 
 struct GroundCell {
     Vector3d centroid, normal;
@@ -178,7 +178,7 @@ GroundFrame estimateGroundFrame(std::span<const CellResult> cells, const std::op
     GroundFrame frame;
     const std::vector<GroundCell> planar = planarCells(cells);
     frame.fitted_cells = static_cast<int>(planar.size());
-    const double min_cos = std::cos(options.max_angle_deg / kDegreesPerRadian);
+    const double min_cos = std::cos(radians(options.max_angle_deg));
     std::optional<Plane> plane;
     if (up) {
         const Vector3d vertical = upTowardCamera(cells, up->normalized());
@@ -206,7 +206,7 @@ GroundFrame estimateGroundFrame(std::span<const CellResult> cells, const std::op
     frame.offset = plane->offset;
     frame.origin = frame.offset * frame.up;
     frame.camera_height_m = -frame.offset;
-    frame.camera_tilt_deg = std::acos(std::clamp(-frame.up.z(), -1.0, 1.0)) * kDegreesPerRadian;
+    frame.camera_tilt_deg = degrees(std::acos(std::clamp(-frame.up.z(), -1.0, 1.0)));
     setAxes(frame);
     return frame;
 }

@@ -1,11 +1,12 @@
 #include "landsite/analysis/PlaneFit.h"
 
 #include <cmath>
-#include <numbers>
 #include <vector>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
+
+#include "landsite/core/Units.h"
 
 namespace landsite {
 namespace {
@@ -19,8 +20,6 @@ using Eigen::Vector3d;
 // of the scatter, i.e. an aspect ratio of about 3e-5) is a line: float coordinates of a line
 // scatter at about 1e-11 of its length squared.
 constexpr double kDegenerateRatio = 1e-9;
-
-constexpr double kDegreesPerRadian = 180.0 / std::numbers::pi;
 
 // Mean and scatter (sum of outer products about the mean) of a set of 3-vectors in one pass.
 // Sums are taken about the first vector, which lies inside the set, so that the subtraction of
@@ -249,8 +248,8 @@ double angleBetweenDegrees(const Vector3d& a, const Vector3d& b) {
     // is the cheaper of the two and exact for unit vectors up to 60 degrees.
     const double chord = (a - b).norm();
     if (chord < 1.0 && std::abs(a.squaredNorm() - 1.0) < 1e-12 && std::abs(b.squaredNorm() - 1.0) < 1e-12)
-        return 2.0 * std::asin(0.5 * chord) * kDegreesPerRadian;
-    return std::atan2(a.cross(b).norm(), a.dot(b)) * kDegreesPerRadian;
+        return degrees(2.0 * std::asin(0.5 * chord));
+    return degrees(std::atan2(a.cross(b).norm(), a.dot(b)));
 }
 
 double slopeDegrees(const Vector3d& normal, const Vector3d& up) { return angleBetweenDegrees(normal, up); }
@@ -263,9 +262,9 @@ double slopeSigmaDegrees(const PlaneFit& fit, const Vector3d& up_in) {
     const double sine = tangent.norm();  // sin(slope), slope in [0, 90] degrees
     // Within its own noise of level (sin(slope) <= rms, the same as slope <= rms to second
     // order) the direction of tilt is noise too: give the RMS angular error.
-    if (sine <= rms || sine <= 1e-12) return rms * kDegreesPerRadian;
+    if (sine <= rms || sine <= 1e-12) return degrees(rms);
     const Vector3d t = tangent / sine;
-    return std::sqrt(std::max(0.0, t.dot(fit.normal_cov * t))) * kDegreesPerRadian;
+    return degrees(std::sqrt(std::max(0.0, t.dot(fit.normal_cov * t))));
 }
 
 }  // namespace landsite

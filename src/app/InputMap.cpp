@@ -6,6 +6,7 @@
 #include <GLFW/glfw3.h>
 
 #include "landsite/app/Selection.h"
+#include "landsite/core/Units.h"
 
 namespace landsite::app {
 
@@ -138,7 +139,7 @@ NavigationSteps NavigationSteps::forView(float distance, float fov_deg, int view
     const float d = std::max(distance, 1e-3f);
     steps.translate = 0.05f * d;
     steps.wheel_translate = 0.1f * d;
-    const float visible_height = 2.0f * d * std::tan(0.5f * fov_deg * 3.14159265f / 180.0f);
+    const float visible_height = 2.0f * d * static_cast<float>(std::tan(radians(0.5 * fov_deg)));
     steps.drag_translate_per_px = visible_height / static_cast<float>(std::max(viewport_height_px, 1));
     return steps;
 }

@@ -3,14 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "landsite/core/Units.h"
+
 namespace landsite {
-namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-double degrees(double radians) { return radians * 180.0 / kPi; }
-
-}  // namespace
 
 double slopeAgainstDeg(const Eigen::Vector3d& normal, const Eigen::Vector3d& up) {
     return lineAngleDeg(normal, up);
@@ -130,7 +125,7 @@ CellHazard cellHazard(const Scene& scene, const GroundTruth& t, std::span<const 
 
 std::vector<std::uint8_t> trulyClearCells(const GroundTruth& t, const GridBinning& binning, double max_slope_deg) {
     const int rows = binning.rows(), cols = binning.cols();
-    const float min_cos = static_cast<float>(std::cos(max_slope_deg * kPi / 180.0));
+    const float min_cos = static_cast<float>(std::cos(radians(max_slope_deg)));
     const Eigen::Vector3f up = t.up.cast<float>();
     // First each cell on its own: every pixel on level ground.
     std::vector<std::uint8_t> level(static_cast<std::size_t>(rows) * cols, 0);

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "landsite/core/Units.h"
+
 namespace landsite {
 
 double ColorScale::position(double value) const {
@@ -133,7 +135,7 @@ double ringLiftM(const LandingSite& site, double radius_m, std::span<const CellR
         if (k >= 0 && static_cast<std::size_t>(k) < cells.size() && cells[static_cast<std::size_t>(k)].has_plane)
             standing = std::max(standing, planeLiftM(cells[static_cast<std::size_t>(k)]));
     const double slope = std::isfinite(site.slope_deg) ? std::clamp(site.slope_deg, 0.0, 45.0) : 0.0;
-    const double rise = std::max(radius_m, 0.0) * std::tan(slope * 3.14159265358979323846 / 180.0);
+    const double rise = std::max(radius_m, 0.0) * std::tan(radians(slope));
     return kClearance + standing + rise;
 }
 

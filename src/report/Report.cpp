@@ -7,6 +7,8 @@
 #include <map>
 #include <sstream>
 
+#include "landsite/core/Units.h"
+
 namespace landsite {
 namespace {
 
@@ -69,7 +71,7 @@ json groundJson(const GroundFrame& used, const GroundFrame& estimated) {
     j["estimated"] = frameJson(estimated);
     if (used.valid && estimated.valid)
         j["estimated"]["slope_deg"] =
-            std::acos(std::clamp(std::abs(used.up.dot(estimated.up)), 0.0, 1.0)) * 57.29577951308232;
+            degrees(std::acos(std::clamp(std::abs(used.up.dot(estimated.up)), 0.0, 1.0)));
     return j;
 }
 

@@ -77,7 +77,7 @@ TEST(CellMetrics, UniformResidualsAndASpike) {
 
 TEST(CellMetrics, SizeIsMeasuredInTheTiltedPlane) {
     // A 0.5 m x 0.2 m rectangle on a plane tilted 30 degrees about the camera's x axis.
-    const Vector3d n = Vector3d(0, -std::sin(test::radians(30)), std::cos(test::radians(30)));
+    const Vector3d n = Vector3d(0, -std::sin(radians(30)), std::cos(radians(30)));
     const PlaneAxes axes = planeAxes(n);
     EXPECT_NEAR(axes.x.dot(Vector3d::UnitX()), 1.0, 1e-12);
     EXPECT_NEAR(axes.y.dot(n), 0.0, 1e-12);

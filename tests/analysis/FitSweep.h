@@ -90,8 +90,8 @@ inline CaseErrors measureFits(const FitCase& fc, int grid = 30) {
             into->points.push_back(c.points);
             if (on == &ground) {
                 const Eigen::Vector3d n = c.normal.z() < 0 ? Eigen::Vector3d(-c.normal) : c.normal;
-                into->slope_x_deg.push_back(std::atan2(n.x(), n.z()) * 180.0 / kPi);
-                into->slope_y_deg.push_back(std::atan2(n.y(), n.z()) * 180.0 / kPi);
+                into->slope_x_deg.push_back(degrees(std::atan2(n.x(), n.z())));
+                into->slope_y_deg.push_back(degrees(std::atan2(n.y(), n.z())));
             }
         }
     }
@@ -119,7 +119,7 @@ inline double stddev(const std::vector<double>& v) {
 // axis for `n` points spread evenly over `cell_px` pixels of that axis, at height H, for disparity
 // noise sigma_d: H sigma_d / (B cell_px) * sqrt(12 / n), in degrees.
 inline double theorySlopeSigmaDeg(double height_m, double sigma_px, double baseline_m, double cell_px, double n) {
-    return height_m * sigma_px / (baseline_m * cell_px) * std::sqrt(12.0 / n) * 180.0 / kPi;
+    return height_m * sigma_px / (baseline_m * cell_px) * degrees(std::sqrt(12.0 / n));
 }
 
 }  // namespace landsite::acceptance

@@ -9,6 +9,7 @@
 
 #include "HandMadeMaps.h"
 #include "landsite/analysis/LandingSites.h"
+#include "landsite/core/Units.h"
 
 namespace landsite {
 namespace {
@@ -24,7 +25,7 @@ TEST(FootprintMap, NormalQuantileInvertsTheCdf) {
 }
 
 TEST(FootprintMap, ATiltedPlaneHasItsSlopeEverywhere) {
-    const double tilt = std::tan(10.0 * 3.14159265358979 / 180.0);
+    const double tilt = std::tan(radians(10.0));
     const ElevationMap m = makeMap(60, 50, 0.05, [&](double u, double v) { return tilt * (0.6 * u + 0.8 * v); });
     const FootprintMap f = evaluateFootprints(m, vehicle());
     EXPECT_EQ(f.window, 10);
@@ -37,7 +38,7 @@ TEST(FootprintMap, ATiltedPlaneHasItsSlopeEverywhere) {
         EXPECT_EQ(f.reasons[k] & ~kMapUnknown, 0) << k;
     }
     // 35 degrees is too steep for the default 25: steep everywhere, p_safe nil.
-    const double steep = std::tan(35.0 * 3.14159265358979 / 180.0);
+    const double steep = std::tan(radians(35.0));
     const FootprintMap g = evaluateFootprints(makeMap(60, 50, 0.05, [&](double u, double) { return steep * u; }), vehicle());
     for (std::size_t k = 0; k < g.size(); ++k) {
         EXPECT_TRUE(g.reasons[k] & kMapSteep);

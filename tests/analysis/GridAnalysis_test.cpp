@@ -342,7 +342,7 @@ TEST(GridAnalysis, NeighbourAngleAtAFold) {
     // 320, the edge between columns 7 and 8): 20 degrees between them.
     Scene scene = test::emptyScene(kCam);
     std::mt19937 rng(6);
-    const Vector3d left(std::sin(test::radians(10)), 0, std::cos(test::radians(10)));
+    const Vector3d left(std::sin(radians(10)), 0, std::cos(radians(10)));
     const Vector3d right(-left.x(), left.y(), left.z());
     ASSERT_NEAR(angleBetweenDegrees(left, right), 20.0, 1e-9);
     test::addPlane(scene, kCam, left, 3.0 * left.z(), {0, 320, 0, 480}, 0.0, rng);

@@ -95,7 +95,7 @@ TEST(GroundFrame, ATiltedCameraStillSeesLevelGroundAsLevel) {
     ASSERT_TRUE(a.ground.valid);
     EXPECT_NEAR(a.ground.camera_tilt_deg, 57.0, 1.0);
     // synth tilts the ground about the point 1.5 m along the optical axis: the plane is 1.5 cos 57 away.
-    EXPECT_NEAR(a.ground.camera_height_m, 1.5 * std::cos(57.0 * kPi / 180.0), 0.02);
+    EXPECT_NEAR(a.ground.camera_height_m, 1.5 * std::cos(radians(57.0)), 0.02);
     EXPECT_LT(angleDeg(a.options.up, s.truth.ground_normal), 1.0);
     int planar = 0;
     for (const CellResult& c : a.cells) planar += c.has_plane && c.points >= o.min_points;

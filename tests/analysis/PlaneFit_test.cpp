@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include "landsite/core/Units.h"
+
 #include "TestClouds.h"
 
 namespace landsite {
@@ -178,7 +180,7 @@ TEST(PlaneFit, AnglesAreExactNearZeroAndNinety) {
     EXPECT_NEAR(angleBetweenDegrees(Vector3d(1, 0, 0), Vector3d(-1, 0, 0)), 180.0, 1e-12);
     const double tiny = 1e-7;  // radians; acos(cos(1e-7)) would come back as 0
     EXPECT_NEAR(angleBetweenDegrees(Vector3d(0, 0, 1), Vector3d(std::sin(tiny), 0, std::cos(tiny))),
-                tiny * 180.0 / std::numbers::pi, 1e-15);
+                degrees(tiny), 1e-15);
     EXPECT_NEAR(slopeDegrees(test::tiltedNormal(Vector3d(0, 0, 1), 25.0, 10.0), Vector3d(0, 0, 1)), 25.0, 1e-12);
 }
 

@@ -4,12 +4,11 @@
 // layer's (landsite/evaluation/CellTruth.h), so that these tests and `landsite evaluate` judge a
 // cell alike.
 #include "landsite/analysis/GridAnalysis.h"
+#include "landsite/core/Units.h"
 #include "landsite/evaluation/CellTruth.h"
 #include "landsite/synth/SyntheticScene.h"
 
 namespace landsite::acceptance {
-
-inline constexpr double kPi = 3.14159265358979323846;
 
 inline double slopeOf(const Eigen::Vector3d& normal, const Eigen::Vector3d& up) { return slopeAgainstDeg(normal, up); }
 inline double angleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return lineAngleDeg(a, b); }

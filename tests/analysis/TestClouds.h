@@ -2,13 +2,13 @@
 // Small generated clouds for the analysis tests: planes seen through a pinhole camera, with the
 // noise of stereo (on 1/z, i.e. on the disparity) and nothing else.
 #include <cmath>
-#include <numbers>
 #include <random>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
 #include "landsite/core/Scene.h"
+#include "landsite/core/Units.h"
 
 namespace landsite::test {
 
@@ -21,7 +21,6 @@ struct PixelRect {
     int x0, x1, y0, y1;  // [x0, x1) x [y0, y1)
 };
 
-inline double radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
 
 // A unit vector `tilt` degrees from `up`, leaning towards the azimuth measured about up.
 inline Eigen::Vector3d tiltedNormal(const Eigen::Vector3d& up_in, double tilt_deg, double azimuth_deg) {

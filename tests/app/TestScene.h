@@ -13,6 +13,7 @@
 
 #include "common/TempFolder.h"
 #include "landsite/core/Scene.h"
+#include "landsite/core/Units.h"
 
 namespace landsite::test {
 
@@ -23,7 +24,7 @@ inline Scene makeRampScene(int width = 200, int height = 150, std::int64_t times
     scene.image = Image(width, height, 255);
     const double f = 180.0, cx = width / 2.0, cy = height / 2.0, ground = 5.0;
     const double ramp_u = (0.7 * width - cx) / f;  // where the ramp leaves the ground
-    const double slope = std::tan(40.0 * 3.14159265358979 / 180.0);
+    const double slope = std::tan(radians(40.0));
     std::mt19937 rng(seed);
     std::normal_distribution<double> noise(0.0, 0.0004);  // on 1/z: about 1 cm at 5 m
     for (int i = 0; i < height; ++i)

@@ -17,6 +17,7 @@
 
 #include "landsite/analysis/GridAnalysis.h"
 #include "landsite/analysis/GridBinning.h"
+#include "landsite/core/Units.h"
 
 namespace landsite {
 namespace {
@@ -45,7 +46,7 @@ Scene makeScene(int point_count) {
     pixels.resize(point_count);
     std::sort(pixels.begin(), pixels.end());
 
-    const double tilt = 5.0 * 3.14159265358979 / 180.0;
+    const double tilt = radians(5.0);
     const double nx = std::sin(tilt), nz = std::cos(tilt), h = 3.0 * nz;  // ground n . X = h
     std::normal_distribution<double> noise(0.0, 2e-4);                    // on 1/z, per metre
     scene.points.reserve(pixels.size());

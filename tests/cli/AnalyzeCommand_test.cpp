@@ -17,6 +17,7 @@
 
 #include "common/CommandRun.h"
 #include "common/TempFolder.h"
+#include "landsite/core/Units.h"
 #include "landsite/io/DataSet.h"
 
 namespace fs = std::filesystem;
@@ -163,7 +164,7 @@ TEST_F(AnalyzeCommand, SynthTakesTheCameraFlagsAndChecksThem) {
     EXPECT_DOUBLE_EQ(truth["camera"]["baseline_m"].get<double>(), 0.54);
     EXPECT_DOUBLE_EQ(truth["camera"]["focal_px"].get<double>(), 400.0);
     EXPECT_DOUBLE_EQ(truth["max_depth_m"].get<double>(), 20.0);
-    EXPECT_NEAR(truth["up"][1].get<double>(), -std::sin(80.0 * 3.14159265358979 / 180), 1e-9);
+    EXPECT_NEAR(truth["up"][1].get<double>(), -std::sin(landsite::radians(80.0)), 1e-9);
     for (const char* bad : {"--camera-pitch 95", "--baseline 0", "--focal -1", "--max-depth 0", "--scene bridge"}) {
         run = landsite(std::string("synth ") + bad + " -o " + (dir_ / "x.ppm").string());
         EXPECT_EQ(run.status, 1) << bad << "\n" << run.out;

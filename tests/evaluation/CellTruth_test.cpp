@@ -7,6 +7,7 @@
 
 #include "EvaluationTestScenes.h"
 #include "landsite/analysis/GridBinning.h"
+#include "landsite/core/Units.h"
 #include "landsite/synth/SyntheticScene.h"
 
 namespace landsite {
@@ -33,7 +34,7 @@ const SceneObject& named(const GroundTruth& t, const std::string& name) {
 TEST(CellTruth, SlopesAreAnglesBetweenLines) {
     const Eigen::Vector3d up(0, 0, -1);
     EXPECT_NEAR(slopeAgainstDeg(Eigen::Vector3d(0, 0, 1), up), 0.0, 1e-9);  // n and -n alike
-    const double s = std::sin(30.0 * M_PI / 180), c = std::cos(30.0 * M_PI / 180);
+    const double s = std::sin(radians(30.0)), c = std::cos(radians(30.0));
     EXPECT_NEAR(slopeAgainstDeg(Eigen::Vector3d(s, 0, -c), up), 30.0, 1e-9);
     EXPECT_NEAR(lineAngleDeg(Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 2, 0)), 90.0, 1e-9);
 }

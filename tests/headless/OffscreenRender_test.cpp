@@ -14,6 +14,7 @@
 #include "common/TempFolder.h"
 
 #include "landsite/analysis/GridAnalysis.h"
+#include "landsite/core/Units.h"
 #include "landsite/headless/OffscreenContext.h"
 #include "landsite/render/Camera.h"
 #include "landsite/render/ColorBarImage.h"
@@ -74,7 +75,7 @@ constexpr double kF = 160.0, kCx = 80.0, kCy = 60.0, kHeight = 3.0, kSteepDeg = 
 Scene foldScene(bool patterned_image) {
     Scene scene;
     scene.image = Image(kW, kH);
-    const double t = std::tan(kSteepDeg * M_PI / 180.0);
+    const double t = std::tan(radians(kSteepDeg));
     for (int i = 0; i < kH; ++i)
         for (int j = 0; j < kW; ++j) {
             const double u = (j + 0.5 - kCx) / kF, v = (i + 0.5 - kCy) / kF;
@@ -340,8 +341,8 @@ TEST_F(OffscreenRender, TopPicksDrawTheVehicleDiscAsARingIn2D) {
     // The rank beside it, up and right: a dark panel holding the digit in the medal colour.
     std::vector<WindowPoint> ring;
     for (int k = 0; k < 48; ++k)
-        ring.push_back({static_cast<float>(120 + radius * std::cos(2 * M_PI * k / 48)),
-                        static_cast<float>(180 + radius * std::sin(2 * M_PI * k / 48))});
+        ring.push_back({static_cast<float>(120 + radius * std::cos(2 * kPi * k / 48)),
+                        static_cast<float>(180 + radius * std::sin(2 * kPi * k / 48))});
     const RgbaImage label = drawRankLabel(1, kPickColors[0], rankLabelScale(w, h));
     const WindowPoint at = placeRankLabel(ring, label.width, label.height, w, h).value();
     const int lx = static_cast<int>(std::lround(at.x)), ly = static_cast<int>(std::lround(at.y));

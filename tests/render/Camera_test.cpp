@@ -6,16 +6,16 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
+#include "landsite/core/Units.h"
+
 namespace landsite {
 namespace {
 
-double rad(double deg) { return deg * M_PI / 180.0; }
-
 // The thesis's DrawScene stack written out with Eigen, independently of GLM.
 Eigen::Vector3d thesisEye(const CameraPose& pose, const Eigen::Vector3d& p) {
-    const Eigen::Matrix3d r = (Eigen::AngleAxisd(rad(pose.pitch), Eigen::Vector3d::UnitX()) *
-                               Eigen::AngleAxisd(rad(pose.yaw), Eigen::Vector3d::UnitY()) *
-                               Eigen::AngleAxisd(rad(pose.roll), Eigen::Vector3d::UnitZ()))
+    const Eigen::Matrix3d r = (Eigen::AngleAxisd(radians(pose.pitch), Eigen::Vector3d::UnitX()) *
+                               Eigen::AngleAxisd(radians(pose.yaw), Eigen::Vector3d::UnitY()) *
+                               Eigen::AngleAxisd(radians(pose.roll), Eigen::Vector3d::UnitZ()))
                                   .toRotationMatrix();
     const Eigen::Vector3d pivot(pose.pivot_x, pose.pivot_y, pose.pivot_z);
     const Eigen::Vector3d t(pose.x, pose.y, pose.z);

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "landsite/core/Units.h"
+
 namespace landsite {
 namespace {
 
@@ -51,7 +53,7 @@ TEST(RankLabel, AnotherNumberIsTheHollowBox) {
 std::vector<WindowPoint> circle(float cx, float cy, float r) {
     std::vector<WindowPoint> ring;
     for (int k = 0; k < 48; ++k) {
-        const float a = static_cast<float>(2.0 * M_PI * k / 48);
+        const float a = static_cast<float>(2.0 * kPi * k / 48);
         ring.push_back({cx + r * std::cos(a), cy + r * std::sin(a)});
     }
     return ring;

@@ -6,6 +6,8 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include "landsite/core/Units.h"
+
 namespace landsite {
 namespace {
 
@@ -186,7 +188,7 @@ TEST(ViewModel, ARingBelowALevelCameraIsACircleOfFRoverHPixels) {
 
 TEST(ViewModel, ARingOnGroundSeenObliquelyIsAnEllipseNarrowerAcrossTheViewingDirection) {
     // The camera tilted 60 degrees about its x axis: the optical axis meets the ground 8 m away.
-    const double tilt = 60.0 * M_PI / 180.0, height = 4.0;
+    const double tilt = radians(60.0), height = 4.0;
     GridAnalysis a = levelGround(height);
     a.ground.up = {0, std::sin(tilt), -std::cos(tilt)};  // unit, from the ground at the camera
     a.ground.offset = -height;
