@@ -27,6 +27,7 @@
 #include "landsite/app/ViewStateJson.h"
 #include "landsite/app/ViewerSession.h"
 #include "landsite/core/Error.h"
+#include "landsite/core/Timing.h"
 #include "landsite/io/AtomicFile.h"
 #include "landsite/render/Renderer.h"
 #include "landsite/report/Report.h"
@@ -447,7 +448,7 @@ void ViewerWindow::drawFrame() {
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 
     updateTitle();
-    const double work_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    const double work_ms = millisecondsSince(start);
     frame_ms_ = frames_ == 0 ? work_ms : 0.9 * frame_ms_ + 0.1 * work_ms;
     if (since_last > 0) fps_ = frames_ == 0 ? 1.0 / since_last : 0.9 * fps_ + 0.1 / since_last;
     glfwSwapBuffers(window_.get());

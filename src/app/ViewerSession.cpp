@@ -6,6 +6,7 @@
 
 #include "landsite/app/Selection.h"
 #include "landsite/core/Error.h"
+#include "landsite/core/Timing.h"
 #include "landsite/io/DataSet.h"
 #include "landsite/io/PointCloudFile.h"
 #include "landsite/render/Camera.h"
@@ -13,10 +14,6 @@
 namespace landsite::app {
 
 namespace {
-
-double millisecondsSince(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
 
 // Keeps the log from growing without end over a long session.
 constexpr std::size_t kMaxMessages = 200;

@@ -18,6 +18,7 @@
 #include "landsite/capture/ReplayFrameSource.h"
 #include "landsite/core/Error.h"
 #include "landsite/core/MemoryBudget.h"
+#include "landsite/core/Timing.h"
 #include "landsite/io/AtomicFile.h"
 #include "landsite/io/InputFile.h"
 #include "landsite/io/OutputSet.h"
@@ -44,10 +45,6 @@ struct AnalyzeArgs {
     bool force = false;
     bool quiet = false;
 };
-
-double millisecondsSince(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
 
 // "-" writes to stdout; anything else goes through a temp file and a rename.
 void writeText(const std::string& path, const std::string& text, bool force) {

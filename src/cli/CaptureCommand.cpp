@@ -15,6 +15,7 @@
 #include "landsite/capture/FrameSources.h"
 #include "landsite/capture/FrameToScene.h"
 #include "landsite/core/Error.h"
+#include "landsite/core/Timing.h"
 #include "landsite/io/DataSet.h"
 #include "landsite/io/OutputSet.h"
 
@@ -43,8 +44,6 @@ struct CaptureArgs {
     bool no_clutter = false;
     bool quiet = false;
 };
-
-double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
 FrameSourceOptions sourceOptions(const CaptureArgs& a) {
     FrameSourceOptions o;
@@ -112,7 +111,7 @@ void runCapture(const CaptureArgs& a) {
             continue;
         }
         if (!frame) break;
-        const double capture_ms = msSince(t);
+        const double capture_ms = millisecondsSince(t);
 
         Scene scene;
         StereoTimes times;
@@ -127,7 +126,7 @@ void runCapture(const CaptureArgs& a) {
         }
         t = Clock::now();
         const GridAnalysis analysis = analyzeScene(scene, analysis_options);
-        const double analyse_ms = msSince(t);
+        const double analyse_ms = millisecondsSince(t);
 
         std::string saved;
         if (!a.output.empty()) {
@@ -143,7 +142,7 @@ void runCapture(const CaptureArgs& a) {
             std::fflush(stdout);
         }
     }
-    const double seconds = msSince(started) / 1000.0;
+    const double seconds = millisecondsSince(started) / 1000.0;
     if (!a.quiet)
         std::printf("%d frames in %.2f s (%.1f per second)%s\n", done, seconds, seconds > 0 ? done / seconds : 0.0,
                     skipped ? (", " + std::to_string(skipped) + " skipped").c_str() : "");

@@ -16,6 +16,7 @@
 #include "Commands.h"
 #include "landsite/analysis/GridAnalysis.h"
 #include "landsite/core/Error.h"
+#include "landsite/core/Timing.h"
 #include "landsite/io/InputFile.h"
 #include "landsite/io/OutputSet.h"
 #include "landsite/io/PointCloudFile.h"
@@ -90,10 +91,6 @@ std::string formatPose(const CameraPose& p) {
     char text[160];
     std::snprintf(text, sizeof text, "%.3f,%.3f,%.3f,%.1f,%.1f,%.1f", p.x, p.y, p.z, p.roll, p.pitch, p.yaw);
     return text;
-}
-
-double millisecondsSince(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
 void runRender(const RenderArgs& a) {

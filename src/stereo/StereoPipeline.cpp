@@ -4,14 +4,11 @@
 #include <cmath>
 
 #include "landsite/core/Error.h"
+#include "landsite/core/Timing.h"
 #include "landsite/stereo/Reprojection.h"
 
 namespace landsite {
 namespace {
-
-double msSince(std::chrono::steady_clock::time_point t) {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
-}
 
 StereoOptions withCalibrationRange(StereoOptions o, const StereoCalibration& c) {
     if (o.matcher.num_disparities == 0) o.matcher.num_disparities = disparitiesFor(c, 64);
@@ -62,17 +59,17 @@ StereoResult StereoPipeline::process(const cv::Mat& left, const cv::Mat& right, 
     const StereoRectifier& rectifier = rectifierFor(left.size());
     cv::Mat left_rect, right_rect;
     rectifier.rectify(left, right, left_rect, right_rect);
-    result.times.rectify_ms = msSince(start);
+    result.times.rectify_ms = millisecondsSince(start);
 
     start = std::chrono::steady_clock::now();
     result.disparity = matcher_.compute(left_rect, right_rect, options_.reference);
-    result.times.match_ms = msSince(start);
+    result.times.match_ms = millisecondsSince(start);
 
     start = std::chrono::steady_clock::now();
     result.reference_image = options_.reference == ReferenceView::Left ? left_rect : right_rect;
     result.scene = reprojectDisparity(result.disparity, result.reference_image, rectifier.calibration().geometry(),
                                       options_.reference, options_.max_depth, timestamp);
-    result.times.reproject_ms = msSince(start);
+    result.times.reproject_ms = millisecondsSince(start);
     return result;
 }
 

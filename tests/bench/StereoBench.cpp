@@ -13,6 +13,7 @@
 #include "landsite/analysis/GridAnalysis.h"
 #include "landsite/capture/ReplayFrameSource.h"
 #include "landsite/capture/SimRigFrameSource.h"
+#include "landsite/core/Timing.h"
 #include "landsite/stereo/StereoPipeline.h"
 
 namespace landsite {
@@ -54,10 +55,6 @@ void addCounters(benchmark::State& state, double capture, double rectify, double
     state.counters["fps"] = benchmark::Counter(n, benchmark::Counter::kIsRate);
 }
 
-double msSince(std::chrono::steady_clock::time_point t) {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
-}
-
 // Capture, stereo and analysis of one frame per iteration, with each stage's time as counters.
 void timeFrames(benchmark::State& state, FrameSource& source, const StereoPipeline& pipeline) {
     const AnalysisOptions analysis;
@@ -66,11 +63,11 @@ void timeFrames(benchmark::State& state, FrameSource& source, const StereoPipeli
     for (auto _ : state) {
         auto t = std::chrono::steady_clock::now();
         const auto frame = source.next();
-        capture += msSince(t);
+        capture += millisecondsSince(t);
         const StereoResult r = pipeline.process(frame->left, frame->right, frame->timestamp);
         t = std::chrono::steady_clock::now();
         const GridAnalysis a = analyzeScene(r.scene, analysis);
-        analyse += msSince(t);
+        analyse += millisecondsSince(t);
         benchmark::DoNotOptimize(a.cells.data());
         rectify += r.times.rectify_ms;
         match += r.times.match_ms;

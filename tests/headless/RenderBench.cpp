@@ -13,6 +13,7 @@
 #include <epoxy/gl.h>
 
 #include "landsite/analysis/GridAnalysis.h"
+#include "landsite/core/Timing.h"
 #include "landsite/headless/OffscreenContext.h"
 #include "landsite/render/Camera.h"
 #include "landsite/render/Renderer.h"
@@ -20,6 +21,7 @@
 
 namespace {
 
+using landsite::millisecondsSince;
 using landsite::Scene;
 
 // Rolling ground 3 m below a 640 x 480 camera (f = 500 px), `count` points spread evenly over the
@@ -58,10 +60,6 @@ Scene makeScene(std::size_t count) {
     return scene;
 }
 
-double msSince(std::chrono::steady_clock::time_point t) {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
-}
-
 // CPU time of the whole process (llvmpipe's rasteriser threads included), in ms: on a machine
 // shared with other work it says what a frame costs better than the wall clock does.
 double processCpuMs() {
@@ -90,7 +88,7 @@ int main(int argc, char** argv) {
             auto t = std::chrono::steady_clock::now();
             renderer.setScene(scene, analysis);
             glFinish();
-            const double upload = msSince(t);
+            const double upload = millisecondsSince(t);
             landsite::ViewState view;
             view.home = view.camera = landsite::fitCameraToScene(scene, float(width) / height);
             view.camera.pitch = -25.0f;
@@ -118,14 +116,14 @@ int main(int argc, char** argv) {
                     t = std::chrono::steady_clock::now();
                     renderer.draw(view, width, height);
                     glFinish();
-                    const double ms = msSince(t);
+                    const double ms = millisecondsSince(t);
                     total += ms;
                     worst = std::max(worst, ms);
                 }
                 const double cpu = (processCpuMs() - cpu0) / frames;
                 t = std::chrono::steady_clock::now();
                 renderer.pick(view, width, height, width / 2, height / 2);
-                const double pick = msSince(t);
+                const double pick = millisecondsSince(t);
                 std::printf("%9zu points  %-17s mean %8.2f ms  max %8.2f ms  cpu %8.2f ms  pick %7.2f ms  "
                             "upload %7.1f ms\n",
                             count, kase.name, total / frames, worst, cpu, pick, upload);
