@@ -26,6 +26,7 @@
 #include "landsite/evaluation/SceneScore.h"
 #include "landsite/io/AtomicFile.h"
 #include "landsite/io/DataSet.h"
+#include "landsite/io/InputText.h"
 #include "landsite/io/OutputSet.h"
 #include "landsite/report/Report.h"
 
@@ -61,9 +62,8 @@ std::vector<std::string> splitList(const std::string& text) {
     std::stringstream in(text);
     std::string item;
     while (std::getline(in, item, ',')) {
-        const auto first = item.find_first_not_of(' ');
-        const auto last = item.find_last_not_of(' ');
-        if (first != std::string::npos) items.push_back(item.substr(first, last - first + 1));
+        const std::string_view name = trimmed(item, " ");
+        if (!name.empty()) items.emplace_back(name);
     }
     return items;
 }

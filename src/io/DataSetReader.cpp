@@ -50,11 +50,8 @@ bool isPpmSpace(char c) {
 }
 bool isDigit(char c) { return c >= '0' && c <= '9'; }
 
-std::string_view trimBlanks(std::string_view s) {
-    while (!s.empty() && isBlank(s.front())) s.remove_prefix(1);
-    while (!s.empty() && isBlank(s.back())) s.remove_suffix(1);
-    return s;
-}
+// The header's fields are set apart by blanks alone: a '\r' or '\f' inside a line is no separator.
+std::string_view trimBlanks(std::string_view s) { return trimmed(s, " \t"); }
 
 bool parseFloat(const char* first, const char* last, float& value, const char*& end) {
 #if LANDSITE_HAVE_FAST_FLOAT

@@ -12,13 +12,6 @@
 namespace landsite {
 namespace {
 
-std::string trimmed(const std::string& text) {
-    const std::size_t a = text.find_first_not_of(" \t\r");
-    if (a == std::string::npos) return {};
-    const std::size_t b = text.find_last_not_of(" \t\r");
-    return text.substr(a, b - a + 1);
-}
-
 double positive(const std::string& value, const std::string& where, const std::string& key) {
     double v = 0;
     const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), v);
@@ -51,19 +44,19 @@ DepthSceneFile parseDepthSceneFile(const std::string& text, const std::string& n
     while (std::getline(in, line)) {
         ++number;
         const std::string where = name + ": line " + std::to_string(number);
-        const std::string content = trimmed(line);
+        const std::string content(trimmed(line));
         if (!magic) {
             if (content.empty()) continue;
             if (content != kDepthSceneMagic) throw InputError(where + ": expected '" + std::string(kDepthSceneMagic) + "'");
             magic = true;
             continue;
         }
-        const std::string without_comment = trimmed(content.substr(0, content.find('#')));
+        const std::string without_comment(trimmed(content.substr(0, content.find('#'))));
         if (without_comment.empty()) continue;
         const std::size_t eq = without_comment.find('=');
         if (eq == std::string::npos) throw InputError(where + ": expected 'key = value'");
-        const std::string key = trimmed(without_comment.substr(0, eq));
-        const std::string value = trimmed(without_comment.substr(eq + 1));
+        const std::string key(trimmed(without_comment.substr(0, eq)));
+        const std::string value(trimmed(without_comment.substr(eq + 1)));
         if (key == "depth" || key == "color") {
             if (value.empty()) throw InputError(where + ": " + key + " names no file");
             (key == "depth" ? f.depth : f.color) = folder / value;

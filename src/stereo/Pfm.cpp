@@ -1,7 +1,6 @@
 #include "landsite/stereo/Pfm.h"
 
 #include <bit>
-#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -10,6 +9,7 @@
 
 #include "landsite/core/Error.h"
 #include "landsite/io/InputFile.h"
+#include "landsite/io/InputText.h"
 
 namespace landsite {
 namespace {
@@ -20,12 +20,9 @@ namespace {
 std::string headerLine(const std::string& bytes, std::size_t& pos, const std::string& name) {
     const std::size_t end = bytes.find('\n', pos);
     if (end == std::string::npos || end - pos > 256) fail(name, "truncated PFM header");
-    std::string line = bytes.substr(pos, end - pos);
+    const std::string_view line = trimmed(std::string_view(bytes).substr(pos, end - pos));
     pos = end + 1;
-    std::size_t a = 0, b = line.size();
-    while (a < b && std::isspace(static_cast<unsigned char>(line[a]))) ++a;
-    while (b > a && std::isspace(static_cast<unsigned char>(line[b - 1]))) --b;
-    return line.substr(a, b - a);
+    return std::string(line);
 }
 
 }  // namespace

@@ -19,19 +19,12 @@
 namespace landsite {
 namespace {
 
-std::string trim(const std::string& s) {
-    std::size_t a = 0, b = s.size();
-    while (a < b && std::isspace(static_cast<unsigned char>(s[a]))) ++a;
-    while (b > a && std::isspace(static_cast<unsigned char>(s[b - 1]))) --b;
-    return s.substr(a, b - a);
-}
-
 [[noreturn]] void fail(const std::string& name, const std::string& what) {
     throw InputError(name + ": " + what);
 }
 
 double parseNumber(const std::string& token, const std::string& name, const std::string& key) {
-    const std::string t = trim(token);
+    const std::string t(trimmed(token));
     try {
         std::size_t used = 0;
         const double v = std::stod(t, &used);
@@ -44,14 +37,14 @@ double parseNumber(const std::string& token, const std::string& name, const std:
 
 // "[ f 0 cx ; 0 f cy ; 0 0 1 ]" -> 3x3 CV_64F.
 cv::Mat parseBracketMatrix(const std::string& value, const std::string& name, const std::string& key) {
-    std::string v = trim(value);
+    std::string v(trimmed(value));
     if (v.size() < 2 || v.front() != '[' || v.back() != ']')
         fail(name, "'" + key + "' should be a matrix in brackets, like [f 0 cx; 0 f cy; 0 0 1]");
     v = v.substr(1, v.size() - 2);
     std::vector<std::vector<double>> rows(1);
     std::string token;
     auto flush = [&] {
-        if (!trim(token).empty()) rows.back().push_back(parseNumber(token, name, key));
+        if (!trimmed(token).empty()) rows.back().push_back(parseNumber(token, name, key));
         token.clear();
     };
     for (char c : v) {
@@ -106,7 +99,7 @@ bool looksLikeMiddlebury(const std::string& text) {
     std::string line;
     while (std::getline(in, line)) {
         const auto eq = line.find('=');
-        if (eq != std::string::npos && trim(line.substr(0, eq)) == "cam0") return true;
+        if (eq != std::string::npos && trimmed(line.substr(0, eq)) == "cam0") return true;
     }
     return false;
 }
@@ -118,7 +111,7 @@ std::optional<std::vector<double>> numbersAfter(const std::string& text, const s
     std::istringstream in(text);
     std::string line;
     while (std::getline(in, line)) {
-        line = trim(line);
+        line = std::string(trimmed(line));
         if (line.rfind(key + ":", 0) != 0) continue;
         std::istringstream values(line.substr(key.size() + 1));
         std::vector<double> numbers;
@@ -229,7 +222,7 @@ bool startsWithXmlSignature(const std::string& text) {
 void refuseWhatFileStorageCrashesOn(const std::string& text, const std::string& name) {
     if (text.find('\0') != std::string::npos) fail(name, "holds a NUL byte: not a calibration file");
     const std::string_view closing = "</opencv_storage>";
-    const std::string end = trim(text);
+    const std::string end(trimmed(text));
     if (startsWithXmlSignature(text) &&
         (end.size() < closing.size() || end.compare(end.size() - closing.size(), closing.size(), closing) != 0))
         fail(name, "is cut short: an OpenCV XML file ends with </opencv_storage>");
@@ -348,11 +341,11 @@ StereoCalibration parseMiddleburyCalibration(const std::string& text, const std:
     std::istringstream in(text);
     std::string line;
     while (std::getline(in, line)) {
-        line = trim(line);
+        line = std::string(trimmed(line));
         if (line.empty() || line[0] == '#') continue;
         const auto eq = line.find('=');
         if (eq == std::string::npos) fail(name, "line " + quotedInput(line) + " is not key=value");
-        values[trim(line.substr(0, eq))] = trim(line.substr(eq + 1));
+        values[std::string(trimmed(line.substr(0, eq)))] = trimmed(line.substr(eq + 1));
     }
     auto get = [&](const char* key) -> const std::string& {
         auto it = values.find(key);
@@ -401,7 +394,7 @@ StereoCalibration parseMiddleburyCalibration(const std::string& text, const std:
 }
 
 StereoCalibration parseStereoCalibration(const std::string& text, const std::string& name) {
-    if (trim(text).empty()) fail(name, "is empty");
+    if (trimmed(text).empty()) fail(name, "is empty");
     if (looksLikeMiddlebury(text)) return parseMiddleburyCalibration(text, name);
     if (looksLikeRowMajorLines(text)) return parseRowMajorLines(text, name);
     try {

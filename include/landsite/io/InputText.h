@@ -10,4 +10,11 @@ namespace landsite {
 // that a hostile file can neither break their one line nor drive the terminal.
 std::string quotedInput(std::string_view text);
 
+// C's whitespace, as std::isspace has it in the "C" locale.
+inline constexpr std::string_view kWhitespace = " \t\n\v\f\r";
+
+// `text` without the characters of `blanks` at either end. A view into `text`: keep it no longer
+// than `text`.
+std::string_view trimmed(std::string_view text, std::string_view blanks = kWhitespace);
+
 }  // namespace landsite
