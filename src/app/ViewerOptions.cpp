@@ -3,6 +3,7 @@
 #include <string>
 
 #include "landsite/core/Error.h"
+#include "landsite/io/InputFile.h"
 
 namespace landsite::app {
 
@@ -11,8 +12,7 @@ void ViewerOptions::check() const {
     if (width < 320 || height < 240 || width > 16384 || height > 16384)
         throw OptionsError("--size: " + std::to_string(width) + "x" + std::to_string(height) +
                            " is outside 320x240 .. 16384x16384");
-    if (!scene.empty() && !fs::is_regular_file(scene))
-        throw InputError(scene.string() + ": no such file");
+    if (!scene.empty()) requireRegularFile(scene, "a scene file");
     if (!fs::is_directory(output_dir))
         throw OptionsError("--output-dir: " + output_dir.string() + " is not a folder");
     if (exit_after_frames < 0)

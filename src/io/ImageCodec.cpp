@@ -1,6 +1,5 @@
 #include "landsite/io/ImageCodec.h"
 
-#include <fstream>
 #include <iterator>
 #include <memory>
 
@@ -45,11 +44,8 @@ DecodedImage decodeImage(const std::uint8_t* data, std::size_t size, const std::
 }
 
 DecodedImage decodeImageFile(const std::filesystem::path& path) {
-    requireRegularFile(path, "an image");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path.string() + ": cannot be read");
-    const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    return decodeImage(bytes.data(), bytes.size(), path.string());
+    const std::string bytes = readInputFile(path, "an image");
+    return decodeImage(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size(), path.string());
 }
 
 std::string encodePng(const std::uint8_t* pixels, int width, int height, int channels) {

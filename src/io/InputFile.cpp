@@ -1,5 +1,8 @@
 #include "landsite/io/InputFile.h"
 
+#include <fstream>
+#include <sstream>
+
 #include "landsite/core/Error.h"
 
 namespace landsite {
@@ -24,6 +27,15 @@ void requireRegularFile(const std::filesystem::path& path, const std::string& wh
         case fs::file_type::block: throw InputError(name + ": is a device, not a regular file");
         default: throw InputError(name + ": is not a regular file");
     }
+}
+
+std::string readInputFile(const std::filesystem::path& path, const std::string& what) {
+    requireRegularFile(path, what);
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(path.string() + ": cannot be read");
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    return std::move(bytes).str();
 }
 
 }  // namespace landsite

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
 #include <sstream>
 
 #include "landsite/core/Error.h"
@@ -49,12 +48,7 @@ std::vector<Eigen::Vector2d> parsePoses(const std::string& text, const std::stri
 }
 
 std::vector<Eigen::Vector2d> readPoses(const std::filesystem::path& path, std::size_t frames) {
-    requireRegularFile(path, "a poses file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path.string() + ": cannot read the poses file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return parsePoses(text.str(), path.string(), frames);
+    return parsePoses(readInputFile(path, "a poses file"), path.string(), frames);
 }
 
 }  // namespace landsite

@@ -77,12 +77,7 @@ cv::Mat parsePfm(const std::string& bytes, const std::string& name) {
 }
 
 cv::Mat readPfm(const std::filesystem::path& path) {
-    requireRegularFile(path, "a PFM file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path.string() + ": cannot be read (no such file?)");
-    std::ostringstream s;
-    s << in.rdbuf();
-    return parsePfm(s.str(), path.string());
+    return parsePfm(readInputFile(path, "a PFM file"), path.string());
 }
 
 std::string formatPfm(const cv::Mat& image) {

@@ -2,7 +2,6 @@
 
 #include <cctype>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -304,14 +303,7 @@ StereoCalibration parseFileStorage(const std::string& text, const std::string& n
     return c;
 }
 
-std::string readText(const std::filesystem::path& path) {
-    requireRegularFile(path, "a calibration file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path.string() + ": cannot be read");
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+std::string readText(const std::filesystem::path& path) { return readInputFile(path, "a calibration file"); }
 
 }  // namespace
 

@@ -10,6 +10,10 @@ namespace landsite {
 // pipe), not a regular file", ... unless `path` (its symbolic links followed) is a regular file.
 void requireRegularFile(const std::filesystem::path& path, const std::string& what = "a file");
 
+// The whole of `path`'s bytes once requireRegularFile passes; InputError "PATH: cannot be read"
+// when it then does not open.
+std::string readInputFile(const std::filesystem::path& path, const std::string& what = "a file");
+
 }  // namespace landsite
 
 #include <span>
