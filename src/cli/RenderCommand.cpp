@@ -1,7 +1,6 @@
 // landsite render SCENE -o OUT.png: the viewer's picture without a display (EGL offscreen), for
 // reports, scripts and tests; --bench times the frames.
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <chrono>
 #include <cstdio>
@@ -48,27 +47,6 @@ struct RenderArgs {
     int bench = 0;
     bool force = false;
 };
-
-std::vector<double> parseNumbers(const std::string& text, const std::string& flag, std::size_t count,
-                                 const std::string& example) {
-    std::vector<double> values;
-    const char* p = text.data();
-    const char* end = p + text.size();
-    while (p < end) {
-        while (p < end && (*p == ',' || *p == ' ')) ++p;
-        if (p == end) break;
-        double v = 0;
-        const auto [next, ec] = std::from_chars(p, end, v);
-        if (ec != std::errc() || !std::isfinite(v))
-            throw OptionsError(flag + ": '" + text + "' is not a list of numbers such as " + example);
-        values.push_back(v);
-        p = next;
-    }
-    if (values.size() != count)
-        throw OptionsError(flag + ": expected " + std::to_string(count) + " numbers such as " + example +
-                           ", got '" + text + "'");
-    return values;
-}
 
 ColorMode parseColor(const std::string& text) {
     for (ColorMode m : {ColorMode::Slope, ColorMode::Neighbor, ColorMode::Threshold, ColorMode::Kurtosis,
@@ -119,7 +97,7 @@ void runRender(const RenderArgs& a) {
     view.show_color_bar = !a.no_legend;
     view.max_points = a.max_points;
     for (const std::string& cell : a.select) {
-        const std::vector<double> rc = parseNumbers(cell, "--select", 2, "3,4");
+        const std::vector<double> rc = parseNumbers(cell, "--select (ROW,COL such as 3,4)", 2);
         const int r = static_cast<int>(rc[0]), c = static_cast<int>(rc[1]);
         if (r != rc[0] || c != rc[1] || r < 0 || c < 0 || r >= options.rows || c >= options.cols)
             throw OptionsError("--select: cell '" + cell + "' is not in the " + std::to_string(options.rows) +
@@ -138,7 +116,7 @@ void runRender(const RenderArgs& a) {
     view.camera = view.home;
     if (!a.camera.empty()) {
         // The pivot stays at the cloud's centre, so angles turn the cloud about itself.
-        const std::vector<double> c = parseNumbers(a.camera, "--camera", 6, "0,0,4,0,30,0");
+        const std::vector<double> c = parseNumbers(a.camera, "--camera (X,Y,Z,ROLL,PITCH,YAW such as 0,0,4,0,30,0)", 6);
         view.camera.x = static_cast<float>(c[0]);
         view.camera.y = static_cast<float>(c[1]);
         view.camera.z = static_cast<float>(c[2]);

@@ -5,7 +5,6 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
-#include <regex>
 #include <string>
 #include <vector>
 
@@ -51,20 +50,8 @@ std::pair<int, int> parseSize(const std::string& text) {
 
 // "U,V,R" -> a hole at (U * width, V * height) with radius R * width.
 HoleRegion parseHole(const std::string& text) {
-    static const std::regex number(R"(\s*([-+]?[0-9]*\.?[0-9]+(?:[eE][-+]?[0-9]+)?)\s*)");
-    std::vector<double> v;
-    std::size_t start = 0;
-    while (start <= text.size()) {
-        const std::size_t comma = text.find(',', start);
-        const std::string part = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-        std::smatch m;
-        if (!std::regex_match(part, m, number))
-            throw OptionsError("--hole '" + text + "' must be U,V,R: centre and radius as fractions of the image");
-        v.push_back(std::stod(m[1]));
-        if (comma == std::string::npos) break;
-        start = comma + 1;
-    }
-    if (v.size() != 3) throw OptionsError("--hole '" + text + "' must be U,V,R: three numbers");
+    const std::vector<double> v =
+        parseNumbers(text, "--hole (U,V,R: centre and radius as fractions of the image, such as 0.5,0.5,0.1)", 3);
     return {v[0], v[1], v[2]};
 }
 
