@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 
+#include "landsite/analysis/RasterDisc.h"
 #include "landsite/core/Error.h"
 #include "landsite/evaluation/CellTruth.h"
 
@@ -175,34 +176,31 @@ DiscTruth GroundTruthMap::judgeDisc(const Eigen::Vector2d& centre, const TruthLi
     const double R = limits.vehicle_radius_m, outer = R + limits.margin_m;
     const Eigen::Vector2d c = (centre - origin_) / resolution_;  // in raster pixels
     const int reach = static_cast<int>(std::ceil(outer / resolution_));
-    const double r2 = (R / resolution_) * (R / resolution_), outer2 = (outer / resolution_) * (outer / resolution_);
+    const double outer2 = (outer / resolution_) * (outer / resolution_);
     const int cx = static_cast<int>(std::lround(c.x())), cy = static_cast<int>(std::lround(c.y()));
 
     // Under the disc: seen, steepest, lowest and highest.
     int inside = 0, unseen = 0;
     float lowest = std::numeric_limits<float>::infinity(), highest = -lowest;
-    for (int y = cy - reach; y <= cy + reach; ++y)
-        for (int x = cx - reach; x <= cx + reach; ++x) {
-            const double dx = x - c.x(), dy = y - c.y();
-            if (dx * dx + dy * dy > r2) continue;
-            ++inside;
-            if (x < 0 || y < 0 || x >= width_ || y >= height_ || !at(x, y).seen) {
-                ++unseen;
-                continue;
-            }
-            const Pixel& p = at(x, y);
-            if (p.samples == 0) continue;
-            if (p.other_object >= 0) d.other_object = p.other_object;
-            if (p.max_slope_deg > d.max_slope_deg) {
-                d.max_slope_deg = p.max_slope_deg;
-                d.steepest_object = p.steepest_object;
-            }
-            lowest = std::min(lowest, p.min_height);
-            if (p.max_height > highest) {
-                highest = p.max_height;
-                d.highest_object = p.highest_object;
-            }
+    forEachPixelInDisc(c, R / resolution_, [&](int x, int y) {
+        ++inside;
+        if (x < 0 || y < 0 || x >= width_ || y >= height_ || !at(x, y).seen) {
+            ++unseen;
+            return;
         }
+        const Pixel& p = at(x, y);
+        if (p.samples == 0) return;
+        if (p.other_object >= 0) d.other_object = p.other_object;
+        if (p.max_slope_deg > d.max_slope_deg) {
+            d.max_slope_deg = p.max_slope_deg;
+            d.steepest_object = p.steepest_object;
+        }
+        lowest = std::min(lowest, p.min_height);
+        if (p.max_height > highest) {
+            highest = p.max_height;
+            d.highest_object = p.highest_object;
+        }
+    });
     d.unseen_share = inside > 0 ? double(unseen) / inside : 1.0;
     d.in_view = inside > 0 && unseen == 0;
     d.on_ground = d.other_object < 0;

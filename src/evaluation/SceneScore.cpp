@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <map>
 
+#include "landsite/analysis/RasterDisc.h"
 #include "landsite/evaluation/CellTruth.h"
 
 namespace landsite {
@@ -36,16 +37,14 @@ void analyseFootprint(const GridAnalysis& analysis, const Eigen::Vector2d& g, do
     const double R = radius / em.resolution_m;
     std::map<std::string, int> by_reason;
     int total = 0;
-    for (int y = static_cast<int>(std::floor(c.y() - R)); y <= static_cast<int>(std::ceil(c.y() + R)); ++y)
-        for (int x = static_cast<int>(std::floor(c.x() - R)); x <= static_cast<int>(std::ceil(c.x() + R)); ++x) {
-            if ((Eigen::Vector2d(x, y) - c).squaredNorm() > R * R) continue;
-            ++total;
-            if (x < 0 || y < 0 || x >= em.width || y >= em.height) {
-                ++by_reason["unknown"];
-                continue;
-            }
-            for (const std::string& reason : mapReasonNames(fm.reasons[em.index(x, y)])) ++by_reason[reason];
+    forEachPixelInDisc(c, R, [&](int x, int y) {
+        ++total;
+        if (x < 0 || y < 0 || x >= em.width || y >= em.height) {
+            ++by_reason["unknown"];
+            return;
         }
+        for (const std::string& reason : mapReasonNames(fm.reasons[em.index(x, y)])) ++by_reason[reason];
+    });
     for (const auto& [reason, count] : by_reason) d.map_reasons.emplace_back(reason, double(count) / std::max(1, total));
     std::sort(d.map_reasons.begin(), d.map_reasons.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
 }
@@ -88,26 +87,24 @@ DiscAnalysis SceneJudge::analyseDisc(const GridAnalysis& analysis, const Eigen::
     }
     std::map<std::string, int> by_reason;
     int total = 0, safe = 0, unsafe = 0, unknown = 0, outside = 0;
-    for (int y = static_cast<int>(std::floor(c.y() - R)); y <= static_cast<int>(std::ceil(c.y() + R)); ++y)
-        for (int x = static_cast<int>(std::floor(c.x() - R)); x <= static_cast<int>(std::ceil(c.x() + R)); ++x) {
-            if ((Eigen::Vector2d(x, y) - c).squaredNorm() > R * R) continue;
-            ++total;
-            if (x < 0 || y < 0 || x >= gm.width || y >= gm.height) {
-                ++outside;
-                continue;
-            }
-            const std::size_t k = gm.index(x, y);
-            switch (gm.state[k]) {
-            case GroundState::Safe: ++safe; continue;
-            case GroundState::Outside: ++outside; continue;
-            case GroundState::Unknown: ++unknown; break;
-            case GroundState::Unsafe: ++unsafe; break;
-            }
-            const std::int32_t cell = gm.cell[k];
-            if (cell >= 0 && static_cast<std::size_t>(cell) < analysis.cells.size())
-                for (const std::string& reason : reasonNames(analysis.cells[static_cast<std::size_t>(cell)].reasons))
-                    ++by_reason[reason];
+    forEachPixelInDisc(c, R, [&](int x, int y) {
+        ++total;
+        if (x < 0 || y < 0 || x >= gm.width || y >= gm.height) {
+            ++outside;
+            return;
         }
+        const std::size_t k = gm.index(x, y);
+        switch (gm.state[k]) {
+        case GroundState::Safe: ++safe; return;
+        case GroundState::Outside: ++outside; return;
+        case GroundState::Unknown: ++unknown; break;
+        case GroundState::Unsafe: ++unsafe; break;
+        }
+        const std::int32_t cell = gm.cell[k];
+        if (cell >= 0 && static_cast<std::size_t>(cell) < analysis.cells.size())
+            for (const std::string& reason : reasonNames(analysis.cells[static_cast<std::size_t>(cell)].reasons))
+                ++by_reason[reason];
+    });
     analyseFootprint(analysis, g, limits_.vehicle_radius_m, d);
     if (total == 0) return d;
     d.safe_share = double(safe) / total;

@@ -8,6 +8,7 @@ landsite_add_test(landsite_analysis_tests
     GridAnalysis_test.cpp
     ElevationMap_test.cpp
     FootprintMap_test.cpp
+    RasterDisc_test.cpp
   LIBS landsite_analysis)
 landsite_add_test(landsite_ground_memory_tests
   SOURCES GroundMemory_test.cpp
