@@ -2,7 +2,7 @@
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -20,9 +20,7 @@ Eigen::Vector3d readVerticalFile(const std::filesystem::path& path) {
     std::error_code ec;
     if (!std::filesystem::exists(path, ec))
         throw InputError(path.string() + ": no vertical file (its data set's --up sidecar)");
-    requireRegularFile(path, "a vertical file");
-    std::ifstream in(path);
-    if (!in) throw InputError(path.string() + ": cannot be read");
+    std::istringstream in(readInputFile(path, "a vertical file"));
     std::string line;
     for (int number = 1; std::getline(in, line); ++number) {
         line = line.substr(0, line.find('#'));
