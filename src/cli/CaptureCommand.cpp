@@ -45,13 +45,18 @@ struct CaptureArgs {
     bool quiet = false;
 };
 
+// "1280x720": a camera frame's WIDTHxHEIGHT (the grid's parser once took it, limited to 1000 a side).
+std::pair<int, int> parseFrameSize(const std::string& text, const std::string& flag) {
+    return parseIntPair(text, flag, "xX", 1, 16384, "WIDTHxHEIGHT such as 1280x720");
+}
+
 FrameSourceOptions sourceOptions(const CaptureArgs& a) {
     FrameSourceOptions o;
     o.format.layout = parseFrameLayout(a.layout);
     o.format.bayer = parseBayerPattern(a.bayer);
     o.format.swap_views = a.swap_views;
     if (!a.size.empty()) {
-        const auto [w, h] = parseGrid(a.size, "--size");
+        const auto [w, h] = parseFrameSize(a.size, "--size");
         o.usb.width = o.v4l2.width = w;
         o.usb.height = o.v4l2.height = h;
     }
@@ -59,7 +64,7 @@ FrameSourceOptions sourceOptions(const CaptureArgs& a) {
     o.v4l2.fps = a.fps;
     o.loop = a.loop;
     o.sim = a.sim;
-    std::tie(o.sim.width, o.sim.height) = parseGrid(a.sim_size, "--sim-size");
+    std::tie(o.sim.width, o.sim.height) = parseFrameSize(a.sim_size, "--sim-size");
     o.sim.heights = a.descent.empty() ? std::vector<double>{a.sim_height}
                                       : parseNumbers(a.descent, "--descent (heights in metres such as 2.44,2.11,1.42)");
     o.sim.clutter = !a.no_clutter;

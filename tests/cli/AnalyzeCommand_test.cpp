@@ -204,6 +204,13 @@ TEST_F(AnalyzeCommand, ParallelWritersIntoOneFolderEachKeepTheirFiles) {
     }
     EXPECT_EQ(frames, 4);
 
+    // A camera frame's size is not a grid's: 1280x720 is fine, the form says WIDTHxHEIGHT.
+    const CommandRun wide = landsite("capture --source sim --sim-size 1280x720 --frames 1 -q");
+    EXPECT_EQ(wide.status, 0) << wide.out;
+    const CommandRun bad = landsite("capture --source sim --sim-size 1280x0 --frames 1 -q");
+    EXPECT_EQ(bad.status, 1) << bad.out;
+    EXPECT_EQ(bad.out, "landsite: error: --sim-size: each of the two numbers must be 1 to 16384, got '1280x0'\n");
+
     const CommandRun run = landsite("synth --scene large --points 0 -o " + (dir_ / "p.ppm").string());
     EXPECT_EQ(run.status, 1) << run.out;
     EXPECT_EQ(run.out, "landsite: error: --points must be at least 1 (leave it out for the scene's own count), got 0\n");
