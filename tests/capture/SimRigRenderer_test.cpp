@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
+#include "common/StandingObject.h"
 #include "landsite/core/Error.h"
 
 namespace landsite {
@@ -25,16 +26,7 @@ SceneObject ground(double height) {
 }
 
 SceneObject object(int id, SurfaceLabel label, const std::string& shape, Eigen::Vector3d centre, Eigen::Vector3d size) {
-    SceneObject o;
-    o.id = id;
-    o.label = label;
-    o.shape = shape;
-    o.centre = centre;
-    o.axes.col(0) = Eigen::Vector3d(1, 0, 0);
-    o.axes.col(1) = Eigen::Vector3d(0, -1, 0);
-    o.axes.col(2) = Eigen::Vector3d(0, 0, -1);
-    o.size = size;
-    return o;
+    return test::standingObject(id, label, shape, centre, size);
 }
 
 TEST(SimRigRenderer, RaysHitTheNearestSurface) {

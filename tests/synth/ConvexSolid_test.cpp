@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/StandingObject.h"
 #include "landsite/core/Error.h"
 
 namespace landsite::synth {
@@ -124,15 +125,7 @@ TEST(ConvexSolid, RayFromAnotherEyeMeetsTheSamePoint) {
 
 // An object standing on the ground 2 m below the camera, its local z up (toward the camera).
 SceneObject standing(const std::string& shape, const Eigen::Vector3d& centre, const Eigen::Vector3d& size) {
-    SceneObject o;
-    o.id = 3;
-    o.shape = shape;
-    o.centre = centre;
-    o.axes.col(0) = Eigen::Vector3d(1, 0, 0);
-    o.axes.col(1) = Eigen::Vector3d(0, -1, 0);
-    o.axes.col(2) = Eigen::Vector3d(0, 0, -1);
-    o.size = size;
-    return o;
+    return test::standingObject(3, SceneObject{}.label, shape, centre, size);
 }
 
 TEST(ConvexSolid, SolidOfAnObjectHasItsShape) {
