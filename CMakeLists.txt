@@ -64,7 +64,8 @@ if(LANDSITE_BUILD_TESTS)
     target_compile_definitions(${name} PRIVATE
       LANDSITE_SOURCE_DIR="${LANDSITE_SOURCE_DIR}"
       LANDSITE_BINARY_DIR="${CMAKE_BINARY_DIR}")
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+    # A test that skips (a tool this machine lacks) is reported as skipped, not as passed.
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
   endfunction()
   foreach(layer IN ITEMS core io analysis synth report stereo capture evaluation render headless app cli)
     if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/tests/${layer}/CMakeLists.txt")

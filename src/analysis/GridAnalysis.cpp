@@ -417,7 +417,7 @@ void analyzeScene(const Scene& scene, AnalysisOptions options, GridAnalysis& ana
         locateSites(analysis.sites, analysis.camera, binning);
     } else {
         findLandingSites(analysis.map, options, analysis.sites);
-        placeSites(analysis.sites, analysis.cells, analysis.ground);
+        placeSites(analysis.sites, analysis.cells, analysis.options.cols, analysis.ground);
     }
     analysis.ground_support = groundSupport(analysis.elevation, analysis.footprints, scene.points.size());
     warnAboutVertical(analysis, analysis.warnings);

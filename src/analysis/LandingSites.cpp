@@ -303,13 +303,13 @@ std::vector<LandingSite> findLandingSites(const GroundMap& map, const AnalysisOp
     return sites;
 }
 
-void placeSites(std::span<LandingSite> sites, std::span<const CellResult> cells, const GroundFrame& frame) {
+void placeSites(std::span<LandingSite> sites, std::span<const CellResult> cells, int cols, const GroundFrame& frame) {
     for (LandingSite& site : sites) {
         const Eigen::Vector3d foot = frame.fromGround(site.ground);
         site.centroid = foot;
-        if (cells.empty()) continue;
-        const std::size_t k = static_cast<std::size_t>(site.row) * (cells.back().col + 1) + site.col;
-        if (site.row < 0 || site.col < 0 || k >= cells.size()) continue;
+        if (site.row < 0 || site.col < 0 || site.col >= cols) continue;
+        const std::size_t k = static_cast<std::size_t>(site.row) * cols + site.col;
+        if (k >= cells.size()) continue;
         const CellResult& cell = cells[k];
         const double along = cell.normal.dot(frame.up);
         // A plane within 25 degrees or so of the vertical cannot be under a site anyway.

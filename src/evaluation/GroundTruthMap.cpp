@@ -43,8 +43,9 @@ void TruthLimits::check() const {
     auto require = [](bool ok, const char* what) {
         if (!ok) throw OptionsError(what);
     };
-    require(std::isfinite(max_slope_deg) && max_slope_deg > 0 && max_slope_deg < 90,
-            "--max-slope must be between 0 and 90 degrees");
+    // The analysis's own range (AnalysisOptions::check), so that one flag has one range.
+    require(std::isfinite(max_slope_deg) && max_slope_deg > 0 && max_slope_deg <= 90,
+            "--max-slope must be in (0, 90] degrees");
     require(std::isfinite(max_step_m) && max_step_m > 0, "--max-step must be positive");
     require(std::isfinite(vehicle_radius_m) && vehicle_radius_m > 0, "--vehicle-radius must be positive");
     require(std::isfinite(margin_m) && margin_m >= 0, "--margin must not be negative");

@@ -279,7 +279,8 @@ std::string formatCellsCsv(const GridAnalysis& analysis) {
 void writeCellsCsv(std::ostream& out, const GridAnalysis& analysis) {
     const std::streamsize precision = out.precision(9);
     out << "row,col,points,verdict,reasons,slope_deg,slope_sigma_deg,neighbor_deg,kurtosis,rms_m,"
-           "max_residual_m,roughness_m,normal_x,normal_y,normal_z,centroid_x,centroid_y,centroid_z,size_x_m,size_y_m\n";
+           "max_residual_m,roughness_m,normal_x,normal_y,normal_z,centroid_x,centroid_y,centroid_z,size_x_m,size_y_m,"
+           "relief_m,step_m,obstacle_height_m,obstruction\n";
     auto opt = [&](const std::optional<double>& v) {
         if (v && std::isfinite(*v)) out << *v;
     };
@@ -295,9 +296,10 @@ void writeCellsCsv(std::ostream& out, const GridAnalysis& analysis) {
             opt(c.kurtosis);
             out << ',' << c.rms_m << ',' << c.max_residual_m << ',' << c.roughness_m << ',' << c.normal.x() << ',' << c.normal.y()
                 << ',' << c.normal.z() << ',' << c.centroid.x() << ',' << c.centroid.y() << ','
-                << c.centroid.z() << ',' << c.size_m.x() << ',' << c.size_m.y();
+                << c.centroid.z() << ',' << c.size_m.x() << ',' << c.size_m.y() << ',' << c.relief_m << ','
+                << c.step_m << ',' << c.obstacle_height_m << ',' << (c.obstruction ? 1 : 0);
         } else {
-            out << ",,,,,,,,,,,,,,";
+            out << ",,,,,,,,,,,,,,,,,,";
         }
         out << '\n';
     }

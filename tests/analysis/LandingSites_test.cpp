@@ -269,9 +269,17 @@ TEST(LandingSites, PlacedOnTheCellsPlane) {
     on_ground.ground = Eigen::Vector2d(-0.5, 0.0);
     on_ground.col = 0;  // cells[0] has no plane: the ground plane
     std::vector<LandingSite> sites{on_top, on_ground};
-    placeSites(sites, cells, frame);
+    placeSites(sites, cells, 2, frame);
     EXPECT_TRUE(sites[0].centroid.isApprox(Eigen::Vector3d(0.5, 0.2, 1.7), 1e-12));
     EXPECT_TRUE(sites[1].centroid.isApprox(Eigen::Vector3d(-0.5, 0.0, 2.0), 1e-12));
+    // The grid's width is given, not guessed from the last cell: as a 1 x 2 grid's second row
+    // (row 1, column 0) there is no cell, and the site stays on the ground plane.
+    LandingSite below = on_top;
+    below.row = 1;
+    below.col = 0;
+    std::vector<LandingSite> more{below};
+    placeSites(more, cells, 2, frame);
+    EXPECT_TRUE(more[0].centroid.isApprox(Eigen::Vector3d(0.5, 0.2, 2.0), 1e-12));
 }
 
 }  // namespace

@@ -23,4 +23,4 @@ target_compile_definitions(landsite_app_window_tests PRIVATE
   LANDSITE_SOURCE_DIR="${LANDSITE_SOURCE_DIR}" LANDSITE_BINARY_DIR="${CMAKE_BINARY_DIR}")
 add_dependencies(landsite_app_window_tests landsite)
 gtest_discover_tests(landsite_app_window_tests DISCOVERY_TIMEOUT 60
-  PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 240)
+  PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 240 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")

@@ -17,6 +17,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "TestScene.h"
+#include "common/SkipOrFail.h"
 #include "landsite/io/DataSet.h"
 #include "landsite/render/ColorMap.h"
 
@@ -73,7 +74,7 @@ protected:
 
 TEST_F(ViewerWindowTest, KeysClickDragAndWheelUnderXvfb) {
     if (!onPath("xvfb-run") || !onPath("xdotool") || !onPath("Xvfb"))
-        GTEST_SKIP() << "xvfb-run, Xvfb or xdotool is not installed: the real-window test cannot run";
+        LANDSITE_SKIP_OR_FAIL("xvfb-run, Xvfb or xdotool is not installed: the real-window test cannot run");
     ASSERT_TRUE(std::filesystem::exists(kLandsite)) << kLandsite;
 
     const auto state = folder / "state.json";
@@ -159,7 +160,7 @@ wait $pid
 
 TEST_F(ViewerWindowTest, KeyIOpensTheTypedPathAndABadFileKeepsTheScene) {
     if (!onPath("xvfb-run") || !onPath("xdotool") || !onPath("Xvfb"))
-        GTEST_SKIP() << "xvfb-run, Xvfb or xdotool is not installed: the real-window test cannot run";
+        LANDSITE_SKIP_OR_FAIL("xvfb-run, Xvfb or xdotool is not installed: the real-window test cannot run");
     const auto broken = folder / "broken.ppm";
     std::ofstream(broken) << "P6\n#pointcount=2\n#1 2 3 4 5 6 7 8 9\n";
     const auto state = folder / "state.json";
@@ -205,7 +206,7 @@ wait $pid
 
 TEST_F(ViewerWindowTest, ExitAfterFramesReportsTheStartingState) {
     if (!onPath("xvfb-run") || !onPath("Xvfb"))
-        GTEST_SKIP() << "xvfb-run or Xvfb is not installed: the real-window test cannot run";
+        LANDSITE_SKIP_OR_FAIL("xvfb-run or Xvfb is not installed: the real-window test cannot run");
     const auto state = folder / "start.json";
     const int status = run("timeout 90 xvfb-run -a -s '-screen 0 1280x1024x24' " + quoted(kLandsite) + " view " +
                            quoted(scene) + " --grid 5x5 --max-slope 30 --size 900x600 --max-points 1234 --exit-after-frames 3" +
@@ -235,7 +236,7 @@ TEST_F(ViewerWindowTest, ExitAfterFramesReportsTheStartingState) {
 
 TEST_F(ViewerWindowTest, AMissingSourceIsReportedAndSoftwareGlGetsAPointBudget) {
     if (!onPath("xvfb-run") || !onPath("Xvfb"))
-        GTEST_SKIP() << "xvfb-run or Xvfb is not installed: the real-window test cannot run";
+        LANDSITE_SKIP_OR_FAIL("xvfb-run or Xvfb is not installed: the real-window test cannot run");
     const auto state = folder / "source.json";
     const auto missing = folder / "no-such-folder";
     const int status = run("timeout 90 xvfb-run -a -s '-screen 0 1280x1024x24' " + quoted(kLandsite) + " view " +
@@ -264,7 +265,7 @@ TEST_F(ViewerWindowTest, AMissingSourceIsReportedAndSoftwareGlGetsAPointBudget) 
 // word; the window shows the reason, and so does the exit, in one line.
 TEST_F(ViewerWindowTest, ANamedSceneThatDoesNotOpenEndsWithItsReason) {
     if (!onPath("xvfb-run") || !onPath("Xvfb"))
-        GTEST_SKIP() << "xvfb-run or Xvfb is not installed: the real-window test cannot run";
+        LANDSITE_SKIP_OR_FAIL("xvfb-run or Xvfb is not installed: the real-window test cannot run");
     const auto bad = folder / "bad.ppm";
     std::ofstream(bad) << "P6\n#time=1\n#pointcount=x\n";
     const auto state = folder / "bad.json";

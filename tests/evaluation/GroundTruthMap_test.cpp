@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "EvaluationTestScenes.h"
+#include "landsite/analysis/AnalysisOptions.h"
 #include "landsite/core/Error.h"
 #include "landsite/synth/SyntheticScene.h"
 
@@ -121,6 +122,16 @@ TEST(GroundTruthMap, BadLimitsNameTheFlag) {
     } catch (const OptionsError& e) {
         EXPECT_NE(std::string(e.what()).find("--vehicle-radius"), std::string::npos);
     }
+    // --max-slope has the analysis's range: 90 passes both checks, more than 90 neither.
+    limits = TruthLimits{};
+    limits.max_slope_deg = 90;
+    EXPECT_NO_THROW(limits.check());
+    AnalysisOptions analysis;
+    analysis.max_slope_deg = 90;
+    EXPECT_NO_THROW(analysis.check());
+    limits.max_slope_deg = analysis.max_slope_deg = 90.5;
+    EXPECT_THROW(limits.check(), OptionsError);
+    EXPECT_THROW(analysis.check(), OptionsError);
 }
 
 }  // namespace

@@ -5,6 +5,8 @@
 #include <epoxy/gl.h>
 #include <gtest/gtest.h>
 
+#include "common/SkipOrFail.h"
+
 namespace landsite {
 namespace {
 
@@ -14,7 +16,7 @@ namespace {
     try {                                                                   \
         var = std::make_unique<OffscreenContext>(OffscreenOptions{__VA_ARGS__}); \
     } catch (const EglUnavailable& e) {                                     \
-        GTEST_SKIP() << "no EGL on this machine: " << e.what();             \
+        LANDSITE_SKIP_OR_FAIL("no EGL on this machine: " << e.what());    \
     }
 
 TEST(OffscreenContext, GivesACoreContextOfAtLeast33) {

@@ -11,6 +11,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
+#include "common/SkipOrFail.h"
+
 #include "common/TempFolder.h"
 
 #include "landsite/analysis/GridAnalysis.h"
@@ -119,7 +121,7 @@ protected:
         try {
             context_ = std::make_unique<OffscreenContext>(OffscreenOptions{kW, kH, 0});
         } catch (const EglUnavailable& e) {
-            GTEST_SKIP() << "no EGL on this machine: " << e.what();
+            LANDSITE_SKIP_OR_FAIL("no EGL on this machine: " << e.what());
         }
         renderer_ = std::make_unique<Renderer>();
     }

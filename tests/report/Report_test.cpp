@@ -169,6 +169,9 @@ TEST(Report, CsvHasAHeaderAndOneLinePerCell) {
     ASSERT_EQ(lines.size(), 5u);
     EXPECT_EQ(lines[0].rfind("row,col,points,verdict,reasons,slope_deg", 0), 0u);
     EXPECT_EQ(lines[2].rfind("0,1,120,unsafe,too_steep;too_rough,40,", 0), 0u);
+    // The figures the JSON's cells carry (docs/report.md says the CSV has the same), last.
+    EXPECT_NE(lines[0].find(",size_y_m,relief_m,step_m,obstacle_height_m,obstruction"), std::string::npos) << lines[0];
+    EXPECT_EQ(lines[1].substr(lines[1].size() - 8), ",0,0,0,0") << lines[1];
     // Same number of fields on every line, planes or not.
     const auto fields = [](const std::string& s) { return std::count(s.begin(), s.end(), ','); };
     for (const auto& l : lines) EXPECT_EQ(fields(l), fields(lines[0])) << l;

@@ -84,8 +84,8 @@ void findMapSites(const ElevationMap& map, const FootprintMap& footprints, const
                   const AnalysisOptions& options, std::vector<LandingSite>& sites);
 
 // Each site's centroid: the point of its cell's plane on the vertical through its ground centre
-// (the ground plane there when the cell has no plane).
-void placeSites(std::span<LandingSite> sites, std::span<const CellResult> cells, const GroundFrame& frame);
+// (the ground plane there when the cell has no plane). `cells` is row-major with `cols` columns.
+void placeSites(std::span<LandingSite> sites, std::span<const CellResult> cells, int cols, const GroundFrame& frame);
 
 // The vehicle's disc at a site, for drawing: `segments` points on the circle of `radius_m` about
 // the site's ground centre, lifted to the height of its centroid (camera frame).
