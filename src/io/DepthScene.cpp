@@ -59,6 +59,10 @@ DepthSceneFile parseDepthSceneFile(const std::string& text, const std::string& n
         const std::string value(trimmed(without_comment.substr(eq + 1)));
         if (key == "depth" || key == "color") {
             if (value.empty()) throw InputError(where + ": " + key + " names no file");
+            // Control bytes are no file name anyone means, and would reach the message raw.
+            for (const char c : value)
+                if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+                    throw InputError(where + ": " + key + " = " + quotedInput(value) + " is not a file name");
             (key == "depth" ? f.depth : f.color) = folder / value;
         } else if (key == "fx") {
             f.fx = positive(value, where, key), has_fx = true;

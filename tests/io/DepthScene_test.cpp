@@ -91,6 +91,8 @@ TEST(DepthScene, BadFilesEachGetTheirError) {
               name + ": line 7: unknown key 'focal' (depth, color, fx, fy, cx, cy, depth_scale, baseline, time)");
     EXPECT_EQ(readError(folder, head + "depth = frame-depth.png\nfx = -5\nfy = 1\ncx = 0\ncy = 0\n"),
               name + ": line 3: fx must be a positive number, got '-5'");
+    EXPECT_EQ(readError(folder, head + "depth = d\x01.png\n" + kIntrinsics),
+              name + ": line 2: depth = 'd\\x01.png' is not a file name");
     // A missing image is named (paths are relative to the .depth file's folder).
     EXPECT_EQ(readError(folder, head + "depth = missing.png\n" + kIntrinsics),
               name + ": " + (folder / "missing.png").string() + ": no such file");
