@@ -452,24 +452,29 @@ Scene sceneFromCloud(const DecodedCloud& cloud, std::int64_t width, std::int64_t
 
 namespace {
 
-// Up to `limit` bytes of the file, in one read.
-std::string readFileBytes(const std::filesystem::path& path, std::size_t limit) {
-    std::ifstream in(path, std::ios::binary | std::ios::ate);
+// The first bytes of the file, enough to tell its format.
+std::string readHead(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path.string() + ": cannot be read");
-    const auto size = static_cast<std::size_t>(std::max<std::streamoff>(0, in.tellg()));
-    std::string bytes(std::min(size, limit), '\0');
-    in.seekg(0);
+    std::string bytes(4096, '\0');
     in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     bytes.resize(static_cast<std::size_t>(in.gcount()));
     return bytes;
 }
 
 DecodedCloud decodeWithOpen3d(const std::filesystem::path& path, const char* format) {
-    static DecodeCloudFn decode = nullptr;
-    static std::string missing;
-    if (!decode && missing.empty())
-        decode = reinterpret_cast<DecodeCloudFn>(findModuleEntry(kOpen3dModuleName, kDecodeCloudEntry, missing));
-    if (!decode) throw InputError(path.string() + ": reading " + format + " needs " + missing);
+    // Looked up once, whichever thread reads first (the viewer loads off its window's thread).
+    struct Module {
+        DecodeCloudFn decode = nullptr;
+        std::string missing;
+    };
+    static const Module module = [] {
+        Module m;
+        m.decode = reinterpret_cast<DecodeCloudFn>(findModuleEntry(kOpen3dModuleName, kDecodeCloudEntry, m.missing));
+        return m;
+    }();
+    const DecodeCloudFn decode = module.decode;
+    if (!decode) throw InputError(path.string() + ": reading " + format + " needs " + module.missing);
     DecodedCloud cloud;
     std::string error;
     if (!decode(path.c_str(), format, &cloud, &error)) throw InputError(path.string() + ": " + error);
@@ -504,9 +509,9 @@ bool isSceneFileName(const std::filesystem::path& path) {
 Scene readScene(const std::filesystem::path& path, const std::array<double, 3>& up) {
     const std::string name = path.string();
     requireRegularFile(path, "a point cloud");
-    const CloudFormat format = sniffCloudFormat(readFileBytes(path, 4096), name);
+    const CloudFormat format = sniffCloudFormat(readHead(path), name);
     if (format == CloudFormat::DataSet) return readDataSet(path);  // its own reader, at its own speed
-    const std::string file = readFileBytes(path, std::numeric_limits<std::size_t>::max());
+    const std::string file = readInputFile(path, "a point cloud");
     switch (format) {
         case CloudFormat::DataSet: break;
         case CloudFormat::DepthScene: return readDepthScene(path, file);
