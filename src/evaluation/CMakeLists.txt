@@ -7,7 +7,8 @@ add_library(landsite_evaluation STATIC
   GroundTruthMap.cpp
   PalletSlope.cpp
   RigTruth.cpp
-  SceneScore.cpp)
+  SceneScore.cpp
+  Table7.cpp)
 target_include_directories(landsite_evaluation PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(landsite_evaluation
   PUBLIC landsite_analysis landsite_capture landsite_stereo landsite_synth landsite_core Eigen3::Eigen)

@@ -1,11 +1,13 @@
 #include "landsite/evaluation/EvaluationSuite.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 #include "landsite/capture/SimRigFrameSource.h"
 #include "landsite/core/Error.h"
 #include "landsite/evaluation/RigTruth.h"
+#include "landsite/stereo/DisparityMatcher.h"
 #include "landsite/synth/SyntheticScene.h"
 
 namespace landsite {
@@ -181,6 +183,17 @@ CaseScene makeCaseScene(const SuiteCase& c, const StereoOptions& stereo) {
     out.scene = pipeline.process(frame->left, frame->right, c.spec.timestamp).scene;
     out.truth = groundTruthOfRig(source.truth(), rig.tilt_deg, stereo.max_depth);
     return out;
+}
+
+AnalysisOptions caseAnalysisOptions(const AnalysisOptions& base, Criteria criteria, const GroundTruth& truth,
+                                    const SuiteCase& c, const StereoOptions& stereo) {
+    AnalysisOptions o = base;
+    o.criteria = criteria;
+    if (c.family == SuiteFamily::SimRig)
+        o.disparity_noise_px = std::max(o.disparity_noise_px, disparityNoisePx(stereo.matcher.kind));
+    if (!o.up_auto) o.up = truth.up;
+    o.check();
+    return o;
 }
 
 }  // namespace landsite

@@ -5,6 +5,7 @@ landsite_add_test(landsite_evaluation_tests
     GroundTruthMap_test.cpp
     PalletSlope_test.cpp
     SceneScore_test.cpp
+    Table7_test.cpp
   LIBS landsite_evaluation)
 
 # The landsite executable's evaluate command, run as a script would.

@@ -50,6 +50,21 @@ TEST(EvaluateCommand, Table7HasTheSixTilts) {
     EXPECT_NE(run.out.find("26.53"), std::string::npos) << "the thesis's estimate beside";
 }
 
+TEST(EvaluateCommand, Table7JsonGivesEachTiltsReadings) {
+    const CommandRun run = landsite("evaluate --table7 --seeds 1 --json -");
+    ASSERT_EQ(run.status, 0) << run.out;
+    const auto report = nlohmann::json::parse(run.out);
+    EXPECT_EQ(report["format"], "landsite.table7/1");
+    EXPECT_EQ(report["height_m"], 2.44);
+    ASSERT_EQ(report["rows"].size(), 6u);
+    for (const auto& row : report["rows"]) {
+        const double truth = row["truth_deg"];
+        EXPECT_EQ(row["synth_selection"]["scenes"], 1) << truth;
+        EXPECT_NEAR(row["synth_selection"]["mean_deg"].get<double>(), truth, 1.0) << truth;
+        EXPECT_FALSE(row.contains("sim_selection")) << "the sim rig only with --scenes sim";
+    }
+}
+
 TEST(EvaluateCommand, BadFlagsFailOnOneLine) {
     for (const char* args : {"--scenes forest", "--seeds 0", "--heights 2.44,x", "--vehicle-radius -1"}) {
         const CommandRun run = landsite(std::string("evaluate ") + args);

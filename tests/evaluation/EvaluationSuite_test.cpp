@@ -11,6 +11,7 @@
 #include "landsite/core/Error.h"
 #include "landsite/evaluation/CellTruth.h"
 #include "landsite/evaluation/RigTruth.h"
+#include "landsite/stereo/DisparityMatcher.h"
 
 namespace landsite {
 namespace {
@@ -64,6 +65,27 @@ TEST(EvaluationSuite, BadOptionsNameTheFlag) {
     }
     EXPECT_THROW(parseSuiteFamily("forest"), OptionsError);
     EXPECT_EQ(parseSuiteFamily("sim"), SuiteFamily::SimRig);
+}
+
+TEST(EvaluationSuite, CaseOptionsTakeTheTrueVerticalAndTheMatchersNoise) {
+    AnalysisOptions base;
+    base.disparity_noise_px = 0.01;
+    GroundTruth truth;
+    truth.up = Eigen::Vector3d(0, -0.6, -0.8);
+    SuiteCase synth_case;
+    const AnalysisOptions o = caseAnalysisOptions(base, Criteria::Thesis, truth, synth_case, {});
+    EXPECT_EQ(o.criteria, Criteria::Thesis);
+    EXPECT_TRUE(o.up.isApprox(truth.up)) << o.up.transpose();
+    EXPECT_EQ(o.disparity_noise_px, 0.01) << "synth's scenes have exact disparities: the option stands";
+    SuiteCase sim_case;
+    sim_case.family = SuiteFamily::SimRig;
+    StereoOptions stereo;
+    const AnalysisOptions sim = caseAnalysisOptions(base, Criteria::Landsite, truth, sim_case, stereo);
+    EXPECT_EQ(sim.disparity_noise_px, disparityNoisePx(stereo.matcher.kind));
+    EXPECT_GT(sim.disparity_noise_px, 0.01);
+    base.up_auto = true;
+    const AnalysisOptions estimated = caseAnalysisOptions(base, Criteria::Landsite, truth, synth_case, stereo);
+    EXPECT_TRUE(estimated.up.isApprox(base.up)) << "--up auto: the vertical is the analysis's to find";
 }
 
 TEST(EvaluationSuite, TiltedCameraSeesLevelGround) {

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "landsite/analysis/AnalysisOptions.h"
 #include "landsite/core/Scene.h"
 #include "landsite/stereo/StereoPipeline.h"
 #include "landsite/synth/GroundTruth.h"
@@ -68,5 +69,11 @@ struct CaseScene {
 // Makes a case's scene: synth's, or the sim rig's views matched with `stereo` (the rig's own ideal
 // calibration). For a tilted camera the truth's vertical is turned to the ground's normal.
 CaseScene makeCaseScene(const SuiteCase& c, const StereoOptions& stereo = {});
+
+// The analysis options for one case: `base` with `criteria` and the scene's true vertical (an
+// IMU's) unless the vertical is to be estimated (up_auto). The sim rig's scenes come through a
+// matcher, whose disparity noise the map's model takes unless base asks for more.
+AnalysisOptions caseAnalysisOptions(const AnalysisOptions& base, Criteria criteria, const GroundTruth& truth,
+                                    const SuiteCase& c, const StereoOptions& stereo);
 
 }  // namespace landsite
