@@ -3,8 +3,10 @@ add_library(landsite_analysis STATIC
   GridBinning.cpp
   PlaneFit.cpp
   CellMetrics.cpp
+  CellVerdict.cpp
   PinholeModel.cpp
   GroundFrame.cpp
+  DistanceTransform.cpp
   GroundMap.cpp
   ElevationMap.cpp
   FootprintMap.cpp

@@ -7,6 +7,7 @@
 #include <limits>
 #include <string>
 
+#include "landsite/analysis/DistanceTransform.h"
 #include "landsite/analysis/LandingSites.h"
 #include "landsite/core/Units.h"
 
@@ -162,26 +163,10 @@ void joinObstructions(const ElevationMap& map, std::vector<std::uint8_t>& reason
     for (const std::size_t at : joined) reasons[at] |= kMapObstruction;
 }
 
-}  // namespace
-
-std::vector<std::string> mapReasonNames(std::uint8_t reasons) {
-    static constexpr const char* kNames[] = {"unknown", "no_plane", "obstruction", "uneven", "off_ground", "steep"};
-    std::vector<std::string> names;
-    for (std::uint32_t bit = 0; bit < std::size(kNames); ++bit)
-        if (reasons & (1u << bit)) names.emplace_back(kNames[bit]);
-    return names;
-}
-
-double secondHighestQuantile(std::uint32_t n, double alpha) {
-    if (n <= 1) return -normalQuantile(alpha);
-    const double pairs = 0.5 * static_cast<double>(n) * static_cast<double>(n - 1);
-    return -normalQuantile(std::sqrt(alpha / pairs));
-}
-
-void evaluateFootprints(const ElevationMap& map, const AnalysisOptions& options, FootprintMap& out) {
-    const int w = map.width, h = map.height;
-    out.width = w;
-    out.height = h;
+// Every layer of `out` sized for `map`, each at its "nothing known" value.
+void resetLayers(const ElevationMap& map, FootprintMap& out) {
+    out.width = map.width;
+    out.height = map.height;
     out.resolution_m = map.resolution_m;
     const std::size_t n = map.size();
     out.has_plane.assign(n, 0);
@@ -199,21 +184,18 @@ void evaluateFootprints(const ElevationMap& map, const AnalysisOptions& options,
     out.p_safe.assign(n, 0.0f);
     out.clearance_m.assign(n, 0.0f);
     out.obstacle_distance_m.assign(n, kInfinity);
-    if (n == 0 || !(map.resolution_m > 0)) return;
+}
 
-    const double res = map.resolution_m;
-    const double radius_cells = options.vehicle_radius_m / res;
-    const int k = std::max(1, static_cast<int>(std::ceil(radius_cells - 1e-9)));
-    out.window = k;
-    // A quarter of the square: a disc at the edge of the view still has its own half of it.
-    const double min_cells = 0.25 * (2 * k + 1) * (2 * k + 1);
-    const double obstacle = options.max_obstacle_m, uneven = 0.5 * options.max_step_m;
-
-    // The plane about each cell, made robust by refitting without the cells that the last fit put
-    // too far from it, the limit halving from max_obstacle to max_step / 2 (never under three of
-    // the cell's sigmas): an obstacle in the square would otherwise tilt and lift the plane, and
-    // the ground beside it would seem uneven. A cell left without a plane is tried again.
-    std::vector<std::uint8_t> inlier(n);
+// The plane about each cell over the (2 k + 1)-cell square, made robust by refitting without the
+// cells that the last fit put too far from it, the limit halving from max_obstacle to max_step / 2
+// (never under three of the cell's sigmas): an obstacle in the square would otherwise tilt and
+// lift the plane, and the ground beside it would seem uneven. A cell left without a plane is tried
+// again. `inlier` ends as the cells the last fit kept.
+std::vector<WindowPlane> robustPlanes(const ElevationMap& map, int k, double min_cells, double obstacle, double uneven,
+                                      std::vector<std::uint8_t>& inlier) {
+    const int w = map.width, h = map.height;
+    const std::size_t n = map.size();
+    inlier.resize(n);
     for (std::size_t c = 0; c < n; ++c) inlier[c] = map.known(c) ? 1 : 0;
     std::vector<Moments> table;
     std::vector<WindowPlane> planes(n);
@@ -248,9 +230,13 @@ void evaluateFootprints(const ElevationMap& map, const AnalysisOptions& options,
             inlier[c] = side;
         }
     }
+    return planes;
+}
 
-    // The plane, and each known cell's deviation from it with the model's sigma.
-    for (std::size_t at = 0; at < n; ++at) {
+// The plane's layers, and each known cell's deviation from it with the model's sigma.
+void storePlanes(const ElevationMap& map, const std::vector<WindowPlane>& planes, FootprintMap& out) {
+    const double res = map.resolution_m;
+    for (std::size_t at = 0; at < map.size(); ++at) {
         const WindowPlane& plane = planes[at];
         if (plane.ok) {
             out.has_plane[at] = 1;
@@ -270,26 +256,30 @@ void evaluateFootprints(const ElevationMap& map, const AnalysisOptions& options,
         out.deviation_sigma_m[at] = static_cast<float>(
             std::sqrt(double(map.mean_sigma_m[at]) * map.mean_sigma_m[at] + (plane.ok ? plane.height_var : 0.0)));
     }
-    // The model's sigma checked against the scene: a real matcher's errors are larger than its
-    // subpixel sigma and correlated from pixel to pixel (SGBM's streaks), so a cell's mean does not
-    // average them down by sqrt(n). The deviations of the cells the robust fit kept, divided by
-    // their sigmas, should have a median of 0.674 (a standard normal's); where it is larger every
-    // sigma is scaled up by that ratio, never down.
-    out.noise_scale = 1.0;
-    {
-        std::vector<double> z;
-        for (std::size_t c = 0; c < n; ++c)
-            if (map.known(c) && out.has_plane[c] && inlier[c] && out.deviation_sigma_m[c] > 0)
-                z.push_back(std::abs(out.deviation_m[c]) / out.deviation_sigma_m[c]);
-        if (z.size() >= 16) {
-            const auto mid = z.begin() + static_cast<std::ptrdiff_t>(z.size() / 2);
-            std::nth_element(z.begin(), mid, z.end());
-            out.noise_scale = std::max(1.0, *mid / 0.6744897501960817);
-        }
-    }
+}
 
-    std::vector<double> log_clear(n, kLogImpossible);
-    for (std::size_t at = 0; at < n; ++at) {
+// The model's sigma checked against the scene: a real matcher's errors are larger than its
+// subpixel sigma and correlated from pixel to pixel (SGBM's streaks), so a cell's mean does not
+// average them down by sqrt(n). The deviations of the cells the robust fit kept, divided by their
+// sigmas, should have a median of 0.674 (a standard normal's); where it is larger every sigma is to
+// be scaled up by that ratio, never down.
+double noiseScaleOf(const ElevationMap& map, const std::vector<std::uint8_t>& inlier, const FootprintMap& out) {
+    std::vector<double> z;
+    for (std::size_t c = 0; c < map.size(); ++c)
+        if (map.known(c) && out.has_plane[c] && inlier[c] && out.deviation_sigma_m[c] > 0)
+            z.push_back(std::abs(out.deviation_m[c]) / out.deviation_sigma_m[c]);
+    if (z.size() < 16) return 1.0;
+    const auto mid = z.begin() + static_cast<std::ptrdiff_t>(z.size() / 2);
+    std::nth_element(z.begin(), mid, z.end());
+    return std::max(1.0, *mid / 0.6744897501960817);
+}
+
+// Each cell's own reasons (no plane, steep, unknown, obstruction, uneven) and rise, its deviation's
+// sigma scaled by the noise scale; returns log P(clear) per cell, kLogImpossible where unknown.
+std::vector<double> judgeMapCells(const ElevationMap& map, const AnalysisOptions& options, FootprintMap& out) {
+    const double obstacle = options.max_obstacle_m, uneven = 0.5 * options.max_step_m;
+    std::vector<double> log_clear(map.size(), kLogImpossible);
+    for (std::size_t at = 0; at < map.size(); ++at) {
         std::uint8_t reasons = 0;
         if (!out.has_plane[at]) reasons |= kMapNoPlane;
         else if (out.slope_deg[at] > options.max_slope_deg) reasons |= kMapSteep;
@@ -323,23 +313,22 @@ void evaluateFootprints(const ElevationMap& map, const AnalysisOptions& options,
         out.reasons[at] = reasons;
         log_clear[at] = logClear(obstacle, e, sigma_e);
     }
-    // An obstruction's edge may cover only a sliver of the next cell: too few of its points for
-    // the column's second highest to show it, but enough to raise the cell's mean. A neighbour of
-    // an obstruction that stands above its plane by more than kUnevenSigmas of its sigma holds part
-    // of it (a pallet's low side; tested by the suite's false safe sites).
-    joinObstructions(map, out.reasons, [&](int, int, std::size_t at) {
-        return out.deviation_m[at] > kUnevenSigmas * out.deviation_sigma_m[at];
-    });
+    return log_clear;
+}
 
-    // Ground reached from the ground found: flood from cells on the frame's plane through even
-    // neighbours whose means differ by at most max_step (beyond twice their noise). A plateau, a box
-    // top or a table top is not ground the vehicle's margin can be judged on; the cells along its
-    // edge are uneven (they hold both heights), so the flood cannot climb it by them.
+// Ground reached from the ground found: flood from cells on the frame's plane through even
+// neighbours whose means differ by at most max_step (beyond twice their noise); the known cells
+// not reached are off the ground. A plateau, a box top or a table top is not ground the vehicle's
+// margin can be judged on; the cells along its edge are uneven (they hold both heights), so the
+// flood cannot climb it by them.
+void markOffGround(const ElevationMap& map, const AnalysisOptions& options, FootprintMap& out) {
+    const int w = map.width, h = map.height;
+    const std::size_t n = map.size();
     std::vector<std::uint8_t> reached(n, 0);
     std::deque<std::size_t> queue;
     for (std::size_t c = 0; c < n; ++c)
         if (map.known(c) && !(out.reasons[c] & (kMapObstruction | kMapUneven)) &&
-            std::abs(map.mean_m[c]) <= obstacle + 2.0 * map.mean_sigma_m[c]) {
+            std::abs(map.mean_m[c]) <= options.max_obstacle_m + 2.0 * map.mean_sigma_m[c]) {
             reached[c] = 1;
             queue.push_back(c);
         }
@@ -361,52 +350,45 @@ void evaluateFootprints(const ElevationMap& map, const AnalysisOptions& options,
     }
     for (std::size_t c = 0; c < n; ++c)
         if (map.known(c) && !reached[c]) out.reasons[c] |= kMapOffGround;
+}
 
-    // Ground the view's edge cuts is not wholly seen.
+// Unknown ground next to an obstruction may hide more of it (a pallet's edge in a patch stereo
+// could not match): the obstruction is carried through the unknown cells it touches, as far as
+// the margin is wide (further, it could not reach into a site's margin unseen).
+void carryObstructionsIntoUnknown(const ElevationMap& map, double margin_m, FootprintMap& out) {
+    const int w = map.width, h = map.height;
+    const std::size_t n = map.size();
+    const int reach = std::clamp(static_cast<int>(std::ceil(std::min(margin_m / map.resolution_m, 3e4))), 1, 30000);
+    std::vector<std::int16_t> steps(n, -1);
+    std::deque<std::size_t> hidden;
     for (std::size_t c = 0; c < n; ++c)
-        if (!map.in_view[c]) out.reasons[c] |= kMapUnknown;
-    // Unknown ground next to an obstruction may hide more of it (a pallet's edge in a patch stereo
-    // could not match): the obstruction is carried through the unknown cells it touches, as far as
-    // the margin is wide (further, it could not reach into a site's margin unseen).
-    {
-        const int reach = std::clamp(static_cast<int>(std::ceil(std::min(options.margin_m / res, 3e4))), 1, 30000);
-        std::vector<std::int16_t> steps(n, -1);
-        std::deque<std::size_t> hidden;
-        for (std::size_t c = 0; c < n; ++c)
-            if ((out.reasons[c] & kMapObstruction) && !(out.reasons[c] & kMapUnknown)) {
-                steps[c] = 0;
-                hidden.push_back(c);
-            }
-        while (!hidden.empty()) {
-            const std::size_t c = hidden.front();
-            hidden.pop_front();
-            if (steps[c] >= reach) continue;
-            const int x = static_cast<int>(c % static_cast<std::size_t>(w)), y = static_cast<int>(c / static_cast<std::size_t>(w));
-            for (int dy = -1; dy <= 1; ++dy)
-                for (int dx = -1; dx <= 1; ++dx) {
-                    const int nx = x + dx, ny = y + dy;
-                    if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
-                    const std::size_t m = map.index(nx, ny);
-                    if (!(out.reasons[m] & kMapUnknown) || steps[m] >= 0) continue;
-                    out.reasons[m] |= kMapObstruction;
-                    steps[m] = static_cast<std::int16_t>(steps[c] + 1);
-                    hidden.push_back(m);
-                }
+        if ((out.reasons[c] & kMapObstruction) && !(out.reasons[c] & kMapUnknown)) {
+            steps[c] = 0;
+            hidden.push_back(c);
         }
+    while (!hidden.empty()) {
+        const std::size_t c = hidden.front();
+        hidden.pop_front();
+        if (steps[c] >= reach) continue;
+        const int x = static_cast<int>(c % static_cast<std::size_t>(w)), y = static_cast<int>(c / static_cast<std::size_t>(w));
+        for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+                const int nx = x + dx, ny = y + dy;
+                if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+                const std::size_t m = map.index(nx, ny);
+                if (!(out.reasons[m] & kMapUnknown) || steps[m] >= 0) continue;
+                out.reasons[m] |= kMapObstruction;
+                steps[m] = static_cast<std::int16_t>(steps[c] + 1);
+                hidden.push_back(m);
+            }
     }
+}
 
-    // A cell holding far fewer points than a neighbour (under a quarter), or none but filled, is
-    // only partly seen: next to an obstruction its unseen part may hold some of it (a pallet's edge
-    // in a patch where stereo found little). It counts as part of the obstruction.
-    joinObstructions(map, out.reasons, [&](int x, int y, std::size_t at) {
-        std::uint32_t most = 0;
-        for (int ny = std::max(0, y - 1); ny <= std::min(h - 1, y + 1); ++ny)
-            for (int nx = std::max(0, x - 1); nx <= std::min(w - 1, x + 1); ++nx)
-                if (nx != x || ny != y) most = std::max(most, map.count[map.index(nx, ny)]);
-        return 4 * std::uint64_t(map.count[at]) < most;
-    });
-
-    // Distances: to unknown ground (the map's edge counts), to any other reason, to obstructions.
+// Distances: to unknown ground (the map's edge counts), to any other reason, to obstructions.
+void measureClearances(const ElevationMap& map, FootprintMap& out) {
+    const int w = map.width, h = map.height;
+    const std::size_t n = map.size();
+    const double res = map.resolution_m;
     std::vector<std::uint8_t> blocked(n);
     for (std::size_t c = 0; c < n; ++c) blocked[c] = (out.reasons[c] & kMapUnknown) != 0;
     const std::vector<double> to_unknown = squaredDistancesToBlocked(blocked, h, w, true);
@@ -428,10 +410,14 @@ void evaluateFootprints(const ElevationMap& map, const AnalysisOptions& options,
             out.obstacle_distance_m[c] =
                 blocked[c] ? 0.0f : static_cast<float>(std::max(0.0, std::sqrt(to_obstruction[c]) - 0.5) * res);
     }
+}
 
-    // p_safe: the disc's cells must be clear both ways (|deviation|); sums of log P(clear) over
-    // the disc, read in O(rows) from row-wise prefix sums. A disc reaching off the map is
-    // impossible. (findMapSites checks a site's margin against the site's own plane.)
+// p_safe: the disc's cells must be clear both ways (|deviation|); sums of log P(clear) over the
+// disc, read in O(rows) from row-wise prefix sums. A disc reaching off the map is impossible.
+// (findMapSites checks a site's margin against the site's own plane.)
+void measureSafety(const ElevationMap& map, const AnalysisOptions& options, const std::vector<double>& log_clear,
+                   double radius_cells, FootprintMap& out) {
+    const int w = map.width, h = map.height;
     const DiscSums disc(w, h, log_clear, radius_cells);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
@@ -442,6 +428,64 @@ void evaluateFootprints(const ElevationMap& map, const AnalysisOptions& options,
                                              std::max(1e-6, double(out.slope_sigma_deg[at])));
             out.p_safe[at] = static_cast<float>(p_slope * std::exp(std::max(log_p, -700.0)));
         }
+}
+
+}  // namespace
+
+std::vector<std::string> mapReasonNames(std::uint8_t reasons) {
+    static constexpr const char* kNames[] = {"unknown", "no_plane", "obstruction", "uneven", "off_ground", "steep"};
+    std::vector<std::string> names;
+    for (std::uint32_t bit = 0; bit < std::size(kNames); ++bit)
+        if (reasons & (1u << bit)) names.emplace_back(kNames[bit]);
+    return names;
+}
+
+double secondHighestQuantile(std::uint32_t n, double alpha) {
+    if (n <= 1) return -normalQuantile(alpha);
+    const double pairs = 0.5 * static_cast<double>(n) * static_cast<double>(n - 1);
+    return -normalQuantile(std::sqrt(alpha / pairs));
+}
+
+void evaluateFootprints(const ElevationMap& map, const AnalysisOptions& options, FootprintMap& out) {
+    resetLayers(map, out);
+    if (map.size() == 0 || !(map.resolution_m > 0)) return;
+    const int w = map.width, h = map.height;
+    const double radius_cells = options.vehicle_radius_m / map.resolution_m;
+    const int k = std::max(1, static_cast<int>(std::ceil(radius_cells - 1e-9)));
+    out.window = k;
+    // A quarter of the square: a disc at the edge of the view still has its own half of it.
+    const double min_cells = 0.25 * (2 * k + 1) * (2 * k + 1);
+
+    std::vector<std::uint8_t> inlier;
+    const std::vector<WindowPlane> planes =
+        robustPlanes(map, k, min_cells, options.max_obstacle_m, 0.5 * options.max_step_m, inlier);
+    storePlanes(map, planes, out);
+    out.noise_scale = noiseScaleOf(map, inlier, out);
+    const std::vector<double> log_clear = judgeMapCells(map, options, out);
+    // An obstruction's edge may cover only a sliver of the next cell: too few of its points for
+    // the column's second highest to show it, but enough to raise the cell's mean. A neighbour of
+    // an obstruction that stands above its plane by more than kUnevenSigmas of its sigma holds part
+    // of it (a pallet's low side; tested by the suite's false safe sites).
+    joinObstructions(map, out.reasons, [&](int, int, std::size_t at) {
+        return out.deviation_m[at] > kUnevenSigmas * out.deviation_sigma_m[at];
+    });
+    markOffGround(map, options, out);
+    // Ground the view's edge cuts is not wholly seen.
+    for (std::size_t c = 0; c < map.size(); ++c)
+        if (!map.in_view[c]) out.reasons[c] |= kMapUnknown;
+    carryObstructionsIntoUnknown(map, options.margin_m, out);
+    // A cell holding far fewer points than a neighbour (under a quarter), or none but filled, is
+    // only partly seen: next to an obstruction its unseen part may hold some of it (a pallet's edge
+    // in a patch where stereo found little). It counts as part of the obstruction.
+    joinObstructions(map, out.reasons, [&](int x, int y, std::size_t at) {
+        std::uint32_t most = 0;
+        for (int ny = std::max(0, y - 1); ny <= std::min(h - 1, y + 1); ++ny)
+            for (int nx = std::max(0, x - 1); nx <= std::min(w - 1, x + 1); ++nx)
+                if (nx != x || ny != y) most = std::max(most, map.count[map.index(nx, ny)]);
+        return 4 * std::uint64_t(map.count[at]) < most;
+    });
+    measureClearances(map, out);
+    measureSafety(map, options, log_clear, radius_cells, out);
 }
 
 SiteCheck checkSite(const ElevationMap& map, const FootprintMap& f, int x, int y, const AnalysisOptions& options) {

@@ -4,8 +4,11 @@ landsite_add_test(landsite_analysis_tests
     GridBinning_test.cpp
     PlaneFit_test.cpp
     CellMetrics_test.cpp
+    CellVerdict_test.cpp
+    DistanceTransform_test.cpp
     LandingSites_test.cpp
     GridAnalysis_test.cpp
+    GroundMap_test.cpp
     ElevationMap_test.cpp
     FootprintMap_test.cpp
     RasterDisc_test.cpp

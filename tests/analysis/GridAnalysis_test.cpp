@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "TestClouds.h"
+#include "landsite/analysis/CellVerdict.h"
 #include "landsite/analysis/PlaneFit.h"
 #include "landsite/core/Error.h"
 
@@ -482,18 +483,6 @@ TEST(GridAnalysis, OptionsAreChecked) {
     o.up = Vector3d(0, 0, 5);  // normalised, not rejected
     const GridAnalysis a = analyzeScene(scene, o);
     EXPECT_NEAR(a.options.up.norm(), 1.0, 1e-15);
-}
-
-TEST(GridAnalysis, NamesOfVerdictsAndReasons) {
-    EXPECT_STREQ(toString(Verdict::Safe), "safe");
-    EXPECT_STREQ(toString(Verdict::Unsafe), "unsafe");
-    EXPECT_STREQ(toString(Verdict::Unknown), "unknown");
-    EXPECT_EQ(reasonNames(kTooRough | kTooFewPoints | kNoNeighbors),
-              (std::vector<std::string>{"too_few_points", "too_rough", "no_neighbors"}));
-    EXPECT_EQ(reasonNames(kNoPlane | kTooSteep | kSlopeUncertain | kNeighborsDiffer),
-              (std::vector<std::string>{"no_plane", "too_steep", "slope_uncertain", "neighbors_differ"}));
-    EXPECT_EQ(reasonNames(kStep | kKurtosis), (std::vector<std::string>{"step", "kurtosis"}));
-    EXPECT_TRUE(reasonNames(0).empty());
 }
 
 // markMapHazards: a safe cell with a point in an obstructed or uneven map cell, or in one of its 8

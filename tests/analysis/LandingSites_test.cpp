@@ -12,56 +12,6 @@
 namespace landsite {
 namespace {
 
-// The definition: centre-to-centre distance to the nearest blocked cell, a ring of blocked cells
-// standing for the edge, less half a cell.
-double bruteForceClearance(const std::vector<std::uint8_t>& blocked, int rows, int cols, int r, int c) {
-    if (blocked[static_cast<std::size_t>(r) * cols + c]) return 0.0;
-    double best = 1e300;
-    for (int br = -1; br <= rows; ++br)
-        for (int bc = -1; bc <= cols; ++bc) {
-            const bool outside = br < 0 || bc < 0 || br >= rows || bc >= cols;
-            if (!outside && !blocked[static_cast<std::size_t>(br) * cols + bc]) continue;
-            best = std::min(best, std::hypot(br - r, bc - c));
-        }
-    return best - 0.5;
-}
-
-TEST(ClearanceInCells, OpenGridIsLimitedByTheEdge) {
-    const std::vector<std::uint8_t> open(9 * 9, 0);
-    const auto d = clearanceInCells(open, 9, 9);
-    EXPECT_DOUBLE_EQ(d[4 * 9 + 4], 4.5);
-    EXPECT_DOUBLE_EQ(d[0], 0.5);
-    EXPECT_DOUBLE_EQ(d[2 * 9 + 7], 1.5);  // two cells from the right edge
-}
-
-TEST(ClearanceInCells, NearestBlockedCellAlongARowAndOnADiagonal) {
-    std::vector<std::uint8_t> grid(9 * 9, 0);
-    grid[4 * 9 + 6] = 1;
-    auto d = clearanceInCells(grid, 9, 9);
-    EXPECT_DOUBLE_EQ(d[4 * 9 + 4], 1.5);
-    EXPECT_DOUBLE_EQ(d[4 * 9 + 6], 0.0);
-    EXPECT_DOUBLE_EQ(d[4 * 9 + 5], 0.5);
-    grid[4 * 9 + 6] = 0;
-    grid[2 * 9 + 2] = 1;
-    d = clearanceInCells(grid, 9, 9);
-    EXPECT_NEAR(d[4 * 9 + 4], std::sqrt(8.0) - 0.5, 1e-12);
-}
-
-TEST(ClearanceInCells, MatchesBruteForceOnRandomGrids) {
-    std::mt19937 rng(3);
-    for (const auto& [rows, cols, density] : {std::tuple{30, 30, 0.05}, std::tuple{17, 41, 0.2}, std::tuple{1, 12, 0.1},
-                                             std::tuple{25, 3, 0.0}, std::tuple{40, 40, 0.01}}) {
-        std::bernoulli_distribution block(density);
-        std::vector<std::uint8_t> grid(static_cast<std::size_t>(rows) * cols);
-        for (auto& g : grid) g = block(rng);
-        const auto d = clearanceInCells(grid, rows, cols);
-        for (int r = 0; r < rows; ++r)
-            for (int c = 0; c < cols; ++c)
-                ASSERT_NEAR(d[static_cast<std::size_t>(r) * cols + c], bruteForceClearance(grid, rows, cols, r, c), 1e-9)
-                    << rows << "x" << cols << " cell " << r << "," << c;
-    }
-}
-
 // A w x h ground map, all Safe and level, pixel side `res` metres, centred on the point below the
 // camera, every pixel in cell 0 of a one-column grid.
 GroundMap openGround(int w, int h, double res) {

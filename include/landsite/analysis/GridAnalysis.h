@@ -66,12 +66,6 @@ std::size_t analysisMemoryBytes(const Scene& scene, const AnalysisOptions& optio
 // frame then allocates nothing once the sizes have settled.
 void analyzeScene(const Scene& scene, AnalysisOptions options, GridAnalysis& analysis);
 
-// The neighbour angles and verdicts of chapter IV C for cells whose own figures (points, plane,
-// slope, sigma, residuals) are filled in: sets neighbor_deg, verdict and reasons of every cell.
-// Row-major, options.rows x options.cols. analyzeScene calls it; tests call it on built cells.
-// Steps (measureSteps) must be measured first for the step test to see them.
-void judgeCells(std::vector<CellResult>& cells, const AnalysisOptions& options);
-
 // Marks a safe cell unsafe (kMapHazard) where some of its points lie in an elevation-map column that
 // is an obstruction or uneven, or next to one (of 8): an edge or a bump that the cell's one plane
 // averages over.

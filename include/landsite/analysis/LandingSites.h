@@ -43,19 +43,6 @@ struct LandingSite {
     double radius_m() const { return clearance_m; }
 };
 
-// For every cell of a rows x cols grid (row-major), the distance in cell units from its centre to
-// the nearest blocked cell, cells beyond the grid counting as blocked. Measured centre to centre
-// by an exact Euclidean distance transform (Felzenszwalb and Huttenlocher), less half a cell: the
-// radius of the clear disc up to the near side of the blocked cell. That is exact along rows and
-// columns and at most 0.21 cell generous on a diagonal. A blocked cell gets 0.
-std::vector<double> clearanceInCells(std::span<const std::uint8_t> blocked, int rows, int cols);
-
-// Squared centre-to-centre distances, in cells, from every cell of a rows x cols grid to the nearest
-// blocked one (1e12 where none is); with `edge_blocks` the ring beyond the grid
-// counts as blocked. What clearanceInCells and the ground map's clearances are made of.
-std::vector<double> squaredDistancesToBlocked(std::span<const std::uint8_t> blocked, int rows, int cols,
-                                              bool edge_blocks);
-
 // The ranking score of a site (docs/analysis.md):
 //   min(clearance, 3 R) / ((1 + slope/max_slope) (1 + roughness/max_residual) (1 + distance/(4 R)))
 // with R the vehicle's radius (under the thesis's criteria, which have no vehicle, `resolution_m`):
