@@ -65,7 +65,7 @@ void writeSceneOutputs(const AnalyzeArgs& a, const Scene& scene, const GridAnaly
     if (toFile(a.json)) writeReportJson(files.open(a.json), scene, analysis, timing, a.scene);
     if (toFile(a.csv)) writeCellsCsv(files.open(a.csv), analysis);
     if (!a.overlay.empty() || !a.overlay_ppm.empty()) {
-        const Image overlay = makeOverlay(scene, analysis);
+        const Rgb8Image overlay = makeOverlay(scene, analysis);
         if (!a.overlay.empty()) files.add(a.overlay, overlayPng(overlay, a.overlay));
         if (!a.overlay_ppm.empty()) files.add(a.overlay_ppm, overlayPpm(overlay, a.overlay_ppm));
     }

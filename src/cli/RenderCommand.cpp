@@ -16,6 +16,8 @@
 #include "landsite/analysis/GridAnalysis.h"
 #include "landsite/core/Error.h"
 #include "landsite/core/Timing.h"
+#include "landsite/io/AtomicFile.h"
+#include "landsite/io/ImageCodec.h"
 #include "landsite/io/InputFile.h"
 #include "landsite/io/OutputSet.h"
 #include "landsite/io/PointCloudFile.h"
@@ -24,7 +26,6 @@
 #include "landsite/render/Camera.h"
 #include "landsite/render/Renderer.h"
 #include "landsite/render/Shaders.h"
-#include "landsite/report/Overlay.h"
 
 namespace landsite::cli {
 namespace {
@@ -146,10 +147,9 @@ void runRender(const RenderArgs& a) {
                     total / a.bench, worst);
     }
     if (a.output.empty()) return;
-    const std::vector<std::uint8_t> rgb = context.readRgb();
-    Image picture(width, height);
-    std::copy(rgb.begin(), rgb.end(), picture.rgb.begin());
-    writePng(picture, a.output, a.force);
+    // GL's rows as read, bottom first, encoded in that order: no flipped or widened copy.
+    const std::vector<std::uint8_t> rgb = context.readRgb(RowOrder::BottomFirst);
+    writeFileAtomically(a.output, encodePng(rgb.data(), width, height, 3, RowOrder::BottomFirst), a.force);
     if (a.bench <= 0)
         std::printf("wrote %s (%dx%d, %s view, %s colours, camera %s%s)\n", a.output.c_str(), width, height,
                     toString(view.mode), toString(view.color), formatPose(view.camera).c_str(),

@@ -161,7 +161,7 @@ void OffscreenContext::resize(int width, int height) {
 
 unsigned OffscreenContext::framebuffer() const { return draw_fbo_; }
 
-std::vector<std::uint8_t> OffscreenContext::readRgb() {
+std::vector<std::uint8_t> OffscreenContext::readRgb(RowOrder order) {
     bind();
     GLuint source = draw_fbo_;
     if (resolve_fbo_) {
@@ -177,10 +177,11 @@ std::vector<std::uint8_t> OffscreenContext::readRgb() {
     const std::size_t row = static_cast<std::size_t>(width_) * 3;
     std::vector<std::uint8_t> bottom_up(row * height_);
     glReadPixels(0, 0, width_, height_, GL_RGB, GL_UNSIGNED_BYTE, bottom_up.data());
+    glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
+    if (order == RowOrder::BottomFirst) return bottom_up;
     std::vector<std::uint8_t> top_down(bottom_up.size());
     for (int y = 0; y < height_; ++y)
         std::memcpy(&top_down[row * y], &bottom_up[row * (height_ - 1 - y)], row);
-    glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
     return top_down;
 }
 

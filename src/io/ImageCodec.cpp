@@ -48,14 +48,20 @@ DecodedImage decodeImageFile(const std::filesystem::path& path) {
     return decodeImage(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size(), path.string());
 }
 
-std::string encodePng(const std::uint8_t* pixels, int width, int height, int channels) {
+std::string encodePng(const std::uint8_t* pixels, int width, int height, int channels, RowOrder order) {
     if (pixels == nullptr || width <= 0 || height <= 0 || channels < 1 || channels > 4)
         throw InputError("a PNG needs pixels, a size and 1 to 4 channels");
     std::string out;
     auto append = [](void* context, void* data, int size) {
         static_cast<std::string*>(context)->append(static_cast<const char*>(data), static_cast<std::size_t>(size));
     };
-    if (!stbi_write_png_to_func(append, &out, width, height, channels, pixels, width * channels))
+    // stb_image_write walks rows by a signed stride: from the last row backwards reads a bottom-first
+    // buffer top first, without a flipped copy.
+    const int stride = width * channels;
+    const std::uint8_t* first = pixels;
+    if (order == RowOrder::BottomFirst) first += static_cast<std::size_t>(height - 1) * stride;
+    if (!stbi_write_png_to_func(append, &out, width, height, channels, first,
+                                order == RowOrder::BottomFirst ? -stride : stride))
         throw InputError("the image could not be encoded as PNG");
     return out;
 }

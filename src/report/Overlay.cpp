@@ -15,31 +15,15 @@
 namespace landsite {
 namespace {
 
-cv::Mat toMat(const Image& image) {
-    const std::vector<std::uint8_t> rgb8 = image.toRgb8();
-    cv::Mat rgb(image.height, image.width, CV_8UC3, const_cast<std::uint8_t*>(rgb8.data()));
-    cv::Mat bgr;
-    cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);  // copies, so rgb8 may go
-    return bgr;
-}
-
-Image fromMat(const cv::Mat& bgr) {
-    cv::Mat rgb;
-    cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
-    Image out(rgb.cols, rgb.rows, 255);
-    for (int r = 0; r < rgb.rows; ++r) {
-        const std::uint8_t* row = rgb.ptr<std::uint8_t>(r);
-        for (int k = 0; k < rgb.cols * 3; ++k) out.rgb[static_cast<std::size_t>(r) * rgb.cols * 3 + k] = row[k];
-    }
-    return out;
-}
-
 }  // namespace
 
-Image makeOverlay(const Scene& scene, const GridAnalysis& analysis, const OverlayStyle& style) {
+Rgb8Image makeOverlay(const Scene& scene, const GridAnalysis& analysis, const OverlayStyle& style) {
     if (scene.image.empty()) throw InputError("the scene has no image to draw the overlay on");
-    cv::Mat canvas = toMat(scene.image);
-    const cv::Scalar blue(255, 0, 0);  // BGR
+    // One conversion to 8 bits, drawn on in place (the colours below are RGB: nothing goes
+    // through OpenCV's BGR files), then encoded as it is.
+    Rgb8Image out{scene.image.width, scene.image.height, scene.image.toRgb8()};
+    cv::Mat canvas(out.height, out.width, CV_8UC3, out.rgb.data());
+    const cv::Scalar blue(0, 0, 255);
     if (style.box_safe) {
         for (const CellResult& cell : analysis.cells) {
             if (cell.verdict != Verdict::Safe) continue;
@@ -50,7 +34,7 @@ Image makeOverlay(const Scene& scene, const GridAnalysis& analysis, const Overla
         }
     }
     const int marked = std::min<int>(style.top_sites, static_cast<int>(analysis.sites.size()));
-    const cv::Scalar marker(0, 215, 255);  // amber: visible on grass, wood and on the blue boxes
+    const cv::Scalar marker(255, 215, 0);  // amber: visible on grass, wood and on the blue boxes
     const double font_scale = std::max(0.4, canvas.cols / 1600.0);
     for (int k = 0; k < marked; ++k) {
         const LandingSite& site = analysis.sites[k];
@@ -73,28 +57,26 @@ Image makeOverlay(const Scene& scene, const GridAnalysis& analysis, const Overla
         cv::putText(canvas, label, a, cv::FONT_HERSHEY_SIMPLEX, font_scale, cv::Scalar(0, 0, 0), 3, cv::LINE_AA);
         cv::putText(canvas, label, a, cv::FONT_HERSHEY_SIMPLEX, font_scale, marker, 1, cv::LINE_AA);
     }
-    return fromMat(canvas);
+    return out;
 }
 
-std::string overlayPng(const Image& image, const std::string& name) {
+std::string overlayPng(const Rgb8Image& image, const std::string& name) {
     if (image.empty()) throw InputError(name + ": nothing to write (empty image)");
-    const std::vector<std::uint8_t> rgb8 = image.toRgb8();
-    return encodePng(rgb8.data(), image.width, image.height, 3);
+    return encodePng(image.rgb.data(), image.width, image.height, 3);
 }
 
-std::string overlayPpm(const Image& image, const std::string& name) {
+std::string overlayPpm(const Rgb8Image& image, const std::string& name) {
     if (image.empty()) throw InputError(name + ": nothing to write (empty image)");
-    const std::vector<std::uint8_t> rgb8 = image.toRgb8();
     std::string bytes = "P6\n" + std::to_string(image.width) + " " + std::to_string(image.height) + "\n255\n";
-    bytes.append(reinterpret_cast<const char*>(rgb8.data()), rgb8.size());
+    bytes.append(reinterpret_cast<const char*>(image.rgb.data()), image.rgb.size());
     return bytes;
 }
 
-void writePng(const Image& image, const std::filesystem::path& path, bool overwrite) {
+void writePng(const Rgb8Image& image, const std::filesystem::path& path, bool overwrite) {
     writeFileAtomically(path, overlayPng(image, path.string()), overwrite);
 }
 
-void writePpm(const Image& image, const std::filesystem::path& path, bool overwrite) {
+void writePpm(const Rgb8Image& image, const std::filesystem::path& path, bool overwrite) {
     writeFileAtomically(path, overlayPpm(image, path.string()), overwrite);
 }
 

@@ -63,6 +63,27 @@ TEST(OffscreenContext, ResizeChangesTheReadBackSize) {
     EXPECT_EQ(rgb[rgb.size() - 2], 255);
 }
 
+TEST(OffscreenContext, ReadsRowsTopFirstOrAsGlHoldsThem) {
+    MAKE_CONTEXT_OR_SKIP(context, 4, 6, 0);
+    // Red over the bottom two rows of GL's framebuffer (y from the bottom), black above.
+    glClearColor(0, 0, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(0, 0, 4, 2);
+    glClearColor(1, 0, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
+    const std::size_t row = 4 * 3;
+    const std::vector<std::uint8_t> top = context->readRgb();
+    const std::vector<std::uint8_t> bottom = context->readRgb(RowOrder::BottomFirst);
+    ASSERT_EQ(top.size(), 6 * row);
+    ASSERT_EQ(bottom.size(), 6 * row);
+    EXPECT_EQ(top[0], 0) << "the picture's top row is black";
+    EXPECT_EQ(top[5 * row], 255) << "its last row red";
+    EXPECT_EQ(bottom[0], 255) << "GL's first row is the bottom one";
+    EXPECT_EQ(bottom[5 * row], 0);
+}
+
 TEST(OffscreenContext, TwoContextsLiveSideBySide) {
     MAKE_CONTEXT_OR_SKIP(a, 4, 4, 0);
     MAKE_CONTEXT_OR_SKIP(b, 4, 4, 0);

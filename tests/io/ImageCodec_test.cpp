@@ -1,6 +1,7 @@
 // PNG out and images in through stb, checked against OpenCV's own codecs (which the tests may load).
 #include "landsite/io/ImageCodec.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <vector>
@@ -35,6 +36,19 @@ TEST(ImageCodec, PngRoundTripsAndOpenCvReadsIt) {
         // OpenCV's order is BGR: the first pixel's red is its third sample.
         EXPECT_EQ(theirs.data[channels == 3 ? 2 : 0], px[0]);
     }
+}
+
+TEST(ImageCodec, ABottomFirstBufferIsEncodedTopFirst) {
+    // 3 channels, 6 x 9: rows of odd length and every filter stb_image_write tries.
+    const int w = 6, h = 9, row = w * 3;
+    const std::vector<std::uint8_t> top_first = ramp(w, h, 3);
+    std::vector<std::uint8_t> bottom_first(top_first.size());
+    for (int y = 0; y < h; ++y)
+        std::copy_n(top_first.begin() + y * row, row, bottom_first.begin() + (h - 1 - y) * row);
+    const std::string png = encodePng(bottom_first.data(), w, h, 3, RowOrder::BottomFirst);
+    EXPECT_EQ(png, encodePng(top_first.data(), w, h, 3)) << "the same file either way";
+    const DecodedImage back = decodeImage(reinterpret_cast<const std::uint8_t*>(png.data()), png.size(), "png");
+    EXPECT_EQ(back.bytes, top_first);
 }
 
 TEST(ImageCodec, SixteenBitPngsKeepTheirDepth) {

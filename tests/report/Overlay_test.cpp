@@ -34,14 +34,14 @@ struct Fixture {
     }
 };
 
-std::array<int, 3> rgbAt(const Image& im, int row, int col) {
-    const auto k = im.sampleIndex(row, col);
+std::array<int, 3> rgbAt(const Rgb8Image& im, int row, int col) {
+    const auto k = (static_cast<std::size_t>(row) * im.width + col) * 3;
     return {im.rgb[k], im.rgb[k + 1], im.rgb[k + 2]};
 }
 
 TEST(Overlay, BoxesSafeCellsInBlueAndLeavesUnsafeOnesAlone) {
     Fixture f;
-    const Image out = makeOverlay(f.scene, f.analysis, {.top_sites = 0});
+    const Rgb8Image out = makeOverlay(f.scene, f.analysis, {.top_sites = 0});
     ASSERT_EQ(out.width, 30);
     // The box of safe cell (0, 0) runs along row 1 from column 1 to 8.
     EXPECT_EQ(rgbAt(out, 1, 4), (std::array<int, 3>{0, 0, 255}));
@@ -58,7 +58,7 @@ TEST(Overlay, MarksTheTopSite) {
     site.rank = site.row = site.col = 1;
     site.centroid = {0, 0, 2};
     f.analysis.sites.push_back(site);
-    const Image out = makeOverlay(f.scene, f.analysis);
+    const Rgb8Image out = makeOverlay(f.scene, f.analysis);
     // The site's marker is a cross at the centre of cell (1, 1), in amber.
     const auto centre = rgbAt(out, 15, 15);
     EXPECT_GT(centre[0], 200);
@@ -83,7 +83,7 @@ TEST(Overlay, DrawsTheVehiclesDiscAsTheCameraSeesIt) {
     site.row = site.col = 1;
     site.centroid = {0, 0, 4};
     f.analysis.sites.push_back(site);
-    const Image out = makeOverlay(f.scene, f.analysis, {.box_safe = false});
+    const Rgb8Image out = makeOverlay(f.scene, f.analysis, {.box_safe = false});
     auto amber = [](std::array<int, 3> c) { return c[0] > 150 && c[1] > 100 && c[2] < 100; };
     // The circle passes 5 px right of and below the centre, not 9 px.
     EXPECT_TRUE(amber(rgbAt(out, 14, 19)) || amber(rgbAt(out, 15, 19)) || amber(rgbAt(out, 14, 20)));
@@ -98,7 +98,7 @@ TEST(Overlay, PngWritesThroughARenameAndRefusesToOverwrite) {
     fs::remove_all(dir);
     fs::create_directories(dir);
     const fs::path png = dir / "overlay.png";
-    const Image out = makeOverlay(f.scene, f.analysis);
+    const Rgb8Image out = makeOverlay(f.scene, f.analysis);
     writePng(out, png, false);
     const cv::Mat back = cv::imread(png.string(), cv::IMREAD_COLOR);
     ASSERT_EQ(back.cols, 30);

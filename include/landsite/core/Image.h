@@ -24,4 +24,16 @@ struct Image {
     std::vector<std::uint8_t> toRgb8() const;
 };
 
+// An 8-bit interleaved RGB picture, top row first: what is drawn on (the overlay) and encoded.
+struct Rgb8Image {
+    int width = 0;
+    int height = 0;
+    std::vector<std::uint8_t> rgb;  // width * height * 3 bytes
+
+    bool empty() const { return width <= 0 || height <= 0; }
+};
+
+// The order of a buffer's rows: images run top first, OpenGL's glReadPixels bottom first.
+enum class RowOrder { TopFirst, BottomFirst };
+
 }  // namespace landsite

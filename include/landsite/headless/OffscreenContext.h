@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "landsite/core/Error.h"
+#include "landsite/core/Image.h"
 
 namespace landsite {
 
@@ -37,8 +38,9 @@ public:
     int height() const { return height_; }
     unsigned framebuffer() const;  // the GL name of the framebuffer to draw into
 
-    // Waits for the GL and reads the picture back as 8-bit RGB, top row first (as a PNG).
-    std::vector<std::uint8_t> readRgb();
+    // Waits for the GL and reads the picture back as 8-bit RGB, top row first (as a PNG) or, with
+    // BottomFirst, as GL holds it, for an encoder that takes that order (no flipped copy).
+    std::vector<std::uint8_t> readRgb(RowOrder order = RowOrder::TopFirst);
     std::string glRenderer() const;  // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
 
 private:

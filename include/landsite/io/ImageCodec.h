@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "landsite/core/Image.h"
+
 namespace landsite {
 
 // A decoded image, row-major, channels interleaved in file order (grey, grey+alpha, RGB, RGBA).
@@ -26,7 +28,9 @@ DecodedImage decodeImage(const std::uint8_t* data, std::size_t size, const std::
 // The same for a file. Throws InputError for a missing file, a folder, or bytes that do not decode.
 DecodedImage decodeImageFile(const std::filesystem::path& path);
 
-// PNG bytes of 8-bit samples, `channels` (1 to 4) interleaved, rows top first. Throws InputError.
-std::string encodePng(const std::uint8_t* pixels, int width, int height, int channels);
+// PNG bytes of 8-bit samples, `channels` (1 to 4) interleaved, rows in `order` (a GL read-back
+// is encoded as it is, never flipped first). Throws InputError.
+std::string encodePng(const std::uint8_t* pixels, int width, int height, int channels,
+                      RowOrder order = RowOrder::TopFirst);
 
 }  // namespace landsite

@@ -16,15 +16,15 @@ struct OverlayStyle {
 };
 
 // An 8-bit copy of the scene's image with the analysis drawn on it.
-Image makeOverlay(const Scene& scene, const GridAnalysis& analysis, const OverlayStyle& style = {});
+Rgb8Image makeOverlay(const Scene& scene, const GridAnalysis& analysis, const OverlayStyle& style = {});
 
 // An 8-bit image as PNG bytes, and as a plain binary PPM (the thesis's Overlay.ppm). Throw
 // InputError naming `name` for an empty image.
-std::string overlayPng(const Image& image, const std::string& name);
-std::string overlayPpm(const Image& image, const std::string& name);
+std::string overlayPng(const Rgb8Image& image, const std::string& name);
+std::string overlayPpm(const Rgb8Image& image, const std::string& name);
 
 // Either of those written through an OutputSet of one file (io/OutputSet.h).
-void writePng(const Image& image, const std::filesystem::path& path, bool overwrite);
-void writePpm(const Image& image, const std::filesystem::path& path, bool overwrite);
+void writePng(const Rgb8Image& image, const std::filesystem::path& path, bool overwrite);
+void writePpm(const Rgb8Image& image, const std::filesystem::path& path, bool overwrite);
 
 }  // namespace landsite
