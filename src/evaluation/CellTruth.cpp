@@ -36,23 +36,6 @@ bool cellWhollyOn(const GroundTruth& t, const GridBinning::PixelBounds& b, int i
     return true;
 }
 
-bool cellInside(const GroundTruth& t, const GridBinning::PixelBounds& b, const ClearArea& area) {
-    for (int i = b.y0; i < b.y1; ++i)
-        for (int j = b.x0; j < b.x1; ++j) {
-            if (t.object_ids[t.index(i, j)] != 0) return false;
-            const Eigen::Vector3d p = t.point(i, j);
-            if (!area.contains(p.x(), p.y())) return false;
-        }
-    return true;
-}
-
-bool cellAllHole(const GroundTruth& t, const GridBinning::PixelBounds& b) {
-    for (int i = b.y0; i < b.y1; ++i)
-        for (int j = b.x0; j < b.x1; ++j)
-            if (t.label(i, j) != SurfaceLabel::Hole) return false;
-    return true;
-}
-
 bool holdsAnEdge(const Scene& scene, const GroundTruth& t, std::span<const std::uint32_t> point_indices,
                  double distance_m, double step_m) {
     const double f = t.camera.focal_px;

@@ -44,13 +44,6 @@ constexpr std::uint8_t kViridis[256][3] = {
 
 }  // namespace
 
-void viridisEntry(int k, std::uint8_t rgb[3]) {
-    k = std::clamp(k, 0, 255);
-    rgb[0] = kViridis[k][0];
-    rgb[1] = kViridis[k][1];
-    rgb[2] = kViridis[k][2];
-}
-
 Rgba viridis(double t) {
     if (!(t >= 0.0)) t = 0.0;  // NaN too
     if (t > 1.0) t = 1.0;

@@ -72,12 +72,4 @@ std::string overlayPpm(const Rgb8Image& image, const std::string& name) {
     return bytes;
 }
 
-void writePng(const Rgb8Image& image, const std::filesystem::path& path, bool overwrite) {
-    writeFileAtomically(path, overlayPng(image, path.string()), overwrite);
-}
-
-void writePpm(const Rgb8Image& image, const std::filesystem::path& path, bool overwrite) {
-    writeFileAtomically(path, overlayPpm(image, path.string()), overwrite);
-}
-
 }  // namespace landsite

@@ -270,12 +270,6 @@ void writeReportJson(std::ostream& out, const Scene& scene, const GridAnalysis& 
     out << (first ? "]," : "\n  ],") << rest.substr(1);  // rest without its "{"
 }
 
-std::string formatCellsCsv(const GridAnalysis& analysis) {
-    std::ostringstream out;
-    writeCellsCsv(out, analysis);
-    return out.str();
-}
-
 void writeCellsCsv(std::ostream& out, const GridAnalysis& analysis) {
     const std::streamsize precision = out.precision(9);
     out << "row,col,points,verdict,reasons,slope_deg,slope_sigma_deg,neighbor_deg,kurtosis,rms_m,"

@@ -13,10 +13,27 @@ namespace landsite::acceptance {
 inline double slopeOf(const Eigen::Vector3d& normal, const Eigen::Vector3d& up) { return slopeAgainstDeg(normal, up); }
 inline double angleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return lineAngleDeg(a, b); }
 
-using landsite::cellAllHole;
 using landsite::CellHazard;
-using landsite::cellInside;
 using landsite::cellWhollyOn;
+
+// Every pixel of the cell sees a ground point inside `area`.
+inline bool cellInside(const GroundTruth& t, const GridBinning::PixelBounds& b, const ClearArea& area) {
+    for (int i = b.y0; i < b.y1; ++i)
+        for (int j = b.x0; j < b.x1; ++j) {
+            if (t.object_ids[t.index(i, j)] != 0) return false;
+            const Eigen::Vector3d p = t.point(i, j);
+            if (!area.contains(p.x(), p.y())) return false;
+        }
+    return true;
+}
+
+// Every pixel of the cell is a hole.
+inline bool cellAllHole(const GroundTruth& t, const GridBinning::PixelBounds& b) {
+    for (int i = b.y0; i < b.y1; ++i)
+        for (int j = b.x0; j < b.x1; ++j)
+            if (t.label(i, j) != SurfaceLabel::Hole) return false;
+    return true;
+}
 
 // The truth under the points of cell (r, c) of `a`.
 inline CellHazard cellHazard(const Scene& scene, const GroundTruth& t, const GridAnalysis& a, int r, int c,

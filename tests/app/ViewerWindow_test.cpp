@@ -143,8 +143,8 @@ wait $pid
     const cv::Vec3d selected = centreColour(shots[2].get<std::string>());
     // Within a few levels of the renderer's colours: nothing is lit or blended over a plane seen
     // face on (sRGB levels: 0.16 * 255 = 41 and so on).
-    std::uint8_t low_end[3];
-    viridisEntry(0, low_end);  // the flat cell's slope (0.1 degrees) is at the bottom of the bar
+    const Rgba low = viridis(0.0);  // the flat cell's slope (0.1 degrees) is at the bottom of the bar
+    const double low_end[3] = {low.r * 255.0, low.g * 255.0, low.b * 255.0};
     const auto expect_colour = [](const cv::Vec3d& got, double r, double g, double b, const char* what) {
         EXPECT_NEAR(got[0], r, 12) << what << " " << got;
         EXPECT_NEAR(got[1], g, 12) << what << " " << got;

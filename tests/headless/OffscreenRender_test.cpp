@@ -244,11 +244,8 @@ TEST_F(OffscreenRender, ColorBarEndsHaveTheMapsEndColours) {
     const ColorBarPlacement place = placeColorBar(bar, w, h);
     ASSERT_TRUE(place.visible);
     const int x = place.x + (bar.bar_x0 + bar.bar_x1) / 2;
-    std::uint8_t top[3], bottom[3];
-    viridisEntry(255, top);
-    viridisEntry(0, bottom);
-    EXPECT_TRUE(near(pic.at(x, place.y + bar.bar_y0), {top[0], top[1], top[2]}, 1));
-    EXPECT_TRUE(near(pic.at(x, place.y + bar.bar_y1 - 1), {bottom[0], bottom[1], bottom[2]}, 1));
+    EXPECT_TRUE(near(pic.at(x, place.y + bar.bar_y0), toRgb8(viridis(1.0)), 1));
+    EXPECT_TRUE(near(pic.at(x, place.y + bar.bar_y1 - 1), toRgb8(viridis(0.0)), 1));
     // The limit's tick is white across the gradient.
     EXPECT_TRUE(near(pic.at(x, place.y + bar.threshold_y), {255, 255, 255}, 1));
 }

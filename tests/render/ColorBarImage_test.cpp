@@ -1,5 +1,7 @@
 #include "landsite/render/ColorBarImage.h"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 namespace landsite {
@@ -27,9 +29,15 @@ TEST(ColorBarImage, GradientEndsAreTheMapsEndColours) {
         const ColorBarImage bar = drawColorBar(slopeBar(), scale);
         ASSERT_GT(bar.bar_y1, bar.bar_y0);
         ASSERT_GT(bar.bar_x1, bar.bar_x0);
+        // The map's ends, its entries 255 and 0, in 8 bits.
+        const auto bits = [](const Rgba& c, std::uint8_t out[3]) {
+            out[0] = static_cast<std::uint8_t>(std::lround(c.r * 255));
+            out[1] = static_cast<std::uint8_t>(std::lround(c.g * 255));
+            out[2] = static_cast<std::uint8_t>(std::lround(c.b * 255));
+        };
         std::uint8_t top[3], bottom[3];
-        viridisEntry(255, top);
-        viridisEntry(0, bottom);
+        bits(viridis(1.0), top);
+        bits(viridis(0.0), bottom);
         const int x = (bar.bar_x0 + bar.bar_x1) / 2;
         expectPixel(bar.image, x, bar.bar_y0, top);
         expectPixel(bar.image, x, bar.bar_y1 - 1, bottom);

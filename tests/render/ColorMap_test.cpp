@@ -19,11 +19,10 @@ TEST(ColorMap, ViridisEndsAreMatplotlibsEndColours) {
     EXPECT_NEAR(hi.g * 255, 0xe7, 0.01);
     EXPECT_NEAR(hi.b * 255, 0x25, 0.01);
     // The middle of the map is its teal, #21918c (entry 128).
-    std::uint8_t mid[3];
-    viridisEntry(128, mid);
-    EXPECT_EQ(mid[0], 0x21);
-    EXPECT_EQ(mid[1], 0x91);
-    EXPECT_EQ(mid[2], 0x8c);
+    const Rgba mid = viridis(128 / 255.0);
+    EXPECT_NEAR(mid.r * 255, 0x21, 1e-4);
+    EXPECT_NEAR(mid.g * 255, 0x91, 1e-4);
+    EXPECT_NEAR(mid.b * 255, 0x8c, 1e-4);
 }
 
 TEST(ColorMap, ViridisClampsAndRejectsNaN) {
@@ -43,11 +42,10 @@ TEST(ColorMap, ViridisLightnessRisesMonotonically) {
 }
 
 TEST(ColorMap, ViridisInterpolatesBetweenEntries) {
-    std::uint8_t a[3], b[3];
-    viridisEntry(10, a);
-    viridisEntry(11, b);
+    const Rgba a = viridis(10 / 255.0), b = viridis(11 / 255.0);  // entries 10 and 11
+    EXPECT_NE(a.g, b.g);
     const Rgba half = viridis((10.5) / 255.0);
-    EXPECT_NEAR(half.g * 255, (a[1] + b[1]) / 2.0, 1e-3);
+    EXPECT_NEAR(half.g, (a.g + b.g) / 2.0, 1e-6);
 }
 
 TEST(ColorMap, VerdictColoursAreDistinctInLightnessAndHue) {

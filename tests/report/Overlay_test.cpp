@@ -7,6 +7,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "landsite/core/Error.h"
+#include "landsite/io/AtomicFile.h"
 
 namespace landsite {
 namespace {
@@ -92,22 +93,22 @@ TEST(Overlay, DrawsTheVehiclesDiscAsTheCameraSeesIt) {
     EXPECT_FALSE(amber(rgbAt(out, 24, 15)));
 }
 
-TEST(Overlay, PngWritesThroughARenameAndRefusesToOverwrite) {
+TEST(Overlay, PngAndPpmHoldTheDrawnPixels) {
     Fixture f;
     const fs::path dir = fs::temp_directory_path() / ("landsite-overlay-" + std::to_string(::getpid()));
     fs::remove_all(dir);
     fs::create_directories(dir);
     const fs::path png = dir / "overlay.png";
     const Rgb8Image out = makeOverlay(f.scene, f.analysis);
-    writePng(out, png, false);
+    writeFileAtomically(png, overlayPng(out, png.string()), false);
     const cv::Mat back = cv::imread(png.string(), cv::IMREAD_COLOR);
     ASSERT_EQ(back.cols, 30);
     const cv::Vec3b bgr = back.at<cv::Vec3b>(1, 4);
     EXPECT_EQ(bgr[0], 255);  // blue
     EXPECT_EQ(bgr[2], 0);
-    EXPECT_THROW(writePng(out, png, false), InputError);
-    EXPECT_NO_THROW(writePng(out, png, true));
-    writePpm(out, dir / "overlay.ppm", false);
+    EXPECT_THROW(writeFileAtomically(png, overlayPng(out, png.string()), false), InputError);
+    EXPECT_NO_THROW(writeFileAtomically(png, overlayPng(out, png.string()), true));
+    writeFileAtomically(dir / "overlay.ppm", overlayPpm(out, "overlay.ppm"), false);
     std::ifstream ppm(dir / "overlay.ppm", std::ios::binary);
     std::string magic;
     ppm >> magic;

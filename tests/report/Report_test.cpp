@@ -161,7 +161,9 @@ TEST(Report, TheStreamedReportIsTheWholeReportByteForByte) {
 }
 
 TEST(Report, CsvHasAHeaderAndOneLinePerCell) {
-    const std::string csv = formatCellsCsv(twoByTwo());
+    std::ostringstream written;
+    writeCellsCsv(written, twoByTwo());
+    const std::string csv = written.str();
     std::istringstream in(csv);
     std::string line;
     std::vector<std::string> lines;

@@ -57,7 +57,7 @@ TEST(StereoCalibration, MiddleburyWithExtraWhitespaceAndAnyKeyOrder) {
     EXPECT_DOUBLE_EQ(g.baseline, 0.176252);  // millimetres become metres
     // Z = baseline * f / (d + doffs): d = 30 px -> 176.252 * 1038.018 / 83.271 mm.
     EXPECT_NEAR(g.depth(30.0), 176.252 * 1038.018 / (30.0 + 53.271) / 1000.0, 1e-9);
-    EXPECT_NEAR(g.disparityAt(g.depth(30.0)), 30.0, 1e-9);
+    EXPECT_NEAR(g.f * g.baseline / g.depth(30.0) - (g.cx_right - g.cx_left), 30.0, 1e-9) << "and back";
     // Q agrees with the same formula: W = (d + doffs) / B, Z = f / W.
     cv::Mat p = (cv::Mat_<double>(4, 1) << 100, 200, 30, 1);
     cv::Mat q = c.Q * p;

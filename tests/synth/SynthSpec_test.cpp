@@ -1,6 +1,8 @@
 #include "landsite/synth/SynthSpec.h"
 
 #include <functional>
+#include <set>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -68,10 +70,12 @@ TEST(SynthSpec, SceneNamesRoundTrip) {
 TEST(SurfaceLabel, NamesAndNumbersAreFixed) {
     EXPECT_EQ(static_cast<int>(SurfaceLabel::None), 0);
     EXPECT_EQ(static_cast<int>(SurfaceLabel::Hole), 8);
-    for (int k = 0; k < kSurfaceLabelCount; ++k)
-        EXPECT_EQ(static_cast<int>(parseSurfaceLabel(toString(static_cast<SurfaceLabel>(k)))), k);
+    std::set<std::string> names;
+    for (int k = 0; k < kSurfaceLabelCount; ++k) names.insert(toString(static_cast<SurfaceLabel>(k)));
+    EXPECT_EQ(names.size(), static_cast<std::size_t>(kSurfaceLabelCount)) << "one name a label";
+    EXPECT_EQ(names.count("unknown"), 0u);
     EXPECT_STREQ(toString(SurfaceLabel::Barrel), "barrel");
-    EXPECT_THROW(parseSurfaceLabel("tree"), InputError);
+    EXPECT_STREQ(toString(static_cast<SurfaceLabel>(kSurfaceLabelCount)), "unknown");
 }
 
 }  // namespace

@@ -27,10 +27,6 @@ double heightAboveTrueGround(const GroundTruth& truth, const Eigen::Vector3d& po
 
 // Every pixel of the cell sees object `id` through a face with normal `face` (no hole either).
 bool cellWhollyOn(const GroundTruth& truth, const GridBinning::PixelBounds& cell, int id, const Eigen::Vector3d& face);
-// Every pixel of the cell sees a ground point inside `area`.
-bool cellInside(const GroundTruth& truth, const GridBinning::PixelBounds& cell, const ClearArea& area);
-// Every pixel of the cell is a hole.
-bool cellAllHole(const GroundTruth& truth, const GridBinning::PixelBounds& cell);
 
 // The truth of a cell over the pixels that gave it points: what the analysis could have seen.
 struct CellHazard {

@@ -10,10 +10,9 @@ struct Rgba {
     friend bool operator==(const Rgba&, const Rgba&) = default;
 };
 
-// Matplotlib's viridis, its 256 entries, t clamped to [0, 1] and interpolated between entries.
+// Matplotlib's viridis, its 256 entries, t clamped to [0, 1] and interpolated between entries
+// (t = k / 255 is entry k exactly).
 Rgba viridis(double t);
-// Entry k (0..255) exactly as the table holds it, 8 bits per channel.
-void viridisEntry(int k, std::uint8_t rgb[3]);
 
 // Threshold mode (F3), as the thesis's green and red, with grey for cells it could not judge.
 inline constexpr Rgba kSafeColor{0.16f, 0.74f, 0.30f, 1.0f};

@@ -23,8 +23,4 @@ Rgb8Image makeOverlay(const Scene& scene, const GridAnalysis& analysis, const Ov
 std::string overlayPng(const Rgb8Image& image, const std::string& name);
 std::string overlayPpm(const Rgb8Image& image, const std::string& name);
 
-// Either of those written through an OutputSet of one file (io/OutputSet.h).
-void writePng(const Rgb8Image& image, const std::filesystem::path& path, bool overwrite);
-void writePpm(const Rgb8Image& image, const std::filesystem::path& path, bool overwrite);
-
 }  // namespace landsite

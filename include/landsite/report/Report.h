@@ -32,7 +32,6 @@ void writeReportJson(std::ostream& out, const Scene& scene, const GridAnalysis& 
 std::string formatJson(const nlohmann::json& value);
 
 // One line per cell, row-major, with a header line; empty fields where a cell has no plane.
-std::string formatCellsCsv(const GridAnalysis& analysis);
 void writeCellsCsv(std::ostream& out, const GridAnalysis& analysis);
 
 // The ground found, for a person: "camera 2.44 m above it, tilted 0.0 deg, 92 % of the points on

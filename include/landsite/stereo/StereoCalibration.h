@@ -30,8 +30,6 @@ struct RectifiedGeometry {
 
     // Depth in metres of a point whose columns differ by `disparity` = x_left - x_right pixels.
     double depth(double disparity) const { return f * baseline / (disparity + cx_right - cx_left); }
-    // The disparity that a point at depth z (metres) has.
-    double disparityAt(double z) const { return f * baseline / z - (cx_right - cx_left); }
 };
 
 struct StereoCalibration {

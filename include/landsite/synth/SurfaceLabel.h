@@ -19,7 +19,6 @@ enum class SurfaceLabel : std::uint8_t {
 };
 inline constexpr int kSurfaceLabelCount = 9;
 
-const char* toString(SurfaceLabel label);
-SurfaceLabel parseSurfaceLabel(const std::string& text);  // throws InputError
+const char* toString(SurfaceLabel label);  // the label image's legend in the truth file
 
 }  // namespace landsite
