@@ -11,8 +11,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
+#include "PixelTest.h"
 #include "common/SkipOrFail.h"
-
 #include "common/TempFolder.h"
 
 #include "landsite/analysis/GridAnalysis.h"
@@ -27,24 +27,10 @@
 namespace landsite {
 namespace {
 
-struct Rgb8 {
-    int r, g, b;
-};
-
-class Picture {
-public:
-    Picture(std::vector<std::uint8_t> rgb, int width, int height)
-        : rgb_(std::move(rgb)), width_(width), height_(height) {}
-    Rgb8 at(int x, int y) const {
-        const std::size_t k = (static_cast<std::size_t>(y) * width_ + x) * 3;
-        return {rgb_[k], rgb_[k + 1], rgb_[k + 2]};
-    }
-    const std::vector<std::uint8_t>& bytes() const { return rgb_; }
-
-private:
-    std::vector<std::uint8_t> rgb_;
-    int width_, height_;
-};
+using test::near;
+using test::Picture;
+using test::Rgb8;
+using test::toRgb8;
 
 // What the 2D shader gives for an image colour tinted by `tint` at `strength` (8-bit).
 Rgb8 blend(Rgb8 image, const Rgba& tint, float strength) {
@@ -52,20 +38,6 @@ Rgb8 blend(Rgb8 image, const Rgba& tint, float strength) {
         return static_cast<int>(std::lround((v / 255.0f * (1 - strength) + t * strength) * 255.0f));
     };
     return {mix(image.r, tint.r), mix(image.g, tint.g), mix(image.b, tint.b)};
-}
-
-Rgb8 toRgb8(const Rgba& c) {
-    return {static_cast<int>(std::lround(c.r * 255)), static_cast<int>(std::lround(c.g * 255)),
-            static_cast<int>(std::lround(c.b * 255))};
-}
-
-::testing::AssertionResult near(Rgb8 got, Rgb8 want, int tolerance) {
-    if (std::abs(got.r - want.r) <= tolerance && std::abs(got.g - want.g) <= tolerance &&
-        std::abs(got.b - want.b) <= tolerance)
-        return ::testing::AssertionSuccess();
-    return ::testing::AssertionFailure() << "got (" << got.r << "," << got.g << "," << got.b
-                                         << "), want (" << want.r << "," << want.g << ","
-                                         << want.b << ") within " << tolerance;
 }
 
 // The scene of the pixel tests: a 160 x 120 pinhole view (f = 160 px) of ground 3 m away, flat in
@@ -115,14 +87,11 @@ AnalysisOptions foldOptions() {
 
 // One context and renderer per test; skips when the machine has no EGL at all. The renderer has
 // the built-in shaders, as an installed landsite does: no test here needs shaders/ at run time.
-class OffscreenRender : public ::testing::Test {
+class OffscreenRender : public test::PassTest {
 protected:
     void SetUp() override {
-        try {
-            context_ = std::make_unique<OffscreenContext>(OffscreenOptions{kW, kH, 0});
-        } catch (const EglUnavailable& e) {
-            LANDSITE_SKIP_OR_FAIL("no EGL on this machine: " << e.what());
-        }
+        PassTest::SetUp();  // a kW x kH context
+        if (IsSkipped() || HasFatalFailure()) return;
         renderer_ = std::make_unique<Renderer>();
     }
 
@@ -132,7 +101,6 @@ protected:
         return Picture(context_->readRgb(), width, height);
     }
 
-    std::unique_ptr<OffscreenContext> context_;
     std::unique_ptr<Renderer> renderer_;
 };
 
