@@ -21,16 +21,21 @@ add_custom_command(
 add_library(landsite_render STATIC
   BitmapFont.cpp
   Camera.cpp
+  CellPicking.cpp
   ColorBarImage.cpp
   ColorMap.cpp
+  QuadGeometry.cpp
   RankLabel.cpp
   Renderer.cpp
+  RingGeometry.cpp
   SceneBuffers.cpp
   ShaderProgram.cpp
   Shaders.cpp
   ${LANDSITE_SHADER_TABLE}
   ViewModel.cpp
-  ViewState.cpp)
+  ViewState.cpp
+  ViewTransforms.cpp
+  WindowGeometry.cpp)
 target_include_directories(landsite_render PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(landsite_render PUBLIC landsite_core PkgConfig::EPOXY)
 if(TARGET glm::glm)

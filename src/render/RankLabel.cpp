@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <string_view>
+#include <vector>
 
 namespace landsite {
 namespace {
@@ -19,6 +20,17 @@ RgbaImage drawRankLabel(int rank, const Rgba& color, int scale) {
     drawText(image, (kPanelWidth - kGlyphWidth) / 2 * s, (kPanelHeight - kGlyphHeight) / 2 * s,
              std::string_view(&glyph, 1), color, s);
     return image;
+}
+
+RgbaImage rankLabelAtlas(int scale) {
+    std::vector<RgbaImage> labels;
+    for (int k = 0; k < kTopPickCount; ++k) labels.push_back(drawRankLabel(k + 1, kPickColors[k], scale));
+    const int label_width = labels[0].width, label_height = labels[0].height;
+    RgbaImage atlas(label_width * kTopPickCount, label_height);
+    for (int k = 0; k < kTopPickCount; ++k)
+        for (int y = 0; y < label_height; ++y)
+            std::copy(labels[k].at(0, y), labels[k].at(0, y) + 4 * label_width, atlas.at(k * label_width, y));
+    return atlas;
 }
 
 int rankLabelScale(int width, int height) { return height >= 700 && width >= 500 ? 4 : 2; }

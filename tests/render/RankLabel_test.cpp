@@ -1,5 +1,6 @@
 #include "landsite/render/RankLabel.h"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <vector>
@@ -79,6 +80,21 @@ TEST(RankLabel, StaysInsideTheViewport) {
     EXPECT_FALSE(placeRankLabel({}, 18, 22, 400, 300).has_value());
     EXPECT_EQ(rankLabelScale(640, 480), 2);
     EXPECT_EQ(rankLabelScale(1400, 860), 4);
+}
+
+TEST(RankLabel, TheAtlasHoldsEachRanksLabelInItsMedalColourSideBySide) {
+    const RgbaImage atlas = rankLabelAtlas(2);
+    const RgbaImage first = drawRankLabel(1, kPickColors[0], 2);
+    ASSERT_EQ(atlas.width, kTopPickCount * first.width);
+    ASSERT_EQ(atlas.height, first.height);
+    for (int k = 0; k < kTopPickCount; ++k) {
+        const RgbaImage label = drawRankLabel(k + 1, kPickColors[k], 2);
+        int differ = 0;
+        for (int y = 0; y < label.height; ++y)
+            for (int x = 0; x < label.width; ++x)
+                differ += !std::equal(label.at(x, y), label.at(x, y) + 4, atlas.at(k * label.width + x, y));
+        EXPECT_EQ(differ, 0) << "rank " << k + 1;
+    }
 }
 
 }  // namespace

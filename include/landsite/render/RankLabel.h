@@ -16,6 +16,10 @@ struct WindowPoint {
 // pixels, each a scale x scale block, the digit centred on it.
 RgbaImage drawRankLabel(int rank, const Rgba& color, int scale);
 
+// The labels of ranks 1..kTopPickCount in their medal colours (kPickColors) side by side in one
+// image, each drawRankLabel's size: what the renderer keeps as one texture.
+RgbaImage rankLabelAtlas(int scale);
+
 // The labels' scale for a viewport: twice the colour bar's, so a digit reads at a glance.
 int rankLabelScale(int width, int height);
 
