@@ -23,9 +23,11 @@ add_library(landsite_render STATIC
   Camera.cpp
   CellPicking.cpp
   ColorBarImage.cpp
+  ColorBarPass.cpp
   ColorMap.cpp
   QuadGeometry.cpp
   RankLabel.cpp
+  RankLabelPass.cpp
   Renderer.cpp
   RingGeometry.cpp
   SceneBuffers.cpp
@@ -34,8 +36,10 @@ add_library(landsite_render STATIC
   ${LANDSITE_SHADER_TABLE}
   ViewModel.cpp
   ViewState.cpp
+  VertexStream.cpp
   ViewTransforms.cpp
-  WindowGeometry.cpp)
+  WindowGeometry.cpp
+  WindowTexturePass.cpp)
 target_include_directories(landsite_render PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(landsite_render PUBLIC landsite_core PkgConfig::EPOXY)
 if(TARGET glm::glm)

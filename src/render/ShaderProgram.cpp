@@ -54,6 +54,14 @@ ShaderSource loadShader(std::string_view name, const std::optional<std::filesyst
     return {std::string(name) + " (built in)", std::string(*text)};
 }
 
+ShaderProgram loadProgram(std::string_view vertex, std::string_view fragment,
+                          const std::optional<std::filesystem::path>& dir) {
+    // The vertex shader is loaded first: the order in which a call's arguments are evaluated is
+    // unspecified, and a folder lacking both files should get the same error every time.
+    const ShaderSource vertex_source = loadShader(vertex, dir);
+    return ShaderProgram(vertex_source, loadShader(fragment, dir));
+}
+
 ShaderProgram::ShaderProgram(const ShaderSource& vertex, const ShaderSource& fragment) {
     const GLuint vs = compile(GL_VERTEX_SHADER, vertex);
     GLuint fs = 0;

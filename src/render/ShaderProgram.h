@@ -39,4 +39,8 @@ private:
     GLuint program_ = 0;
 };
 
+// The program of shaders/<vertex> and shaders/<fragment>, each as loadShader finds it.
+ShaderProgram loadProgram(std::string_view vertex, std::string_view fragment,
+                          const std::optional<std::filesystem::path>& dir);
+
 }  // namespace landsite
