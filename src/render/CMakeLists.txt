@@ -22,9 +22,11 @@ add_library(landsite_render STATIC
   BitmapFont.cpp
   Camera.cpp
   CellPicking.cpp
+  CellQuadPass.cpp
   ColorBarImage.cpp
   ColorBarPass.cpp
   ColorMap.cpp
+  PointPass.cpp
   QuadGeometry.cpp
   RankLabel.cpp
   RankLabelPass.cpp

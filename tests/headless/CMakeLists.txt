@@ -3,9 +3,11 @@
 # renderer's passes at a time (private headers in src/render); OffscreenRender_test draws whole views.
 landsite_add_test(landsite_headless_tests
   SOURCES
+    CellQuadPass_test.cpp
     ColorBarPass_test.cpp
     OffscreenContext_test.cpp
     OffscreenRender_test.cpp
+    PointPass_test.cpp
     RankLabelPass_test.cpp
     VertexStream_test.cpp
     WindowTexturePass_test.cpp

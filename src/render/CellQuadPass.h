@@ -1,0 +1,42 @@
+#pragma once
+// The cells drawn as quads: each cell's patch of the image with its tint (the 2D view) and the
+// cells' planes (3D), in colour or as cell ids (QuadGeometry builds the vertices). Private to the
+// renderer; needs the GL context it was made in.
+#include <filesystem>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include <epoxy/gl.h>
+#include <glm/glm.hpp>
+
+#include "PassOutput.h"
+#include "QuadGeometry.h"
+#include "SceneBuffers.h"
+#include "ShaderProgram.h"
+#include "VertexStream.h"
+
+namespace landsite {
+
+class CellQuadPass {
+public:
+    // Compiles shaders/cell.vert with cell2d.frag, plane.frag and id.frag.
+    explicit CellQuadPass(const std::optional<std::filesystem::path>& shader_dir);
+
+    // The 2D view's image and tinted cells (buildImageQuads); `mvp` maps window pixels to clip space.
+    void drawImage(const ViewModel& model, const ViewState& view, const ImagePlacement& image,
+                   const SceneBuffers& scene, const glm::mat4& mvp, PassOutput output);
+    // The planes of the cells `which` (buildPlaneQuads), seen from `pose` through `mvp`.
+    void drawPlanes(const ViewModel& model, std::span<const CellResult> cells, std::span<const int> which,
+                    bool show_selection, const CameraPose& pose, const SceneBuffers& scene, const glm::mat4& mvp,
+                    PassOutput output);
+
+private:
+    void drawQuads(const ShaderProgram& program, const glm::mat4& mvp, const SceneBuffers& scene);
+
+    ShaderProgram image_program_, plane_program_, id_program_;
+    VertexStream stream_;
+    std::vector<QuadVertex> quads_;  // scratch, rebuilt each frame
+};
+
+}  // namespace landsite
