@@ -32,6 +32,7 @@ add_library(landsite_render STATIC
   RankLabelPass.cpp
   Renderer.cpp
   RingGeometry.cpp
+  RingPass.cpp
   SceneBuffers.cpp
   ShaderProgram.cpp
   Shaders.cpp

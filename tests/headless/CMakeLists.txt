@@ -9,6 +9,7 @@ landsite_add_test(landsite_headless_tests
     OffscreenRender_test.cpp
     PointPass_test.cpp
     RankLabelPass_test.cpp
+    RingPass_test.cpp
     VertexStream_test.cpp
     WindowTexturePass_test.cpp
   LIBS landsite_headless landsite_render landsite_analysis)
