@@ -26,6 +26,7 @@ add_library(landsite_render STATIC
   ColorBarImage.cpp
   ColorBarPass.cpp
   ColorMap.cpp
+  PickTarget.cpp
   PointPass.cpp
   QuadGeometry.cpp
   RankLabel.cpp

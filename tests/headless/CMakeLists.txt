@@ -7,6 +7,7 @@ landsite_add_test(landsite_headless_tests
     ColorBarPass_test.cpp
     OffscreenContext_test.cpp
     OffscreenRender_test.cpp
+    PickTarget_test.cpp
     PointPass_test.cpp
     RankLabelPass_test.cpp
     RingPass_test.cpp
