@@ -18,6 +18,11 @@ add_custom_command(
   COMMENT "Compiling shaders/ into the renderer"
   VERBATIM)
 
+# Renderer.cpp orchestrates the GL passes, one file per thing drawn (CellQuadPass, PointPass,
+# RingPass, RankLabelPass, ColorBarPass, WindowTexturePass) and picking's PickTarget; the
+# vertices they draw come from GL-free files (QuadGeometry, RingGeometry, WindowGeometry,
+# ViewTransforms, CellPicking) that tests/render checks without a GPU; VertexStream holds the
+# vertices a pass streams to the GL each frame.
 add_library(landsite_render STATIC
   BitmapFont.cpp
   Camera.cpp
