@@ -18,19 +18,37 @@ add_custom_command(
   COMMENT "Compiling shaders/ into the renderer"
   VERBATIM)
 
+# Renderer.cpp orchestrates the GL passes, one file per thing drawn (CellQuadPass, PointPass,
+# RingPass, RankLabelPass, ColorBarPass, WindowTexturePass) and picking's PickTarget; the
+# vertices they draw come from GL-free files (QuadGeometry, RingGeometry, WindowGeometry,
+# ViewTransforms, CellPicking) that tests/render checks without a GPU; VertexStream holds the
+# vertices a pass streams to the GL each frame.
 add_library(landsite_render STATIC
   BitmapFont.cpp
   Camera.cpp
+  CellPicking.cpp
+  CellQuadPass.cpp
   ColorBarImage.cpp
+  ColorBarPass.cpp
   ColorMap.cpp
+  PickTarget.cpp
+  PointPass.cpp
+  QuadGeometry.cpp
   RankLabel.cpp
+  RankLabelPass.cpp
   Renderer.cpp
+  RingGeometry.cpp
+  RingPass.cpp
   SceneBuffers.cpp
   ShaderProgram.cpp
   Shaders.cpp
   ${LANDSITE_SHADER_TABLE}
   ViewModel.cpp
-  ViewState.cpp)
+  ViewState.cpp
+  VertexStream.cpp
+  ViewTransforms.cpp
+  WindowGeometry.cpp
+  WindowTexturePass.cpp)
 target_include_directories(landsite_render PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(landsite_render PUBLIC landsite_core PkgConfig::EPOXY)
 if(TARGET glm::glm)
