@@ -20,10 +20,11 @@ ColorBar slopeBar() {
     return bar;
 }
 
+// Entry k of the map in 8 bits (viridis at k / 255 is the entry itself).
 Rgb8 viridisByte(int k) {
-    std::uint8_t rgb[3];
-    viridisEntry(k, rgb);
-    return {rgb[0], rgb[1], rgb[2]};
+    const Rgba c = viridis(k / 255.0);
+    auto bits = [](float v) { return static_cast<std::uint8_t>(std::lround(v * 255)); };
+    return {bits(c.r), bits(c.g), bits(c.b)};
 }
 
 class ColorBarPassTest : public test::PassTest {
