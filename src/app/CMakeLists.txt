@@ -9,6 +9,15 @@ add_library(landsite_app STATIC
   FolderListing.cpp
   InputMap.cpp
   OffscreenTarget.cpp
+  PanelAnalysisSection.cpp
+  PanelFileSection.cpp
+  PanelKeyTable.cpp
+  PanelMessages.cpp
+  PanelSelectionSection.cpp
+  PanelStyle.cpp
+  PanelTimingSection.cpp
+  PanelViewSection.cpp
+  PanelWidgets.cpp
   Screenshot.cpp
   Selection.cpp
   Viewer.cpp

@@ -40,16 +40,25 @@ struct PanelRequests {
     bool reset_view = false;
 };
 
-// Sets fonts, colours and rounding once after ImGui::CreateContext.
+// Sets fonts, colours and rounding once after ImGui::CreateContext (PanelStyle.cpp).
 void styleImGui(float content_scale);
 
+// The panel: its heading with the load's progress bar, then its sections, each in its own
+// Panel*Section.cpp.
 PanelRequests drawPanel(ViewerSession& session, PanelState& panel, const FrameStats& stats,
                         float window_height);
 
-// The key reference over the view, while view.show_help is on (closing it turns it off).
+// The progress bar's text under the heading while a load runs, e.g. "reading ramp.ppm  0.8 s",
+// and how far along the bar sweeps: a full sweep each 1.5 s, as the reader reports no fraction.
+std::string progressBarText(const ViewerSession::LoadProgress& progress);
+float progressBarSweep(double seconds);
+
+// The key reference over the view, while view.show_help is on (closing it turns it off;
+// PanelKeyTable.cpp).
 void drawHelpOverlay(ViewState& view, float view_x, float view_width, float window_height);
 
-// Over the view: the load progress while one runs, and the newest message for a few seconds.
+// Over the view: the load progress while one runs, and the newest message for a few seconds
+// (PanelMessages.cpp).
 void drawStatusOverlay(const ViewerSession& session, float view_x, float view_width,
                        float window_height);
 

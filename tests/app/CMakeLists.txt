@@ -4,13 +4,28 @@ landsite_add_test(landsite_app_tests
     FolderListing_test.cpp
     InputMap_test.cpp
     LatestJobRunner_test.cpp
+    PanelAnalysisSection_test.cpp
+    PanelFileSection_test.cpp
+    PanelKeyTable_test.cpp
+    PanelMessages_test.cpp
+    PanelSelectionSection_test.cpp
+    PanelStyle_test.cpp
+    PanelTimingSection_test.cpp
+    PanelViewSection_test.cpp
+    PanelWidgets_test.cpp
     Screenshot_test.cpp
     Selection_test.cpp
     ViewStateJson_test.cpp
     Viewer_test.cpp
     ViewerOptions_test.cpp
+    ViewerPanel_test.cpp
     ViewerSession_test.cpp
   LIBS landsite_app landsite_io opencv_core opencv_imgcodecs)
+# The panel's files are private to app (src/app); their tests draw them in a headless ImGui
+# context (HeadlessImGui.h), so they see app's own headers and ImGui's.
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+target_include_directories(landsite_app_tests PRIVATE ${LANDSITE_SOURCE_DIR}/src/app)
+target_link_libraries(landsite_app_tests PRIVATE PkgConfig::IMGUI)
 
 # The real window under Xvfb: runs the landsite executable, so it is built first. Made by hand
 # rather than with landsite_add_test for two more properties: one Xvfb test at a time (xvfb-run -a

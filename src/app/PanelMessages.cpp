@@ -1,0 +1,74 @@
+#include "PanelMessages.h"
+
+#include <imgui.h>
+
+#include "PanelWidgets.h"
+#include "PrintfText.h"
+
+namespace landsite::app {
+
+std::vector<const StatusMessage*> newestMessages(const std::vector<StatusMessage>& messages,
+                                                 std::size_t most) {
+    std::vector<const StatusMessage*> newest;
+    const std::size_t first = messages.size() > most ? messages.size() - most : 0;
+    for (std::size_t k = messages.size(); k-- > first;) newest.push_back(&messages[k]);
+    return newest;
+}
+
+StatusLine statusLineShown(bool loading, const std::vector<StatusMessage>& messages, bool scene_open,
+                           std::chrono::steady_clock::time_point now) {
+    const bool fresh = !messages.empty() &&
+                       std::chrono::duration<double>(now - messages.back().when).count() < kToastSeconds;
+    if (loading) return StatusLine::Progress;
+    if (fresh) return StatusLine::Message;
+    if (!scene_open) return StatusLine::OpenHint;
+    return StatusLine::None;
+}
+
+std::string progressLine(const ViewerSession::LoadProgress& progress) {
+    return printfText("%s %s (%s)\xE2\x80\xA6 %.1f s", progress.analysing ? "Analysing" : "Reading",
+                      progress.path.filename().string().c_str(), formatSize(progress.bytes).c_str(),
+                      progress.seconds);
+}
+
+void drawMessages(const ViewerSession& session) {
+    if (!ImGui::CollapsingHeader("Messages")) return;
+    for (const StatusMessage* message : newestMessages(session.messages())) {
+        ImGui::PushTextWrapPos(0);
+        ImGui::TextColored(message->error ? kErrorText : kMutedText, "%s", message->text.c_str());
+        ImGui::PopTextWrapPos();
+    }
+}
+
+void drawStatusOverlay(const ViewerSession& session, float view_x, float view_width,
+                       float window_height) {
+    const auto progress = session.loadProgress();
+    const StatusLine shown = statusLineShown(progress.has_value(), session.messages(), session.scene() != nullptr,
+                                             std::chrono::steady_clock::now());
+    if (shown == StatusLine::None) return;
+
+    const float pad = ImGui::GetFontSize();
+    ImGui::SetNextWindowPos(ImVec2(view_x + view_width * 0.5f, window_height - pad), ImGuiCond_Always,
+                            ImVec2(0.5f, 1.0f));
+    ImGui::SetNextWindowBgAlpha(0.85f);
+    ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(view_width - 2 * pad, window_height));
+    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
+                                   ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
+                                   ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove |
+                                   ImGuiWindowFlags_NoInputs;
+    if (ImGui::Begin("##status", nullptr, flags)) {
+        if (shown == StatusLine::Progress) {
+            ImGui::TextUnformatted(progressLine(*progress).c_str());
+        } else if (shown == StatusLine::Message) {
+            const StatusMessage& m = session.messages().back();
+            ImGui::TextColored(m.error ? kErrorText : ImVec4(0.9f, 0.92f, 0.95f, 1.0f), "%s", m.text.c_str());
+        } else {
+            ImGui::TextColored(kMutedText,
+                               "Open a data set: type its path in the panel, pick it in the browser, "
+                               "or drop it on the window.  H: keys");
+        }
+    }
+    ImGui::End();
+}
+
+}  // namespace landsite::app

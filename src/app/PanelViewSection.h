@@ -1,0 +1,16 @@
+#pragma once
+// The panel's View section: 2D or 3D, what colours the cells, point size and budget, the tint,
+// the overlays and the reset of the camera.
+#include "ViewerPanel.h"
+
+namespace landsite::app {
+
+void drawViewSection(ViewerSession& session, const PanelState& panel, PanelRequests& requests);
+
+// The colour combo's row for a mode, with its key, e.g. "Verdict  (F3)".
+const char* colorModeLabel(ColorMode mode);
+
+// The Max points slider's format: "all" for 0 (no budget), else the number.
+const char* maxPointsFormat(int max_points);
+
+}  // namespace landsite::app

@@ -1,0 +1,93 @@
+// The File section: its listing of the browser's folder (refreshed when the folder changes or
+// every 3 s), the browser's labels, the live line, and the section in a headless ImGui frame.
+#include "PanelFileSection.h"
+
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "HeadlessImGui.h"
+#include "common/TempFolder.h"
+
+namespace landsite::app {
+namespace {
+
+using std::chrono::seconds;
+using std::chrono::steady_clock;
+
+TEST(PanelFileSection, TheListingIsTakenAgainWhenTheFolderChangesOrIsThreeSecondsOld) {
+    test::TempFolder folder;
+    std::filesystem::create_directory(folder / "scenes");
+    std::ofstream(folder / "a.ppm") << "P6";
+    std::ofstream(folder / "notes.txt") << "not a scene";
+    PanelState panel;
+    panel.folder = folder.path();
+    const auto start = steady_clock::now();
+    refreshListing(panel, start);
+    ASSERT_EQ(panel.entries.size(), 2u);  // listFolder's data sets: the .txt is left out
+    EXPECT_EQ(panel.entries[0].name, "scenes");
+    EXPECT_EQ(panel.entries[1].name, "a.ppm");
+    EXPECT_EQ(panel.listed, folder.path());
+
+    std::ofstream(folder / "b.ppm") << "P6";
+    refreshListing(panel, start + seconds(2));
+    EXPECT_EQ(panel.entries.size(), 2u) << "listed again before 3 s";
+    refreshListing(panel, start + seconds(3));
+    ASSERT_EQ(panel.entries.size(), 3u);
+    EXPECT_EQ(panel.entries[2].name, "b.ppm");
+
+    panel.folder = folder / "scenes";
+    refreshListing(panel, start + seconds(3));
+    EXPECT_TRUE(panel.entries.empty()) << "a new folder is listed at once";
+    EXPECT_EQ(panel.listed, folder / "scenes");
+}
+
+TEST(PanelFileSection, AFolderThatCannotBeListedLeavesItsReasonAndNoEntries) {
+    test::TempFolder folder;
+    std::ofstream(folder / "a.ppm") << "P6";
+    PanelState panel;
+    panel.folder = folder.path();
+    refreshListing(panel, steady_clock::now());
+    ASSERT_EQ(panel.entries.size(), 1u);
+    panel.folder = folder / "gone";
+    refreshListing(panel, steady_clock::now());
+    EXPECT_TRUE(panel.entries.empty());
+    EXPECT_NE(panel.folder_error.find("gone"), std::string::npos) << panel.folder_error;
+    panel.folder = folder.path();
+    refreshListing(panel, steady_clock::now());
+    EXPECT_TRUE(panel.folder_error.empty()) << "the reason goes with the next listing";
+}
+
+TEST(PanelFileSection, AFoldersLabelEndsInASlash) {
+    EXPECT_EQ(browserLabel(FolderEntry{"scenes", true, 0}), "scenes/");
+    EXPECT_EQ(browserLabel(FolderEntry{"ramp.ppm", false, 812}), "ramp.ppm");
+}
+
+TEST(PanelFileSection, TheLiveLineAddsTheStereoStages) {
+    CaptureTimes t;
+    t.capture_ms = 12.4;
+    t.rectify_ms = 10;
+    t.match_ms = 25;
+    t.reproject_ms = 5.2;
+    t.analyse_ms = 8;
+    EXPECT_EQ(liveCaptureLine(2.54, t),
+              "live 2.5 frames/s; last frame: capture 12, stereo 40, analyse 8 ms (Timing)");
+}
+
+TEST(PanelFileSection, KeyIsFocusIsTakenAndTheBrowserStartsInTheWorkingFolder) {
+    test::HeadlessImGui imgui;
+    test::TempFolder out;
+    ViewerSession session(AnalysisOptions{}, out.path());
+    PanelState panel;
+    panel.focus_file = true;
+    PanelRequests requests;
+    imgui.frameInWindow([&] { drawFileSection(session, panel, requests); });
+    EXPECT_FALSE(panel.focus_file);
+    EXPECT_EQ(panel.folder, std::filesystem::current_path());
+    EXPECT_EQ(panel.listed, std::filesystem::current_path());
+    EXPECT_FALSE(requests.capture);
+    EXPECT_FALSE(requests.screenshot);
+}
+
+}  // namespace
+}  // namespace landsite::app

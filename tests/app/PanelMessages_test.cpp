@@ -1,0 +1,69 @@
+// The Messages section's order and length, what the line over the view shows when, and its
+// progress text.
+#include "PanelMessages.h"
+
+#include <gtest/gtest.h>
+
+#include "HeadlessImGui.h"
+#include "common/TempFolder.h"
+
+namespace landsite::app {
+namespace {
+
+using std::chrono::milliseconds;
+using std::chrono::steady_clock;
+
+StatusMessage message(const std::string& text, steady_clock::time_point when, bool error = false) {
+    StatusMessage m;
+    m.text = text;
+    m.when = when;
+    m.error = error;
+    return m;
+}
+
+TEST(PanelMessages, TheSectionShowsTheNewestTwelveNewestFirst) {
+    const auto now = steady_clock::now();
+    std::vector<StatusMessage> messages;
+    for (int k = 0; k < 15; ++k) messages.push_back(message(std::to_string(k), now));
+    const auto newest = newestMessages(messages);
+    ASSERT_EQ(newest.size(), 12u);
+    EXPECT_EQ(newest.front()->text, "14");
+    EXPECT_EQ(newest.back()->text, "3");
+    EXPECT_EQ(newestMessages(messages, 2).size(), 2u);
+    EXPECT_TRUE(newestMessages({}).empty());
+}
+
+TEST(PanelMessages, TheLineOverTheViewShowsProgressThenAFreshMessageThenTheHint) {
+    const auto now = steady_clock::now();
+    const std::vector<StatusMessage> fresh = {message("saved", now - milliseconds(4900))};
+    const std::vector<StatusMessage> old = {message("saved", now - milliseconds(5100))};
+    EXPECT_EQ(statusLineShown(true, fresh, true, now), StatusLine::Progress);
+    EXPECT_EQ(statusLineShown(false, fresh, true, now), StatusLine::Message);
+    EXPECT_EQ(statusLineShown(false, old, true, now), StatusLine::None);
+    EXPECT_EQ(statusLineShown(false, old, false, now), StatusLine::OpenHint);
+    EXPECT_EQ(statusLineShown(false, {}, false, now), StatusLine::OpenHint);
+    EXPECT_EQ(statusLineShown(false, {}, true, now), StatusLine::None);
+}
+
+TEST(PanelMessages, TheProgressLineNamesTheFileItsSizeAndTheTime) {
+    ViewerSession::LoadProgress progress;
+    progress.path = "/data/scenes/ramp.ppm";
+    progress.bytes = 1'234'567;
+    progress.seconds = 0.84;
+    EXPECT_EQ(progressLine(progress), "Reading ramp.ppm (1.2 MB)\xE2\x80\xA6 0.8 s");
+    progress.analysing = true;
+    EXPECT_EQ(progressLine(progress).rfind("Analysing ramp.ppm (", 0), 0u);
+}
+
+TEST(PanelMessages, AnEmptyWindowShowsTheHintOverTheView) {
+    test::HeadlessImGui imgui;
+    test::TempFolder out;
+    ViewerSession session(AnalysisOptions{}, out.path());
+    imgui.frame([&] { drawStatusOverlay(session, 360, 640, 700); });
+    const ImGuiWindow* window = test::HeadlessImGui::drawnWindow("##status");
+    ASSERT_NE(window, nullptr);
+    EXPECT_LE(window->Pos.y + window->Size.y, 700.0f);
+}
+
+}  // namespace
+}  // namespace landsite::app
