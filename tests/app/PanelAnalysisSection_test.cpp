@@ -4,8 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "HeadlessImGui.h"
-#include "common/TempFolder.h"
+#include "PanelUnderTest.h"
 
 namespace landsite::app {
 namespace {
@@ -39,21 +38,18 @@ TEST(PanelAnalysisSection, DefaultsKeepTheVerticalAndTheThreads) {
 }
 
 TEST(PanelAnalysisSection, DrawingWithoutInputLeavesTheOptionsAsTheyAre) {
-    test::HeadlessImGui imgui;
-    test::TempFolder out;
     AnalysisOptions options;
     options.rows = 5;
     options.cols = 6;
     options.max_slope_deg = 12.5;
-    ViewerSession session(options, out.path());
-    PanelState panel;
-    panel.editing = session.options();
-    imgui.frameInWindow([&] { drawAnalysisSection(session, panel); });
-    EXPECT_EQ(panel.editing.rows, 5);
-    EXPECT_EQ(panel.editing.cols, 6);
-    EXPECT_EQ(panel.editing.max_slope_deg, 12.5);
-    EXPECT_EQ(session.options().rows, 5);
-    EXPECT_FALSE(session.analysing()) << "no slider moved, so nothing was re-analysed";
+    test::PanelUnderTest ui(options);
+    ui.panel.editing = ui.session.options();
+    ui.imgui.frameInWindow([&] { drawAnalysisSection(ui.session, ui.panel); });
+    EXPECT_EQ(ui.panel.editing.rows, 5);
+    EXPECT_EQ(ui.panel.editing.cols, 6);
+    EXPECT_EQ(ui.panel.editing.max_slope_deg, 12.5);
+    EXPECT_EQ(ui.session.options().rows, 5);
+    EXPECT_FALSE(ui.session.analysing()) << "no slider moved, so nothing was re-analysed";
 }
 
 }  // namespace

@@ -6,8 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "HeadlessImGui.h"
-#include "common/TempFolder.h"
+#include "PanelUnderTest.h"
 
 namespace landsite::app {
 namespace {
@@ -75,18 +74,14 @@ TEST(PanelFileSection, TheLiveLineAddsTheStereoStages) {
 }
 
 TEST(PanelFileSection, KeyIsFocusIsTakenAndTheBrowserStartsInTheWorkingFolder) {
-    test::HeadlessImGui imgui;
-    test::TempFolder out;
-    ViewerSession session(AnalysisOptions{}, out.path());
-    PanelState panel;
-    panel.focus_file = true;
-    PanelRequests requests;
-    imgui.frameInWindow([&] { drawFileSection(session, panel, requests); });
-    EXPECT_FALSE(panel.focus_file);
-    EXPECT_EQ(panel.folder, std::filesystem::current_path());
-    EXPECT_EQ(panel.listed, std::filesystem::current_path());
-    EXPECT_FALSE(requests.capture);
-    EXPECT_FALSE(requests.screenshot);
+    test::PanelUnderTest ui;
+    ui.panel.focus_file = true;
+    ui.imgui.frameInWindow([&] { drawFileSection(ui.session, ui.panel, ui.requests); });
+    EXPECT_FALSE(ui.panel.focus_file);
+    EXPECT_EQ(ui.panel.folder, std::filesystem::current_path());
+    EXPECT_EQ(ui.panel.listed, std::filesystem::current_path());
+    EXPECT_FALSE(ui.requests.capture);
+    EXPECT_FALSE(ui.requests.screenshot);
 }
 
 }  // namespace

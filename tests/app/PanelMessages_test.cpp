@@ -4,8 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "HeadlessImGui.h"
-#include "common/TempFolder.h"
+#include "PanelUnderTest.h"
 
 namespace landsite::app {
 namespace {
@@ -56,10 +55,8 @@ TEST(PanelMessages, TheProgressLineNamesTheFileItsSizeAndTheTime) {
 }
 
 TEST(PanelMessages, AnEmptyWindowShowsTheHintOverTheView) {
-    test::HeadlessImGui imgui;
-    test::TempFolder out;
-    ViewerSession session(AnalysisOptions{}, out.path());
-    imgui.frame([&] { drawStatusOverlay(session, 360, 640, 700); });
+    test::PanelUnderTest ui;
+    ui.imgui.frame([&] { drawStatusOverlay(ui.session, 360, 640, 700); });
     const ImGuiWindow* window = test::HeadlessImGui::drawnWindow("##status");
     ASSERT_NE(window, nullptr);
     EXPECT_LE(window->Pos.y + window->Size.y, 700.0f);

@@ -4,8 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "HeadlessImGui.h"
-#include "common/TempFolder.h"
+#include "PanelUnderTest.h"
 #include "landsite/analysis/CellResult.h"
 
 namespace landsite::app {
@@ -88,13 +87,11 @@ TEST(PanelSelectionSection, ASitesRowSelectsItsCellButNeverDeselectsIt) {
 }
 
 TEST(PanelSelectionSection, DrawingWithoutAnAnalysisKeepsTheSelection) {
-    test::HeadlessImGui imgui;
-    test::TempFolder out;
-    ViewerSession session(AnalysisOptions{}, out.path());
-    session.view().selection = {{1, 1}};
-    imgui.frameInWindow([&] { drawSelectionSection(session); });
-    EXPECT_EQ(session.view().selection, (std::set<CellId>{{1, 1}}));
-    EXPECT_TRUE(session.view().sticky_selection);
+    test::PanelUnderTest ui;
+    ui.session.view().selection = {{1, 1}};
+    ui.imgui.frameInWindow([&] { drawSelectionSection(ui.session); });
+    EXPECT_EQ(ui.session.view().selection, (std::set<CellId>{{1, 1}}));
+    EXPECT_TRUE(ui.session.view().sticky_selection);
 }
 
 }  // namespace

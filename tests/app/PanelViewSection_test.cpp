@@ -6,8 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "HeadlessImGui.h"
-#include "common/TempFolder.h"
+#include "PanelUnderTest.h"
 
 namespace landsite::app {
 namespace {
@@ -26,19 +25,15 @@ TEST(PanelViewSection, NoPointBudgetReadsAll) {
 }
 
 TEST(PanelViewSection, DrawingWithoutInputRequestsNothingAndKeepsTheView) {
-    test::HeadlessImGui imgui;
-    test::TempFolder out;
-    ViewerSession session(AnalysisOptions{}, out.path());
-    session.view().color = ColorMode::Kurtosis;
-    session.view().point_size = 5;
-    PanelState panel;
-    panel.point_budget_note = "software GL";
-    PanelRequests requests;
-    imgui.frameInWindow([&] { drawViewSection(session, panel, requests); });
-    EXPECT_FALSE(requests.reset_view);
-    EXPECT_EQ(session.view().color, ColorMode::Kurtosis);
-    EXPECT_EQ(session.view().point_size, 5.0f);
-    EXPECT_EQ(session.view().mode, ViewMode::View2D);
+    test::PanelUnderTest ui;
+    ui.session.view().color = ColorMode::Kurtosis;
+    ui.session.view().point_size = 5;
+    ui.panel.point_budget_note = "software GL";
+    ui.imgui.frameInWindow([&] { drawViewSection(ui.session, ui.panel, ui.requests); });
+    EXPECT_FALSE(ui.requests.reset_view);
+    EXPECT_EQ(ui.session.view().color, ColorMode::Kurtosis);
+    EXPECT_EQ(ui.session.view().point_size, 5.0f);
+    EXPECT_EQ(ui.session.view().mode, ViewMode::View2D);
 }
 
 }  // namespace

@@ -4,8 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "HeadlessImGui.h"
-#include "common/TempFolder.h"
+#include "PanelUnderTest.h"
 
 namespace landsite::app {
 namespace {
@@ -24,31 +23,24 @@ TEST(ViewerPanel, TheProgressBarNamesTheStageAndSweepsEachOneAndAHalfSeconds) {
 }
 
 TEST(ViewerPanel, AHiddenPanelDrawsNothing) {
-    test::HeadlessImGui imgui;
-    test::TempFolder out;
-    ViewerSession session(AnalysisOptions{}, out.path());
-    PanelState panel;
-    panel.visible = false;
-    imgui.frame([&] { drawPanel(session, panel, FrameStats{}, 700); });
+    test::PanelUnderTest ui;
+    ui.panel.visible = false;
+    ui.imgui.frame([&] { drawPanel(ui.session, ui.panel, FrameStats{}, 700); });
     EXPECT_EQ(test::HeadlessImGui::drawnWindow("landsite##panel"), nullptr);
 }
 
 TEST(ViewerPanel, TheShownPanelIsTheWindowsHeightAtItsWidthAndRequestsNothingUnasked) {
-    test::HeadlessImGui imgui(1000, 700);
-    test::TempFolder out;
-    ViewerSession session(AnalysisOptions{}, out.path());
-    PanelState panel;
-    panel.width = 1200;  // over the panel's 900 at most
-    PanelRequests requests;
-    imgui.frame([&] { requests = drawPanel(session, panel, FrameStats{}, 700); });
+    test::PanelUnderTest ui;  // a 1000 x 700 display
+    ui.panel.width = 1200;    // over the panel's 900 at most
+    ui.imgui.frame([&] { ui.requests = drawPanel(ui.session, ui.panel, FrameStats{}, 700); });
     const ImGuiWindow* window = test::HeadlessImGui::drawnWindow("landsite##panel");
     ASSERT_NE(window, nullptr);
     EXPECT_FLOAT_EQ(window->Pos.x, 0);
     EXPECT_FLOAT_EQ(window->Size.y, 700);
-    EXPECT_FLOAT_EQ(panel.width, 900) << "the width the window took is kept";
-    EXPECT_FALSE(requests.screenshot);
-    EXPECT_FALSE(requests.capture);
-    EXPECT_FALSE(requests.reset_view);
+    EXPECT_FLOAT_EQ(ui.panel.width, 900) << "the width the window took is kept";
+    EXPECT_FALSE(ui.requests.screenshot);
+    EXPECT_FALSE(ui.requests.capture);
+    EXPECT_FALSE(ui.requests.reset_view);
 }
 
 }  // namespace
