@@ -21,9 +21,11 @@ add_library(landsite_app STATIC
   Screenshot.cpp
   Selection.cpp
   Viewer.cpp
+  ViewerInput.cpp
   ViewerOptions.cpp
   ViewerPanel.cpp
   ViewerSession.cpp
+  ViewerWindow.cpp
   ViewStateJson.cpp)
 target_include_directories(landsite_app PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(landsite_app

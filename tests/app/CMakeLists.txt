@@ -17,6 +17,7 @@ landsite_add_test(landsite_app_tests
     Selection_test.cpp
     ViewStateJson_test.cpp
     Viewer_test.cpp
+    ViewerInput_test.cpp
     ViewerOptions_test.cpp
     ViewerPanel_test.cpp
     ViewerSession_test.cpp

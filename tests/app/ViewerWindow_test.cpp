@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -60,6 +61,21 @@ cv::Vec3d centreColour(const std::filesystem::path& png) {
     return {bgr[2], bgr[1], bgr[0]};
 }
 
+// The start of a driving script: the viewer on $SCENE (the ramp) in a 1000 x 700 window that
+// reports to $STATE, focused once the scene is on show ($wid), its process $pid.
+const char* const kOpenTheRampWindow = R"SH("$LANDSITE" view "$SCENE" --grid 5x5 --size 1000x700 --output-dir "$OUT" --report-state "$STATE" &
+pid=$!
+wid=$(timeout 60 xdotool search --sync --name 'ramp\.ppm$' | head -n 1)
+[ -n "$wid" ] || { echo "the window never showed the loaded scene" >&2; kill $pid; exit 3; }
+xdotool windowfocus "$wid"; sleep 0.3
+)SH";
+
+// The end of a driving script: Escape, then the viewer's exit status once it has written $STATE.
+const char* const kQuitAndWait = R"SH(xdotool key Escape
+for i in $(seq 100); do kill -0 $pid 2>/dev/null || break; sleep 0.1; done
+wait $pid
+)SH";
+
 class ViewerWindowTest : public ::testing::Test {
 protected:
     void SetUp() override {
@@ -67,6 +83,16 @@ protected:
         writeDataSet(test::makeRampScene(), scene);
         out = folder / "out";
         std::filesystem::create_directory(out);
+    }
+    // Runs a driving script in its own xvfb-run, in the test's folder, with LANDSITE, SCENE, OUT
+    // and STATE set (and `more_env`, " NAME=value ..."); its output goes to log.txt. Returns its
+    // exit status.
+    int runDriveScript(const std::filesystem::path& script, const std::filesystem::path& state,
+                       const std::string& more_env = "") const {
+        return run("cd " + quoted(folder.path()) + " && LANDSITE=" + quoted(kLandsite) + " SCENE=" + quoted(scene) +
+                   " OUT=" + quoted(out) + " STATE=" + quoted(state) + more_env +
+                   " timeout 150 xvfb-run -a -s '-screen 0 1280x1024x24' sh " + quoted(script) + " > " +
+                   quoted(folder / "log.txt") + " 2>&1");
     }
     test::TempFolder folder;
     std::filesystem::path scene, out;
@@ -85,12 +111,7 @@ TEST_F(ViewerWindowTest, KeysClickDragAndWheelUnderXvfb) {
     std::ofstream(script) << R"SH(set -u
 shots() { ls "$OUT"/*.png 2>/dev/null | wc -l; }
 wait_shots() { for i in $(seq 100); do [ "$(shots)" -ge "$1" ] && return 0; sleep 0.1; done; echo "no screenshot $1" >&2; return 1; }
-"$LANDSITE" view "$SCENE" --grid 5x5 --size 1000x700 --output-dir "$OUT" --report-state "$STATE" &
-pid=$!
-wid=$(timeout 60 xdotool search --sync --name 'ramp\.ppm$' | head -n 1)
-[ -n "$wid" ] || { echo "the window never showed the loaded scene" >&2; kill $pid; exit 3; }
-xdotool windowfocus "$wid"; sleep 0.3
-xdotool key --delay 120 3 F1; sleep 0.3
+)SH" << kOpenTheRampWindow << R"SH(xdotool key --delay 120 3 F1; sleep 0.3
 xdotool key F12; wait_shots 1
 xdotool key F3; sleep 0.3
 xdotool key F12; wait_shots 2
@@ -102,15 +123,8 @@ xdotool mousedown 1; sleep 0.1
 for i in 1 2 3 4; do xdotool mousemove_relative -- 25 0; sleep 0.05; done
 sleep 0.1; xdotool mouseup 1; sleep 0.2
 xdotool click 4; sleep 0.3
-xdotool key Escape
-for i in $(seq 100); do kill -0 $pid 2>/dev/null || break; sleep 0.1; done
-wait $pid
-)SH";
-    const std::string command = "cd " + quoted(folder.path()) + " && LANDSITE=" + quoted(kLandsite) +
-                                " SCENE=" + quoted(scene) + " OUT=" + quoted(out) + " STATE=" + quoted(state) +
-                                " timeout 150 xvfb-run -a -s '-screen 0 1280x1024x24' sh " + quoted(script) +
-                                " > " + quoted(folder / "log.txt") + " 2>&1";
-    const int status = run(command);
+)SH" << kQuitAndWait;
+    const int status = runDriveScript(script, state);
     const std::string log = readText(folder / "log.txt");
     ASSERT_EQ(status, 0) << log;
     ASSERT_TRUE(std::filesystem::exists(state)) << log;
@@ -158,6 +172,56 @@ wait $pid
     EXPECT_LT(cv::imread(shots[0].get<std::string>()).cols, 1000);
 }
 
+// The input handlers each reach what they drive: the wheel zooms over the view but not over the
+// panel, a right drag pans, a held key keeps turning, O saves, B and H toggle, Escape quits.
+TEST_F(ViewerWindowTest, InputReachesWhatItDrivesAndTheWheelZoomsOnlyOverTheView) {
+    if (!onPath("xvfb-run") || !onPath("xdotool") || !onPath("Xvfb"))
+        LANDSITE_SKIP_OR_FAIL("xvfb-run, Xvfb or xdotool is not installed: the real-window test cannot run");
+    ASSERT_TRUE(std::filesystem::exists(kLandsite)) << kLandsite;
+    const auto state = folder / "input.json";
+    const auto script = folder / "input.sh";
+    // The window is 1000 x 700 with the panel (360 wide) on the left: (100, 600) is over the
+    // panel, (680, 350) the view's middle.
+    std::ofstream(script) << R"SH(set -u
+saved() { ls "$OUT"/*.ppm 2>/dev/null | wc -l; }
+)SH" << kOpenTheRampWindow << R"SH(xdotool key 3; sleep 0.3
+xdotool mousemove --window "$wid" 100 600; sleep 0.3
+xdotool click 4; sleep 0.3
+xdotool mousemove --window "$wid" 680 350; sleep 0.3
+xdotool click 4; sleep 0.3
+xdotool click 4; sleep 0.3
+xdotool mousedown 3; sleep 0.1
+for i in 1 2 3 4; do xdotool mousemove_relative -- 25 0; sleep 0.05; done
+sleep 0.1; xdotool mouseup 3; sleep 0.2
+xdotool keydown a; sleep 1.2; xdotool keyup a; sleep 0.2
+xdotool key o
+for i in $(seq 100); do [ "$(saved)" -ge 1 ] && break; sleep 0.1; done
+xdotool key --delay 150 b h; sleep 0.3
+)SH" << kQuitAndWait;
+    const int status = runDriveScript(script, state);
+    const std::string log = readText(folder / "log.txt");
+    ASSERT_EQ(status, 0) << log;  // Escape quit
+    const nlohmann::json report = nlohmann::json::parse(readText(state));
+    const nlohmann::json& view = report["view"];
+    const double home_z = view["home"]["z"].get<double>();
+    const double z = view["camera"]["z"].get<double>();
+    // Two notches over the view, each 10% nearer; the one over the panel scrolled the panel.
+    EXPECT_NEAR(z, 0.81 * home_z, 0.02 * home_z);
+    // The right drag of 100 pixels moved the points under the cursor with it: 100 of the view's
+    // 700 pixels of height at the pivot's distance. It was no click: nothing was selected.
+    const double fov = view["camera"]["fov_deg"].get<double>() * 3.14159265358979 / 180;
+    EXPECT_NEAR(view["camera"]["x"].get<double>(), 100.0 / 700 * 2 * z * std::tan(fov / 2), 0.05 * z);
+    EXPECT_TRUE(view["selection"].empty()) << view["selection"];
+    // A is 3 degrees of yaw a press; held 1.2 s it repeated at 20 steps a second after 0.3 s.
+    EXPECT_GT(std::abs(view["camera"]["yaw"].get<double>()), 20.0) << view["camera"];
+    EXPECT_EQ(view["show_planes"], false);  // B
+    EXPECT_EQ(view["show_help"], true);     // H
+    ASSERT_EQ(report["saved"].size(), 1u) << log;  // O
+    const std::filesystem::path saved = report["saved"][0].get<std::string>();
+    EXPECT_EQ(saved.parent_path(), out);
+    EXPECT_TRUE(std::filesystem::exists(saved));
+}
+
 TEST_F(ViewerWindowTest, KeyIOpensTheTypedPathAndABadFileKeepsTheScene) {
     if (!onPath("xvfb-run") || !onPath("xdotool") || !onPath("Xvfb"))
         LANDSITE_SKIP_OR_FAIL("xvfb-run, Xvfb or xdotool is not installed: the real-window test cannot run");
@@ -184,14 +248,8 @@ hold ctrl+a; sleep 0.1
 xdotool type --delay 5 "$BROKEN"; sleep 0.2
 hold Return; sleep 1.5
 xdotool key Escape; sleep 0.3
-xdotool key Escape
-for i in $(seq 100); do kill -0 $pid 2>/dev/null || break; sleep 0.1; done
-wait $pid
-)SH";
-    const int status = run("cd " + quoted(folder.path()) + " && LANDSITE=" + quoted(kLandsite) + " SCENE=" +
-                           quoted(scene) + " BROKEN=" + quoted(broken) + " OUT=" + quoted(out) +
-                           " STATE=" + quoted(state) + " timeout 150 xvfb-run -a -s '-screen 0 1280x1024x24' sh " +
-                           quoted(script) + " > " + quoted(folder / "log.txt") + " 2>&1");
+)SH" << kQuitAndWait;
+    const int status = runDriveScript(script, state, " BROKEN=" + quoted(broken));
     const std::string log = readText(folder / "log.txt");
     ASSERT_EQ(status, 0) << log;
     const nlohmann::json report = nlohmann::json::parse(readText(state));
