@@ -9,7 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libopencv-dev libusb-1.0-0-dev libuvc-dev
   libglfw3-dev libepoxy-dev libimgui-dev libstb-dev libegl-dev libgl1-mesa-dri libegl1
-  xvfb xdotool x11-apps
+  xvfb xdotool x11-apps libx11-dev
   clang libclang-rt-14-dev
   # PCD and PLY (Open3D, in a module) and binary_compressed PCD in tests and benchmarks (liblzf)
   libopen3d-dev liblzf-dev

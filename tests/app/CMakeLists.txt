@@ -38,5 +38,13 @@ target_include_directories(landsite_app_window_tests PRIVATE ${LANDSITE_SOURCE_D
 target_compile_definitions(landsite_app_window_tests PRIVATE
   LANDSITE_SOURCE_DIR="${LANDSITE_SOURCE_DIR}" LANDSITE_BINARY_DIR="${CMAKE_BINARY_DIR}")
 add_dependencies(landsite_app_window_tests landsite)
+# Drops files on the window through XDND, which xdotool cannot do (the drop test skips without it).
+find_package(X11)
+if(TARGET X11::X11)
+  add_executable(landsite_xdnd_drop XdndDrop.cpp)
+  target_link_libraries(landsite_xdnd_drop PRIVATE X11::X11)
+  add_dependencies(landsite_app_window_tests landsite_xdnd_drop)
+  target_compile_definitions(landsite_app_window_tests PRIVATE LANDSITE_XDND_DROP="$<TARGET_FILE:landsite_xdnd_drop>")
+endif()
 gtest_discover_tests(landsite_app_window_tests DISCOVERY_TIMEOUT 60
   PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 240 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")

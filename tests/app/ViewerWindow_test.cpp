@@ -222,6 +222,41 @@ xdotool key --delay 150 b h; sleep 0.3
     EXPECT_TRUE(std::filesystem::exists(saved));
 }
 
+// Files dropped on an empty window: the first opens (its name in the title), and the window says
+// the others were left.
+TEST_F(ViewerWindowTest, AFileDroppedOnTheWindowOpens) {
+#ifndef LANDSITE_XDND_DROP
+    LANDSITE_SKIP_OR_FAIL("built without X11's headers: no xdnd-drop helper to drop files with");
+#else
+    if (!onPath("xvfb-run") || !onPath("xdotool") || !onPath("Xvfb"))
+        LANDSITE_SKIP_OR_FAIL("xvfb-run, Xvfb or xdotool is not installed: the real-window test cannot run");
+    const auto other = folder / "other.ppm";
+    writeDataSet(test::makeRampScene(), other);
+    const auto state = folder / "drop.json";
+    const auto script = folder / "drop.sh";
+    std::ofstream(script) << R"SH(set -u
+"$LANDSITE" view --grid 5x5 --size 900x600 --output-dir "$OUT" --report-state "$STATE" &
+pid=$!
+wid=$(timeout 60 xdotool search --sync --name '^landsite$' | head -n 1)
+[ -n "$wid" ] || { echo "no window" >&2; kill $pid; exit 3; }
+sleep 0.5
+"$DROP" "$wid" "$SCENE" "$OTHER" || { kill $pid; exit 4; }
+timeout 60 xdotool search --sync --name 'ramp\.ppm$' > /dev/null || { echo "the dropped scene never loaded" >&2; kill $pid; exit 5; }
+xdotool windowfocus "$wid"; sleep 0.3
+)SH" << kQuitAndWait;
+    const int status = runDriveScript(script, state, " DROP=" + quoted(LANDSITE_XDND_DROP) + " OTHER=" + quoted(other));
+    const std::string log = readText(folder / "log.txt");
+    ASSERT_EQ(status, 0) << log;
+    const nlohmann::json report = nlohmann::json::parse(readText(state));
+    EXPECT_EQ(report["scene"]["path"], scene.string());
+    EXPECT_EQ(report["analysis"]["rows"], 5);
+    bool said_first = false;
+    for (const auto& m : report["messages"])
+        said_first |= m["text"] == "opening the first of the 2 files dropped";
+    EXPECT_TRUE(said_first) << report["messages"].dump(2);
+#endif
+}
+
 TEST_F(ViewerWindowTest, KeyIOpensTheTypedPathAndABadFileKeepsTheScene) {
     if (!onPath("xvfb-run") || !onPath("xdotool") || !onPath("Xvfb"))
         LANDSITE_SKIP_OR_FAIL("xvfb-run, Xvfb or xdotool is not installed: the real-window test cannot run");
