@@ -9,12 +9,23 @@ add_library(landsite_app STATIC
   FolderListing.cpp
   InputMap.cpp
   OffscreenTarget.cpp
+  PanelAnalysisSection.cpp
+  PanelFileSection.cpp
+  PanelKeyTable.cpp
+  PanelMessages.cpp
+  PanelSelectionSection.cpp
+  PanelStyle.cpp
+  PanelTimingSection.cpp
+  PanelViewSection.cpp
+  PanelWidgets.cpp
   Screenshot.cpp
   Selection.cpp
   Viewer.cpp
+  ViewerInput.cpp
   ViewerOptions.cpp
   ViewerPanel.cpp
   ViewerSession.cpp
+  ViewerWindow.cpp
   ViewStateJson.cpp)
 target_include_directories(landsite_app PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(landsite_app

@@ -1,0 +1,40 @@
+// The View section: the colour modes' labels with their keys, the point budget's format, and the
+// section in a headless ImGui frame.
+#include "PanelViewSection.h"
+
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "PanelUnderTest.h"
+
+namespace landsite::app {
+namespace {
+
+TEST(PanelViewSection, EachColourModeIsLabelledWithItsKey) {
+    EXPECT_STREQ(colorModeLabel(ColorMode::Slope), "Slope  (F1)");
+    EXPECT_STREQ(colorModeLabel(ColorMode::Neighbor), "Neighbour angle  (F2)");
+    EXPECT_STREQ(colorModeLabel(ColorMode::Threshold), "Verdict  (F3)");
+    EXPECT_STREQ(colorModeLabel(ColorMode::Kurtosis), "Kurtosis  (F4)");
+    EXPECT_STREQ(colorModeLabel(ColorMode::TopPicks), "Top picks  (F5)");
+}
+
+TEST(PanelViewSection, NoPointBudgetReadsAll) {
+    EXPECT_STREQ(maxPointsFormat(0), "all");
+    EXPECT_STREQ(maxPointsFormat(150000), "%d");
+}
+
+TEST(PanelViewSection, DrawingWithoutInputRequestsNothingAndKeepsTheView) {
+    test::PanelUnderTest ui;
+    ui.session.view().color = ColorMode::Kurtosis;
+    ui.session.view().point_size = 5;
+    ui.panel.point_budget_note = "software GL";
+    ui.imgui.frameInWindow([&] { drawViewSection(ui.session, ui.panel, ui.requests); });
+    EXPECT_FALSE(ui.requests.reset_view);
+    EXPECT_EQ(ui.session.view().color, ColorMode::Kurtosis);
+    EXPECT_EQ(ui.session.view().point_size, 5.0f);
+    EXPECT_EQ(ui.session.view().mode, ViewMode::View2D);
+}
+
+}  // namespace
+}  // namespace landsite::app
