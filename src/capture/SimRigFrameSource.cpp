@@ -47,18 +47,18 @@ struct SimRigFrameSource::Rendered {
 };
 
 void SimRigOptions::check() const {
-    if (heights.empty()) throw OptionsError("the sim rig needs at least one height");
+    if (heights.empty()) throw OptionsError("--sim-height or --descent: the sim rig needs at least one height");
     for (double h : heights)
-        if (!(h > 0.2 && h < 50)) throw OptionsError("sim heights must be between 0.2 and 50 m");
-    if (!(tilt_deg >= 0 && tilt_deg < 80)) throw OptionsError("the pallet tilt must be 0 to 80 degrees");
+        if (!(h > 0.2 && h < 50)) throw OptionsError("--sim-height or --descent: sim heights must be between 0.2 and 50 m");
+    if (!(tilt_deg >= 0 && tilt_deg < 80)) throw OptionsError("--tilt: the pallet tilt must be 0 to 80 degrees");
     if (!(baseline_m > 0 && baseline_m < 5))
-        throw OptionsError("the baseline must be more than 0 and less than 5 m, got " +
+        throw OptionsError("--baseline must be more than 0 and less than 5 m, got " +
                            (std::ostringstream() << baseline_m).str());
-    if (focal_px < 0) throw OptionsError("the focal length must not be negative");
+    if (focal_px < 0) throw OptionsError("--focal: the focal length must not be negative");
     if (width < 32 || height < 32 || width > 8192 || height > 8192)
-        throw OptionsError("the sim image must be 32 to 8192 pixels each way");
-    if (!(sensor_noise >= 0 && sensor_noise < 64)) throw OptionsError("sensor noise must be 0 to 64 grey levels");
-    if (supersample < 1 || supersample > 8) throw OptionsError("supersampling must be 1 to 8");
+        throw OptionsError("--sim-size: the sim image must be 32 to 8192 pixels each way");
+    if (!(sensor_noise >= 0 && sensor_noise < 64)) throw OptionsError("--sensor-noise must be 0 to 64 grey levels");
+    if (supersample < 1 || supersample > 8) throw OptionsError("supersampling must be 1 to 8 (SimRigOptions::supersample; no flag sets it)");
 }
 
 SimRigFrameSource::SimRigFrameSource(const SimRigOptions& options) : options_(options) {

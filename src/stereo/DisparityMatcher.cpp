@@ -112,7 +112,7 @@ double disparityNoisePx(MatcherKind kind) { return kind == MatcherKind::Bm ? 0.5
 MatcherKind parseMatcherKind(const std::string& text) {
     if (text == "sgbm") return MatcherKind::Sgbm;
     if (text == "bm") return MatcherKind::Bm;
-    throw OptionsError("matcher must be sgbm or bm, not '" + text + "'");
+    throw OptionsError("--matcher must be sgbm or bm, not '" + text + "'");
 }
 
 const char* toString(SgbmMode mode) {
@@ -130,7 +130,7 @@ SgbmMode parseSgbmMode(const std::string& text) {
     if (text == "hh") return SgbmMode::Hh;
     if (text == "3way") return SgbmMode::ThreeWay;
     if (text == "hh4") return SgbmMode::Hh4;
-    throw OptionsError("SGBM mode must be sgbm, hh, 3way or hh4, not '" + text + "'");
+    throw OptionsError("--sgbm-mode must be sgbm, hh, 3way or hh4, not '" + text + "'");
 }
 
 const char* toString(ReferenceView view) { return view == ReferenceView::Left ? "left" : "right"; }
@@ -138,7 +138,7 @@ const char* toString(ReferenceView view) { return view == ReferenceView::Left ? 
 ReferenceView parseReferenceView(const std::string& text) {
     if (text == "left") return ReferenceView::Left;
     if (text == "right") return ReferenceView::Right;
-    throw OptionsError("reference must be left or right, not '" + text + "'");
+    throw OptionsError("--reference must be left or right, not '" + text + "'");
 }
 
 int MatcherOptions::blockSize() const {
@@ -153,19 +153,20 @@ int MatcherOptions::uniquenessRatio() const {
 
 void MatcherOptions::check() const {
     if (num_disparities != 0 && (num_disparities < 16 || num_disparities % 16 != 0 || num_disparities > 1024))
-        throw OptionsError("number of disparities must be a multiple of 16 from 16 to 1024, not " +
+        throw OptionsError("--num-disparities must be a multiple of 16 from 16 to 1024, not " +
                            std::to_string(num_disparities));
     if (min_disparity < -1024 || min_disparity > 1024)
-        throw OptionsError("minimum disparity must be within -1024..1024");
+        throw OptionsError("--min-disparity must be within -1024..1024");
     const int block = blockSize();
     if (block < 1 || block % 2 == 0 || block > 51)
-        throw OptionsError("block size must be odd, 1 to 51, not " + std::to_string(block));
+        throw OptionsError("--block: the block size must be odd, 1 to 51, not " + std::to_string(block));
     if (kind == MatcherKind::Bm && block < 5)
-        throw OptionsError("the BM block size must be at least 5, not " + std::to_string(block));
-    if (uniqueness_ratio > 100) throw OptionsError("uniqueness ratio must be 0 to 100 percent");
-    if (texture_threshold < 0) throw OptionsError("texture threshold must not be negative");
-    if (speckle_window < 0 || speckle_range < 0) throw OptionsError("speckle window and range must not be negative");
-    if (std::isnan(lr_tolerance)) throw OptionsError("left-right tolerance must be a number");
+        throw OptionsError("--block: the BM block size must be at least 5, not " + std::to_string(block));
+    if (uniqueness_ratio > 100) throw OptionsError("--uniqueness must be 0 to 100 percent");
+    if (texture_threshold < 0) throw OptionsError("--texture must not be negative");
+    if (speckle_window < 0) throw OptionsError("--speckle-window must not be negative");
+    if (speckle_range < 0) throw OptionsError("--speckle-range must not be negative");
+    if (std::isnan(lr_tolerance)) throw OptionsError("--lr-tolerance must be a number");
 }
 
 DisparityMatcher::DisparityMatcher(const MatcherOptions& options) : options_(options) {

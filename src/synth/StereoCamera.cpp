@@ -4,6 +4,7 @@
 #include <string>
 
 #include "landsite/core/Error.h"
+#include "landsite/core/Units.h"
 
 namespace landsite {
 
@@ -18,18 +19,18 @@ StereoCamera StereoCamera::bumblebee2(int width, int height) {
 }
 
 double StereoCamera::horizontalFovDeg() const {
-    return 2.0 * std::atan(0.5 * width / focal_px) * 180.0 / 3.14159265358979323846;
+    return degrees(2.0 * std::atan(0.5 * width / focal_px));
 }
 
 void StereoCamera::check() const {
     if (width < 1 || height < 1)
-        throw OptionsError("camera size must be at least 1x1, not " + std::to_string(width) + "x" +
+        throw OptionsError("--size: the camera size must be at least 1x1, not " + std::to_string(width) + "x" +
                            std::to_string(height));
     if (!(focal_px > 0.0) || !std::isfinite(focal_px))
-        throw OptionsError("camera focal length must be a positive number of pixels");
+        throw OptionsError("--focal: the camera focal length must be a positive number of pixels");
     if (!(baseline_m > 0.0) || !std::isfinite(baseline_m))
-        throw OptionsError("camera baseline must be a positive number of metres");
-    if (!std::isfinite(cx) || !std::isfinite(cy)) throw OptionsError("camera principal point must be finite");
+        throw OptionsError("--baseline: the camera baseline must be a positive number of metres");
+    if (!std::isfinite(cx) || !std::isfinite(cy)) throw OptionsError("the camera principal point must be finite (StereoCamera::cx, cy; no flag sets it)");
 }
 
 }  // namespace landsite

@@ -3,6 +3,10 @@
 #include <cmath>
 
 #include <Eigen/Dense>
+#include <functional>
+#include <string>
+#include <vector>
+
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
@@ -147,7 +151,28 @@ TEST(SimRigFrameSource, FramesDifferOnlyBySensorNoise) {
         SimRigFrameSource{flat};
         FAIL() << "no OptionsError";
     } catch (const OptionsError& e) {
-        EXPECT_EQ(std::string(e.what()), "the baseline must be more than 0 and less than 5 m, got 0");
+        EXPECT_EQ(std::string(e.what()), "--baseline must be more than 0 and less than 5 m, got 0");
+    }
+}
+
+TEST(SimRigFrameSource, OptionErrorsNameTheirFlag) {
+    const std::vector<std::pair<std::function<void(SimRigOptions&)>, std::string>> bad = {
+        {[](SimRigOptions& o) { o.heights = {}; }, "--sim-height"},
+        {[](SimRigOptions& o) { o.heights = {80.0}; }, "--sim-height"},
+        {[](SimRigOptions& o) { o.tilt_deg = 95; }, "--tilt"},
+        {[](SimRigOptions& o) { o.focal_px = -1; }, "--focal"},
+        {[](SimRigOptions& o) { o.width = 16; }, "--sim-size"},
+        {[](SimRigOptions& o) { o.sensor_noise = 100; }, "--sensor-noise"},
+    };
+    for (const auto& [change, flag] : bad) {
+        SimRigOptions o;
+        change(o);
+        try {
+            o.check();
+            ADD_FAILURE() << "no error for " << flag;
+        } catch (const OptionsError& e) {
+            EXPECT_EQ(std::string(e.what()).rfind(flag, 0), 0u) << e.what();
+        }
     }
 }
 

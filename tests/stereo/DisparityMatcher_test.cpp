@@ -2,6 +2,10 @@
 
 #include <cmath>
 
+#include <functional>
+#include <string>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include "StereoTestData.h"
@@ -181,6 +185,41 @@ TEST(DisparityMatcher, BadInputsAndOptions) {
     EXPECT_THROW(parseReferenceView("centre"), OptionsError);
     EXPECT_EQ(parseSgbmMode("3way"), SgbmMode::ThreeWay);
     EXPECT_THROW(parseSgbmMode("fast"), OptionsError);
+}
+
+// Each option's error names the flag that sets it (issue 14).
+TEST(DisparityMatcher, OptionErrorsNameTheirFlag) {
+    const std::vector<std::pair<std::function<void(MatcherOptions&)>, std::string>> bad = {
+        {[](MatcherOptions& o) { o.num_disparities = 20; }, "--num-disparities"},
+        {[](MatcherOptions& o) { o.min_disparity = 2000; }, "--min-disparity"},
+        {[](MatcherOptions& o) { o.block_size = 4; }, "--block"},
+        {[](MatcherOptions& o) { o.kind = MatcherKind::Bm, o.block_size = 3; }, "--block"},
+        {[](MatcherOptions& o) { o.uniqueness_ratio = 101; }, "--uniqueness"},
+        {[](MatcherOptions& o) { o.texture_threshold = -1; }, "--texture"},
+        {[](MatcherOptions& o) { o.speckle_range = -1; }, "--speckle-range"},
+        {[](MatcherOptions& o) { o.lr_tolerance = std::nan(""); }, "--lr-tolerance"},
+    };
+    for (const auto& [change, flag] : bad) {
+        MatcherOptions o;
+        change(o);
+        try {
+            o.check();
+            ADD_FAILURE() << "no error for " << flag;
+        } catch (const OptionsError& e) {
+            EXPECT_EQ(std::string(e.what()).rfind(flag, 0), 0u) << e.what();
+        }
+    }
+    for (const auto& [parse, flag] : std::vector<std::pair<std::function<void()>, std::string>>{
+             {[] { parseMatcherKind("sad"); }, "--matcher"},
+             {[] { parseSgbmMode("fast"); }, "--sgbm-mode"},
+             {[] { parseReferenceView("centre"); }, "--reference"}}) {
+        try {
+            parse();
+            ADD_FAILURE() << "no error for " << flag;
+        } catch (const OptionsError& e) {
+            EXPECT_EQ(std::string(e.what()).rfind(flag, 0), 0u) << e.what();
+        }
+    }
 }
 
 // Issue 13, item 11: BM's 11-pixel block on a 10x10 pair reached the user as OpenCV's own

@@ -28,23 +28,25 @@ TEST(SynthSpec, DefaultsAreTheThesisCamera) {
     EXPECT_DOUBLE_EQ(StereoCamera::bumblebee2(1280, 960).focal_px, 986.0);
 }
 
-TEST(SynthSpec, CheckNamesWhatIsWrong) {
+TEST(SynthSpec, CheckNamesTheFlagOrWhatIsWrong) {
     const std::vector<std::pair<std::function<void(SynthSpec&)>, std::string>> bad = {
-        {[](SynthSpec& s) { s.width = 640; }, "width and the height"},
-        {[](SynthSpec& s) { s.width = -4, s.height = -3; }, "image size"},
-        {[](SynthSpec& s) { s.noise_px = -0.1; }, "noise"},
+        {[](SynthSpec& s) { s.width = 640; }, "--size: give both the width and the height"},
+        {[](SynthSpec& s) { s.width = -4, s.height = -3; }, "--size: image size"},
+        {[](SynthSpec& s) { s.noise_px = -0.1; }, "--noise"},
         {[](SynthSpec& s) { s.dropout = 1.0; }, "dropout"},
         {[](SynthSpec& s) { s.low_texture_fraction = -0.5; }, "low-texture"},
-        {[](SynthSpec& s) { s.camera_height_m = 0.0; }, "camera height"},
-        {[](SynthSpec& s) { s.tilt_deg = 90.0; }, "tilt"},
-        {[](SynthSpec& s) { s.scene = SynthSceneKind::Large; }, "large"},
-        {[](SynthSpec& s) { s.points = -1; }, "point count"},
-        {[](SynthSpec& s) { s.baseline_m = 0.0; }, "baseline"},
+        {[](SynthSpec& s) { s.camera_height_m = 0.0; }, "--height"},
+        {[](SynthSpec& s) { s.max_depth_m = 0.0; }, "--max-depth"},
+        {[](SynthSpec& s) { s.focal_px = -1.0; }, "--focal"},
+        {[](SynthSpec& s) { s.tilt_deg = 90.0; }, "--tilt"},
+        {[](SynthSpec& s) { s.scene = SynthSceneKind::Large; }, "--points: the large scene"},
+        {[](SynthSpec& s) { s.points = -1; }, "--points"},
+        {[](SynthSpec& s) { s.baseline_m = 0.0; }, "--baseline"},
         {[](SynthSpec& s) { s.pallet_width_m = 0.0; }, "pallet size"},
-        {[](SynthSpec& s) { s.holes.push_back({0.5, 0.5, 0.0}); }, "hole"},
-        {[](SynthSpec& s) { s.ground_tilt_deg = 85.0; }, "ground tilt"},
-        {[](SynthSpec& s) { s.camera_pitch_deg = 91.0; }, "camera pitch"},
-        {[](SynthSpec& s) { s.camera_pitch_deg = -1.0; }, "camera pitch"},
+        {[](SynthSpec& s) { s.holes.push_back({0.5, 0.5, 0.0}); }, "--hole"},
+        {[](SynthSpec& s) { s.ground_tilt_deg = 85.0; }, "--ground-tilt"},
+        {[](SynthSpec& s) { s.camera_pitch_deg = 91.0; }, "--camera-pitch"},
+        {[](SynthSpec& s) { s.camera_pitch_deg = -1.0; }, "--camera-pitch"},
     };
     for (const auto& [change, words] : bad) {
         SynthSpec spec;
@@ -54,6 +56,29 @@ TEST(SynthSpec, CheckNamesWhatIsWrong) {
             ADD_FAILURE() << "no error for " << words;
         } catch (const OptionsError& e) {
             EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+        }
+    }
+}
+
+TEST(StereoCamera, CheckNamesTheFlag) {
+    const std::vector<std::pair<std::function<void(StereoCamera&)>, std::string>> bad = {
+        {[](StereoCamera& c) { c.width = 0; }, "--size"},
+        {[](StereoCamera& c) { c.focal_px = 0; }, "--focal"},
+        {[](StereoCamera& c) { c.baseline_m = -0.1; }, "--baseline"},
+    };
+    for (const auto& [change, flag] : bad) {
+        StereoCamera camera;
+        camera.width = 640;
+        camera.height = 480;
+        camera.focal_px = 493;
+        camera.baseline_m = 0.12;
+        ASSERT_NO_THROW(camera.check());
+        change(camera);
+        try {
+            camera.check();
+            ADD_FAILURE() << "no error for " << flag;
+        } catch (const OptionsError& e) {
+            EXPECT_EQ(std::string(e.what()).rfind(flag, 0), 0u) << e.what();
         }
     }
 }
