@@ -56,8 +56,12 @@ if(LANDSITE_BUILD_TESTS)
   # landsite_add_test(NAME SOURCES ... LIBS ...): a GoogleTest executable whose tests ctest lists
   # one by one. Tests find shared data through LANDSITE_SHARED_DATA (../shared/data by default).
   function(landsite_add_test name)
-    cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+    # RUN_UNDER: a program ctest puts before the test binary (umockdev-wrapper).
+    cmake_parse_arguments(T "" "RUN_UNDER" "SOURCES;LIBS" ${ARGN})
     add_executable(${name} ${T_SOURCES})
+    if(T_RUN_UNDER)
+      set_target_properties(${name} PROPERTIES CROSSCOMPILING_EMULATOR ${T_RUN_UNDER})
+    endif()
     target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
     # Shared test helpers are included as "common/....h".
     target_include_directories(${name} PRIVATE ${LANDSITE_SOURCE_DIR}/tests)

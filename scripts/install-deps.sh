@@ -8,6 +8,8 @@ packages=(
   libeigen3-dev libglm-dev libcli11-dev nlohmann-json3-dev libfast-float-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libopencv-dev libusb-1.0-0-dev libuvc-dev
+  # USB devices emulated at the kernel's interface, for the capture tests (tests/capture/EmulatedUsb.h)
+  umockdev libumockdev-dev
   libglfw3-dev libepoxy-dev libimgui-dev libstb-dev libegl-dev libgl1-mesa-dri libegl1
   xvfb xdotool x11-apps libx11-dev
   clang libclang-rt-14-dev

@@ -25,16 +25,5 @@ TEST(UsbDevices, UdevAdviceNamesTheDevice) {
     EXPECT_NE(advice.find("udevadm"), std::string::npos) << advice;
 }
 
-TEST(UsbDevices, ListingSaysWhyWhenThereIsNoUsb) {
-    // This machine may have no USB at all: then the listing must say so, not crash.
-    try {
-        for (const UsbDeviceInfo& d : listUsbDevices()) {
-            EXPECT_GT(d.bus + d.address, 0);
-        }
-    } catch (const DeviceError& e) {
-        EXPECT_NE(std::string(e.what()).find("USB"), std::string::npos) << e.what();
-    }
-}
-
 }  // namespace
 }  // namespace landsite

@@ -1,0 +1,44 @@
+// The USB listing through real libusb against emulated buses (umockdev): what a machine with no
+// camera, and one with a Point Grey camera and a UVC camera beside another device, list.
+#include <algorithm>
+
+#include <gtest/gtest.h>
+
+#include "EmulatedUsb.h"
+#include "common/SkipOrFail.h"
+#include "landsite/capture/UsbDevices.h"
+
+namespace landsite {
+namespace {
+
+using test::EmulatedUsb;
+
+TEST(UsbDevicesEmulated, ABusWithNothingOnItListsNothing) {
+    EmulatedUsb usb;
+    if (!usb.active()) LANDSITE_SKIP_OR_FAIL("not run under umockdev-wrapper (apt-get install umockdev)");
+    EXPECT_TRUE(listUsbDevices().empty());
+}
+
+TEST(UsbDevicesEmulated, EachDeviceIsListedWithItsIdsPlaceAndVideoInterface) {
+    EmulatedUsb usb;
+    if (!usb.active()) LANDSITE_SKIP_OR_FAIL("not run under umockdev-wrapper (apt-get install umockdev)");
+    usb.addDevice(0x1e10, 0x2002, 1, 4, 0xff);  // a Point Grey camera: vendor-specific interface
+    usb.addDevice(0x046d, 0x0825, 2, 7, 0x0e);  // a UVC webcam
+    usb.addDevice(0x0781, 0x5567, 1, 9, 0x08);  // a memory stick
+    std::vector<UsbDeviceInfo> devices = listUsbDevices();
+    ASSERT_EQ(devices.size(), 3u);
+    std::sort(devices.begin(), devices.end(), [](const auto& a, const auto& b) { return a.vendor < b.vendor; });
+    EXPECT_EQ(formatUsbId(devices[0].vendor, devices[0].product), "046d:0825");
+    EXPECT_EQ(devices[0].bus, 2);
+    EXPECT_EQ(devices[0].address, 7);
+    EXPECT_TRUE(devices[0].video);
+    EXPECT_EQ(formatUsbId(devices[1].vendor, devices[1].product), "0781:5567");
+    EXPECT_FALSE(devices[1].video);
+    EXPECT_EQ(formatUsbId(devices[2].vendor, devices[2].product), "1e10:2002");
+    EXPECT_EQ(devices[2].bus, 1);
+    EXPECT_EQ(devices[2].address, 4);
+    EXPECT_FALSE(devices[2].video) << "the Bumblebee speaks its own protocol, not UVC";
+}
+
+}  // namespace
+}  // namespace landsite
