@@ -1,6 +1,5 @@
 #include "landsite/app/Screenshot.h"
 
-#include <algorithm>
 #include <ctime>
 #include <string>
 #include <string_view>
@@ -24,19 +23,12 @@ std::filesystem::path screenshotPath(const std::filesystem::path& folder,
     return path;
 }
 
-void writeScreenshot(const std::vector<std::uint8_t>& rgb, int width, int height,
-                     const std::filesystem::path& path) {
+void writeScreenshot(const std::vector<std::uint8_t>& rgb, int width, int height, const std::filesystem::path& path,
+                     RowOrder order) {
     if (width <= 0 || height <= 0 || rgb.size() != static_cast<std::size_t>(width) * height * 3)
         throw InputError("screenshot: " + std::to_string(width) + "x" + std::to_string(height) +
                          " does not match " + std::to_string(rgb.size()) + " bytes");
-    writeFileAtomically(path, encodePng(rgb.data(), width, height, 3), false);
-}
-
-void flipRows(std::vector<std::uint8_t>& pixels, int width, int height, int channels) {
-    const std::size_t stride = static_cast<std::size_t>(width) * channels;
-    for (int top = 0, bottom = height - 1; top < bottom; ++top, --bottom)
-        std::swap_ranges(pixels.begin() + top * stride, pixels.begin() + (top + 1) * stride,
-                         pixels.begin() + bottom * stride);
+    writeFileAtomically(path, encodePng(rgb.data(), width, height, 3, order), false);
 }
 
 }  // namespace landsite::app

@@ -155,16 +155,15 @@ bool ViewerWindow::busy() const {
 void ViewerWindow::saveScreenshot(const Layout& l) {
     screenshot_requested_ = false;
     // The view as the renderer drew it (with its colour bar), without the panel: what a
-    // supervisor passes on. The rows come bottom first from GL.
+    // supervisor passes on. The rows come bottom first from GL and are encoded in that order.
     std::vector<std::uint8_t> rgb(static_cast<std::size_t>(l.view_px_w) * l.view_px_h * 3);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
     glReadBuffer(GL_BACK);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(l.view_px_x, 0, l.view_px_w, l.view_px_h, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
-    flipRows(rgb, l.view_px_w, l.view_px_h, 3);
     try {
         const auto path = screenshotPath(options_.output_dir, std::chrono::system_clock::now());
-        writeScreenshot(rgb, l.view_px_w, l.view_px_h, path);
+        writeScreenshot(rgb, l.view_px_w, l.view_px_h, path, RowOrder::BottomFirst);
         screenshots_.push_back(path.string());
         session_.say("screenshot " + path.string());
     } catch (const std::exception& e) {

@@ -51,13 +51,16 @@ TEST(Screenshot, WritesThePixelsAsPngAndRefusesToOverwrite) {
     EXPECT_FALSE(std::filesystem::exists(folder / "wrong.png"));
 }
 
-TEST(Screenshot, FlipRowsPutsTheTopRowFirst) {
-    std::vector<std::uint8_t> px = {1, 2, 3, 4, 5, 6};  // 2 wide, 3 tall, 1 channel
-    flipRows(px, 2, 3, 1);
-    EXPECT_EQ(px, (std::vector<std::uint8_t>{5, 6, 3, 4, 1, 2}));
-    std::vector<std::uint8_t> even = {1, 1, 2, 2};
-    flipRows(even, 1, 2, 2);
-    EXPECT_EQ(even, (std::vector<std::uint8_t>{2, 2, 1, 1}));
+TEST(Screenshot, GlsBottomFirstRowsAreWrittenTopFirst) {
+    test::TempFolder folder;
+    // 1 wide, 3 tall as GL reads it: the bottom row (blue) first, the top row (red) last.
+    const std::vector<std::uint8_t> rgb = {0, 0, 255, 0, 255, 0, 255, 0, 0};
+    const auto path = folder / "gl.png";
+    writeScreenshot(rgb, 1, 3, path, RowOrder::BottomFirst);
+    const cv::Mat read = cv::imread(path.string(), cv::IMREAD_COLOR);
+    ASSERT_EQ(read.rows, 3);
+    EXPECT_EQ(read.at<cv::Vec3b>(0, 0), cv::Vec3b(0, 0, 255)) << "red on top";
+    EXPECT_EQ(read.at<cv::Vec3b>(2, 0), cv::Vec3b(255, 0, 0)) << "blue at the bottom";
 }
 
 }  // namespace

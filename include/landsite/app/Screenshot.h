@@ -6,17 +6,17 @@
 #include <filesystem>
 #include <vector>
 
+#include "landsite/core/Image.h"
+
 namespace landsite::app {
 
 std::filesystem::path screenshotPath(const std::filesystem::path& folder,
                                      std::chrono::system_clock::time_point when);
 
-// Writes `rgb` (width * height * 3 bytes, top row first) as a PNG through a temporary file and a
-// rename. Throws InputError when `path` exists or cannot be written.
-void writeScreenshot(const std::vector<std::uint8_t>& rgb, int width, int height,
-                     const std::filesystem::path& path);
-
-// GL's glReadPixels rows run bottom to top; this flips them in place to top first.
-void flipRows(std::vector<std::uint8_t>& pixels, int width, int height, int channels);
+// Writes `rgb` (width * height * 3 bytes, rows in `order`: a glReadPixels buffer is BottomFirst)
+// as a PNG through a temporary file and a rename. Throws InputError when `path` exists or cannot
+// be written.
+void writeScreenshot(const std::vector<std::uint8_t>& rgb, int width, int height, const std::filesystem::path& path,
+                     RowOrder order = RowOrder::TopFirst);
 
 }  // namespace landsite::app
