@@ -52,12 +52,12 @@ void AnalysisOptions::check() {
                            "x" + std::to_string(cols));
     }
     // Written as !(x > 0) so that NaN fails too.
-    if (!(max_slope_deg > 0 && max_slope_deg <= 90)) fail("--max-slope", "in (0, 90] degrees", max_slope_deg);
-    if (!(max_neighbor_deg > 0 && max_neighbor_deg <= 180))
+    if (!(max_slope_deg > 0 && max_slope_deg <= kMaxSlopeSpan.hi)) fail("--max-slope", "in (0, 90] degrees", max_slope_deg);
+    if (!(max_neighbor_deg > 0 && max_neighbor_deg <= kMaxNeighborSpan.hi))
         fail("--max-neighbor", "in (0, 180] degrees", max_neighbor_deg);
     if (!(max_residual_m > 0 && std::isfinite(max_residual_m)))
         fail("--max-residual", "a positive distance in metres", max_residual_m);
-    if (min_points < 4) fail("--min-points", "at least 4 (a plane and its scatter need 4 points)", min_points);
+    if (min_points < kMinPointsSpan.lo) fail("--min-points", "at least 4 (a plane and its scatter need 4 points)", min_points);
     if (!(slope_confidence >= 0 && std::isfinite(slope_confidence)))
         fail("--slope-confidence", "a finite number >= 0", slope_confidence);
     if (threads < 0) fail("--threads", ">= 0 (0: all cores)", threads);

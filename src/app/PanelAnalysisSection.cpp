@@ -54,7 +54,9 @@ void drawAnalysisSection(ViewerSession& session, PanelState& panel) {
 
     int grid[2] = {o.rows, o.cols};
     rowLabel("Grid rows x cols");
-    if (ImGui::SliderInt2("##grid", grid, 1, 100, "%d", ImGuiSliderFlags_AlwaysClamp)) {
+    // Logarithmic: 10 to 60 a side is where most of a 1000-cell span is used.
+    if (ImGui::SliderInt2("##grid", grid, static_cast<int>(kGridSideSpan.lo), static_cast<int>(kGridSideSpan.hi), "%d",
+                          ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp)) {
         o.rows = grid[0];
         o.cols = grid[1];
         changed = true;
@@ -69,31 +71,29 @@ void drawAnalysisSection(ViewerSession& session, PanelState& panel) {
         changed = true;
     }
 
-    const double slope_min = 0.5, slope_max = 90, neighbor_max = 180;
-    const double residual_min = 0.001, residual_max = 1.0;
-    const double confidence_min = 0, confidence_max = 5;
     rowLabel("Max slope");
-    changed |= ImGui::SliderScalar("##slope", ImGuiDataType_Double, &o.max_slope_deg, &slope_min,
-                                   &slope_max, "%.1f\xC2\xB0", ImGuiSliderFlags_AlwaysClamp);
+    changed |= ImGui::SliderScalar("##slope", ImGuiDataType_Double, &o.max_slope_deg, &kMaxSlopeSpan.lo,
+                                   &kMaxSlopeSpan.hi, "%.1f\xC2\xB0", ImGuiSliderFlags_AlwaysClamp);
     helpMarker("A safe cell's plane is at most this steep (the thesis used 25\xC2\xB0).");
     rowLabel("Max neighbour");
-    changed |= ImGui::SliderScalar("##neighbor", ImGuiDataType_Double, &o.max_neighbor_deg, &slope_min,
-                                   &neighbor_max, "%.1f\xC2\xB0", ImGuiSliderFlags_AlwaysClamp);
+    changed |= ImGui::SliderScalar("##neighbor", ImGuiDataType_Double, &o.max_neighbor_deg,
+                                   &kMaxNeighborSpan.lo, &kMaxNeighborSpan.hi, "%.1f\xC2\xB0", ImGuiSliderFlags_AlwaysClamp);
     helpMarker("Largest mean angle between a cell's plane and its neighbours' (the thesis's "
                "\"average adjacent\", 25\xC2\xB0).");
     rowLabel("Max roughness");
-    changed |= ImGui::SliderScalar("##residual", ImGuiDataType_Double, &o.max_residual_m, &residual_min,
-                                   &residual_max, "%.3f m",
+    changed |= ImGui::SliderScalar("##residual", ImGuiDataType_Double, &o.max_residual_m,
+                                   &kMaxResidualSpan.lo, &kMaxResidualSpan.hi, "%.3f m",
                                    ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
     helpMarker("Largest roughness of a safe cell (--max-residual): how far the cell's 3x3-pixel "
                "means stray from its plane. Bumps taller than this are unsafe.");
     rowLabel("Min points");
-    changed |= ImGui::SliderInt("##minpoints", &o.min_points, 4, 500, "%d",
+    changed |= ImGui::SliderInt("##minpoints", &o.min_points, static_cast<int>(kMinPointsSpan.lo),
+                                static_cast<int>(kMinPointsSpan.hi), "%d",
                                 ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
     helpMarker("Cells with fewer points are unknown, never safe.");
     rowLabel("Slope confidence");
     changed |= ImGui::SliderScalar("##confidence", ImGuiDataType_Double, &o.slope_confidence,
-                                   &confidence_min, &confidence_max, "%.1f \xCF\x83",
+                                   &kSlopeConfidenceSpan.lo, &kSlopeConfidenceSpan.hi, "%.1f \xCF\x83",
                                    ImGuiSliderFlags_AlwaysClamp);
     helpMarker("A safe cell needs slope + k\xC2\xB7sigma within the limit: thin data must show the "
                "cell is flat. 0 is the thesis's test.");

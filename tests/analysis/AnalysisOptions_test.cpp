@@ -4,6 +4,8 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -26,6 +28,35 @@ TEST(AnalysisOptions, GridLimitsAreInclusive) {
     o.rows = 1;
     o.cols = 1000;
     EXPECT_NO_THROW(o.check());
+}
+
+// The sliders' spans (the viewer's) lie inside what check() allows, end to end; the grid's and the
+// angles' ends are check()'s own, so one past them is refused.
+TEST(AnalysisOptions, EverySpanEndPassesTheCheck) {
+    const std::vector<std::pair<std::function<void(AnalysisOptions&, double)>, OptionSpan>> spans = {
+        {[](AnalysisOptions& o, double v) { o.rows = o.cols = static_cast<int>(v); }, kGridSideSpan},
+        {[](AnalysisOptions& o, double v) { o.max_slope_deg = v; }, kMaxSlopeSpan},
+        {[](AnalysisOptions& o, double v) { o.max_neighbor_deg = v; }, kMaxNeighborSpan},
+        {[](AnalysisOptions& o, double v) { o.max_residual_m = v; }, kMaxResidualSpan},
+        {[](AnalysisOptions& o, double v) { o.min_points = static_cast<int>(v); }, kMinPointsSpan},
+        {[](AnalysisOptions& o, double v) { o.slope_confidence = v; }, kSlopeConfidenceSpan},
+    };
+    for (const auto& [set, span] : spans) {
+        for (const double v : {span.lo, span.hi}) {
+            AnalysisOptions o;
+            set(o, v);
+            EXPECT_NO_THROW(o.check()) << v;
+        }
+    }
+    for (const auto& [set, beyond] : std::vector<std::pair<std::function<void(AnalysisOptions&)>, const char*>>{
+             {[](AnalysisOptions& o) { o.rows = static_cast<int>(kGridSideSpan.hi) + 1; }, "grid"},
+             {[](AnalysisOptions& o) { o.max_slope_deg = kMaxSlopeSpan.hi + 0.01; }, "slope"},
+             {[](AnalysisOptions& o) { o.max_neighbor_deg = kMaxNeighborSpan.hi + 0.01; }, "neighbour"},
+             {[](AnalysisOptions& o) { o.min_points = static_cast<int>(kMinPointsSpan.lo) - 1; }, "points"}}) {
+        AnalysisOptions o;
+        set(o);
+        EXPECT_THROW(o.check(), OptionsError) << beyond;
+    }
 }
 
 struct BadOption {

@@ -31,6 +31,20 @@ Criteria parseCriteria(const std::string& text);  // "landsite" | "thesis"; thro
 // The largest grid side: beyond it a 640 x 480 image has cells of less than a pixel.
 inline constexpr int kMaxGridSide = 1000;
 
+// The span of a limit that check() and the viewer's sliders share: the one place their ranges are
+// written. Where check() allows an open range (any positive distance, any number of points from
+// 4) the span is what is worth tuning in, inside what check() allows; the command line still
+// takes any allowed value.
+struct OptionSpan {
+    double lo, hi;
+};
+inline constexpr OptionSpan kGridSideSpan{1, kMaxGridSide};
+inline constexpr OptionSpan kMaxSlopeSpan{0.5, 90};       // check(): (0, 90] degrees
+inline constexpr OptionSpan kMaxNeighborSpan{0.5, 180};   // check(): (0, 180] degrees
+inline constexpr OptionSpan kMaxResidualSpan{0.001, 1.0};  // check(): any positive distance
+inline constexpr OptionSpan kMinPointsSpan{4, 500};       // check(): at least 4
+inline constexpr OptionSpan kSlopeConfidenceSpan{0, 5};   // check(): any finite number >= 0
+
 struct AnalysisOptions {
     int rows = 30;  // the thesis divided every image into 30 x 30 cells
     int cols = 30;
