@@ -6,56 +6,28 @@
 
 namespace landsite::app {
 
-OffscreenTarget::~OffscreenTarget() { release(); }
-
-void OffscreenTarget::release() {
-    if (framebuffer_) glDeleteFramebuffers(1, &framebuffer_);
-    if (color_) glDeleteRenderbuffers(1, &color_);
-    if (depth_) glDeleteRenderbuffers(1, &depth_);
-    framebuffer_ = color_ = depth_ = 0;
-}
-
-bool OffscreenTarget::allocate(int samples) {
-    release();
-    glGenFramebuffers(1, &framebuffer_);
-    glGenRenderbuffers(1, &color_);
-    glGenRenderbuffers(1, &depth_);
-    glBindRenderbuffer(GL_RENDERBUFFER, color_);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width_, height_);
-    glBindRenderbuffer(GL_RENDERBUFFER, depth_);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH24_STENCIL8, width_, height_);
-    glBindRenderbuffer(GL_RENDERBUFFER, 0);
-    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth_);
-    return glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
-}
-
 void OffscreenTarget::bind(int width, int height) {
     width = std::max(width, 1);
     height = std::max(height, 1);
-    if (framebuffer_ && width == width_ && height == height_) {
-        glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
+    if (framebuffer_.drawFramebuffer() && width == framebuffer_.width() && height == framebuffer_.height()) {
+        glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.drawFramebuffer());
         return;
     }
-    width_ = width;
-    height_ = height;
-    if (samples_ < 0) {
-        GLint max_samples = 0;
-        glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
-        samples_ = std::min(4, static_cast<int>(max_samples));
-    }
-    // Some drivers refuse a sample count they advertise for one format; fall back to none.
-    if (!allocate(samples_)) {
+    // 4x where the driver allows; some drivers refuse a sample count they advertise for one
+    // format: then none, for good.
+    if (!framebuffer_.allocate(width, height, samples_, false)) {
         samples_ = 0;
-        if (!allocate(0)) throw Error("the view's offscreen framebuffer is incomplete on this driver");
+        if (!framebuffer_.allocate(width, height, 0, false))
+            throw Error("the view's offscreen framebuffer is incomplete on this driver");
     }
+    samples_ = framebuffer_.samples();
 }
 
 void OffscreenTarget::blitToWindow(int x, int y) const {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_);
+    const int w = framebuffer_.width(), h = framebuffer_.height();
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_.drawFramebuffer());
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-    glBlitFramebuffer(0, 0, width_, height_, x, y, x + width_, y + height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBlitFramebuffer(0, 0, w, h, x, y, x + w, y + h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 

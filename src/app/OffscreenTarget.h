@@ -4,12 +4,13 @@
 // multisampled (4x where the driver allows) so that plane edges and points are smooth.
 #include <epoxy/gl.h>
 
+#include "landsite/render/MultisampledFramebuffer.h"
+
 namespace landsite::app {
 
 class OffscreenTarget {
 public:
     OffscreenTarget() = default;
-    ~OffscreenTarget();
     OffscreenTarget(const OffscreenTarget&) = delete;
     OffscreenTarget& operator=(const OffscreenTarget&) = delete;
 
@@ -21,11 +22,8 @@ public:
     int samples() const { return samples_; }
 
 private:
-    void release();
-    bool allocate(int samples);
-
-    GLuint framebuffer_ = 0, color_ = 0, depth_ = 0;
-    int width_ = 0, height_ = 0, samples_ = -1;  // -1: not decided yet
+    MultisampledFramebuffer framebuffer_;
+    int samples_ = 4;  // asked for; after the first allocation, what the driver gave
 };
 
 }  // namespace landsite::app

@@ -93,7 +93,7 @@ OffscreenContext::~OffscreenContext() {
     auto context = static_cast<EGLContext>(context_);
     if (context != EGL_NO_CONTEXT && context) {
         eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context);
-        destroyFramebuffer();
+        framebuffer_.release();
         eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
         eglDestroyContext(display, context);
     }
@@ -102,49 +102,16 @@ OffscreenContext::~OffscreenContext() {
 }
 
 void OffscreenContext::createFramebuffer() {
-    GLint max_samples = 0;
-    glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
-    const int samples = std::min(samples_, static_cast<int>(max_samples));
-    glGenFramebuffers(1, &draw_fbo_);
-    glGenRenderbuffers(1, &color_rb_);
-    glGenRenderbuffers(1, &depth_rb_);
-    glBindRenderbuffer(GL_RENDERBUFFER, color_rb_);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width_, height_);
-    glBindRenderbuffer(GL_RENDERBUFFER, depth_rb_);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH24_STENCIL8, width_, height_);
-    glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_rb_);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth_rb_);
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-        throw Error("the offscreen framebuffer (" + std::to_string(width_) + " x " +
-                    std::to_string(height_) + ") is incomplete");
-    if (samples > 0) {
-        glGenFramebuffers(1, &resolve_fbo_);
-        glGenRenderbuffers(1, &resolve_rb_);
-        glBindRenderbuffer(GL_RENDERBUFFER, resolve_rb_);
-        glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width_, height_);
-        glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
-        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolve_rb_);
-        if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-            throw Error("the offscreen resolve framebuffer is incomplete");
-    }
-    glBindRenderbuffer(GL_RENDERBUFFER, 0);
-    glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
+    if (!framebuffer_.allocate(width_, height_, samples_, true))
+        throw Error("the offscreen framebuffer (" + std::to_string(width_) + " x " + std::to_string(height_) +
+                    ") is incomplete");
     glViewport(0, 0, width_, height_);
-}
-
-void OffscreenContext::destroyFramebuffer() {
-    const GLuint fbos[2] = {draw_fbo_, resolve_fbo_};
-    const GLuint rbs[3] = {color_rb_, depth_rb_, resolve_rb_};
-    glDeleteFramebuffers(2, fbos);
-    glDeleteRenderbuffers(3, rbs);
-    draw_fbo_ = resolve_fbo_ = color_rb_ = depth_rb_ = resolve_rb_ = 0;
 }
 
 void OffscreenContext::bind() {
     eglMakeCurrent(static_cast<EGLDisplay>(display_), EGL_NO_SURFACE, EGL_NO_SURFACE,
                    static_cast<EGLContext>(context_));
-    glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.drawFramebuffer());
     glViewport(0, 0, width_, height_);
 }
 
@@ -153,31 +120,22 @@ void OffscreenContext::resize(int width, int height) {
     check.check();
     bind();
     if (width == width_ && height == height_) return;
-    destroyFramebuffer();
     width_ = width;
     height_ = height;
     createFramebuffer();
 }
 
-unsigned OffscreenContext::framebuffer() const { return draw_fbo_; }
+unsigned OffscreenContext::framebuffer() const { return framebuffer_.drawFramebuffer(); }
 
 std::vector<std::uint8_t> OffscreenContext::readRgb(RowOrder order) {
     bind();
-    GLuint source = draw_fbo_;
-    if (resolve_fbo_) {
-        glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_);
-        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
-        glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT,
-                          GL_NEAREST);
-        source = resolve_fbo_;
-    }
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, source);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_.resolve());
     glReadBuffer(GL_COLOR_ATTACHMENT0);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     const std::size_t row = static_cast<std::size_t>(width_) * 3;
     std::vector<std::uint8_t> bottom_up(row * height_);
     glReadPixels(0, 0, width_, height_, GL_RGB, GL_UNSIGNED_BYTE, bottom_up.data());
-    glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.drawFramebuffer());
     if (order == RowOrder::BottomFirst) return bottom_up;
     std::vector<std::uint8_t> top_down(bottom_up.size());
     for (int y = 0; y < height_; ++y)

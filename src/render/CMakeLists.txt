@@ -26,6 +26,7 @@ add_custom_command(
 add_library(landsite_render STATIC
   BitmapFont.cpp
   Camera.cpp
+  MultisampledFramebuffer.cpp
   CellPicking.cpp
   CellQuadPass.cpp
   ColorBarImage.cpp

@@ -7,6 +7,7 @@
 
 #include "landsite/core/Error.h"
 #include "landsite/core/Image.h"
+#include "landsite/render/MultisampledFramebuffer.h"
 
 namespace landsite {
 
@@ -45,13 +46,11 @@ public:
 
 private:
     void createFramebuffer();
-    void destroyFramebuffer();
 
     int width_ = 0, height_ = 0, samples_ = 0;
     void* display_ = nullptr;  // EGLDisplay
     void* context_ = nullptr;  // EGLContext
-    unsigned draw_fbo_ = 0, resolve_fbo_ = 0;
-    unsigned color_rb_ = 0, depth_rb_ = 0, resolve_rb_ = 0;
+    MultisampledFramebuffer framebuffer_;  // released before the context goes
 };
 
 }  // namespace landsite
