@@ -8,6 +8,8 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+
+#include "common/OptionsErrorOf.h"
 #include <opencv2/imgproc.hpp>
 
 #include "landsite/core/Error.h"
@@ -167,12 +169,8 @@ TEST(SimRigFrameSource, OptionErrorsNameTheirFlag) {
     for (const auto& [change, flag] : bad) {
         SimRigOptions o;
         change(o);
-        try {
-            o.check();
-            ADD_FAILURE() << "no error for " << flag;
-        } catch (const OptionsError& e) {
-            EXPECT_EQ(std::string(e.what()).rfind(flag, 0), 0u) << e.what();
-        }
+        const std::string message = test::optionsErrorOf([&] { o.check(); });
+        EXPECT_TRUE(test::namesFlagFirst(message, flag)) << flag << ": " << message;
     }
 }
 

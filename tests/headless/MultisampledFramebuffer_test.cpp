@@ -2,13 +2,12 @@
 // read back through its resolve buffer, a single-sample one directly, and a reallocation's size.
 #include "landsite/render/MultisampledFramebuffer.h"
 
-#include <memory>
+#include <algorithm>
 
 #include <epoxy/gl.h>
 #include <gtest/gtest.h>
 
-#include "common/SkipOrFail.h"
-#include "landsite/headless/OffscreenContext.h"
+#include "PixelTest.h"
 
 namespace landsite {
 namespace {
@@ -23,13 +22,9 @@ int redAt(unsigned fbo, int x, int y) {
     return rgba[0];
 }
 
-TEST(MultisampledFramebuffer, ResolvesSamplesIntoAPictureThatCanBeRead) {
-    std::unique_ptr<OffscreenContext> context;
-    try {
-        context = std::make_unique<OffscreenContext>(OffscreenOptions{4, 4, 0});
-    } catch (const EglUnavailable& e) {
-        LANDSITE_SKIP_OR_FAIL("no EGL on this machine: " << e.what());
-    }
+using MultisampledFramebufferTest = test::PassTest;  // a current EGL context
+
+TEST_F(MultisampledFramebufferTest, ResolvesSamplesIntoAPictureThatCanBeRead) {
     GLint max_samples = 0;
     glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
     for (const int asked : {0, 4, 64}) {
@@ -59,13 +54,7 @@ TEST(MultisampledFramebuffer, ResolvesSamplesIntoAPictureThatCanBeRead) {
     }
 }
 
-TEST(MultisampledFramebuffer, ReallocatingTakesTheNewSize) {
-    std::unique_ptr<OffscreenContext> context;
-    try {
-        context = std::make_unique<OffscreenContext>(OffscreenOptions{4, 4, 0});
-    } catch (const EglUnavailable& e) {
-        LANDSITE_SKIP_OR_FAIL("no EGL on this machine: " << e.what());
-    }
+TEST_F(MultisampledFramebufferTest, ReallocatingTakesTheNewSize) {
     MultisampledFramebuffer fb;
     ASSERT_TRUE(fb.allocate(8, 8, 4, false));
     ASSERT_TRUE(fb.allocate(20, 3, 4, false));

@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include "common/OptionsErrorOf.h"
+
 #include "StereoTestData.h"
 #include "landsite/core/Error.h"
 
@@ -202,23 +204,15 @@ TEST(DisparityMatcher, OptionErrorsNameTheirFlag) {
     for (const auto& [change, flag] : bad) {
         MatcherOptions o;
         change(o);
-        try {
-            o.check();
-            ADD_FAILURE() << "no error for " << flag;
-        } catch (const OptionsError& e) {
-            EXPECT_EQ(std::string(e.what()).rfind(flag, 0), 0u) << e.what();
-        }
+        const std::string message = test::optionsErrorOf([&] { o.check(); });
+        EXPECT_TRUE(test::namesFlagFirst(message, flag)) << flag << ": " << message;
     }
     for (const auto& [parse, flag] : std::vector<std::pair<std::function<void()>, std::string>>{
              {[] { parseMatcherKind("sad"); }, "--matcher"},
              {[] { parseSgbmMode("fast"); }, "--sgbm-mode"},
              {[] { parseReferenceView("centre"); }, "--reference"}}) {
-        try {
-            parse();
-            ADD_FAILURE() << "no error for " << flag;
-        } catch (const OptionsError& e) {
-            EXPECT_EQ(std::string(e.what()).rfind(flag, 0), 0u) << e.what();
-        }
+        const std::string message = test::optionsErrorOf(parse);
+        EXPECT_TRUE(test::namesFlagFirst(message, flag)) << flag << ": " << message;
     }
 }
 

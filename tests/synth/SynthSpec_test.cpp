@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "common/OptionsErrorOf.h"
+
 #include "landsite/core/Error.h"
 #include "landsite/synth/StereoCamera.h"
 #include "landsite/synth/SurfaceLabel.h"
@@ -51,12 +53,8 @@ TEST(SynthSpec, CheckNamesTheFlagOrWhatIsWrong) {
     for (const auto& [change, words] : bad) {
         SynthSpec spec;
         change(spec);
-        try {
-            spec.check();
-            ADD_FAILURE() << "no error for " << words;
-        } catch (const OptionsError& e) {
-            EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
-        }
+        const std::string message = test::optionsErrorOf([&] { spec.check(); });
+        EXPECT_NE(message.find(words), std::string::npos) << words << ": " << message;
     }
 }
 
@@ -74,12 +72,8 @@ TEST(StereoCamera, CheckNamesTheFlag) {
         camera.baseline_m = 0.12;
         ASSERT_NO_THROW(camera.check());
         change(camera);
-        try {
-            camera.check();
-            ADD_FAILURE() << "no error for " << flag;
-        } catch (const OptionsError& e) {
-            EXPECT_EQ(std::string(e.what()).rfind(flag, 0), 0u) << e.what();
-        }
+        const std::string message = test::optionsErrorOf([&] { camera.check(); });
+        EXPECT_TRUE(test::namesFlagFirst(message, flag)) << flag << ": " << message;
     }
 }
 
