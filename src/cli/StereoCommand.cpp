@@ -25,6 +25,7 @@ struct StereoArgs {
     StereoFlags flags;
     bool force = false;
     bool quiet = false;
+    bool allow_empty = false;
 };
 
 std::string sizeText(const cv::Mat& m) { return std::to_string(m.cols) + "x" + std::to_string(m.rows); }
@@ -58,6 +59,11 @@ void runStereo(const StereoArgs& a) {
 
     const StereoPipeline pipeline(calibration, options);
     const StereoResult result = pipeline.process(left, right, static_cast<std::int64_t>(std::time(nullptr)));
+    // A thin cloud is refused before anything is written: it is a set-up gone wrong, and an
+    // empty data set that looks like a success hides it.
+    if (!a.allow_empty && !a.output.empty())
+        if (const std::string why = thinCloudReason(result, pipeline.options()); !why.empty())
+            throw InputError(why + " (--allow-empty writes it anyway)");
 
     {
         OutputSet files(a.force);  // the data set and the disparity together, or neither
@@ -118,6 +124,8 @@ void addStereoCommand(CLI::App& app) {
     cmd->add_option("--truth", args->truth, "score against a ground-truth disparity of the left view (PFM)");
     cmd->add_option("--mask", args->mask, "with --truth: the non-occlusion mask (255 = scored)");
     cmd->add_flag("--force", args->force, "replace output files that exist");
+    cmd->add_flag("--allow-empty", args->allow_empty,
+                  "write the data set even when it holds fewer points than 1 % of the image's pixels");
     cmd->add_flag("-q,--quiet", args->quiet, "no summary on stdout");
     cmd->callback([args] { runStereo(*args); });
 }

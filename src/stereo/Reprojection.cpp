@@ -1,6 +1,8 @@
 #include "landsite/stereo/Reprojection.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <opencv2/imgproc.hpp>
 
@@ -34,7 +36,8 @@ Image toSceneImage(const cv::Mat& input) {
 }
 
 Scene reprojectDisparity(const cv::Mat& disparity, const cv::Mat& reference_image, const RectifiedGeometry& g,
-                         ReferenceView reference, double max_depth, std::int64_t timestamp) {
+                         ReferenceView reference, double max_depth, std::int64_t timestamp,
+                         ReprojectionCounts* counts) {
     if (disparity.type() != CV_32F) throw InputError("disparity map must be CV_32F");
     if (disparity.size() != reference_image.size())
         throw InputError("disparity map and reference image differ in size");
@@ -46,16 +49,26 @@ Scene reprojectDisparity(const cv::Mat& disparity, const cv::Mat& reference_imag
     const double doffs = g.cx_right - g.cx_left;
     const double fb = g.f * g.baseline;
     const double inv_f = 1.0 / g.f;
-    scene.points.reserve(static_cast<std::size_t>(cv::countNonZero(disparity == disparity)));
+    const std::size_t matched = static_cast<std::size_t>(cv::countNonZero(disparity == disparity));
+    scene.points.reserve(matched);
+    std::size_t at_infinity = 0, beyond = 0;
+    double nearest_beyond = std::numeric_limits<double>::infinity();
     for (int i = 0; i < disparity.rows; ++i) {
         const float* row = disparity.ptr<float>(i);
         for (int j = 0; j < disparity.cols; ++j) {
             const float d = row[j];
             if (std::isnan(d)) continue;
             const double w = d + doffs;
-            if (w <= 0) continue;  // at or beyond infinity
+            if (w <= 0) {  // at or beyond infinity
+                ++at_infinity;
+                continue;
+            }
             const double z = fb / w;
-            if (z > max_depth) continue;
+            if (z > max_depth) {
+                ++beyond;
+                nearest_beyond = std::min(nearest_beyond, z);
+                continue;
+            }
             Point p;
             p.x = static_cast<float>((j - cx) * z * inv_f);
             p.y = static_cast<float>((i - g.cy) * z * inv_f);
@@ -70,6 +83,7 @@ Scene reprojectDisparity(const cv::Mat& disparity, const cv::Mat& reference_imag
             scene.points.push_back(p);
         }
     }
+    if (counts) *counts = {matched, at_infinity, beyond, beyond > 0 ? nearest_beyond : 0.0};
     return scene;
 }
 

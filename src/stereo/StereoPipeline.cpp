@@ -1,7 +1,9 @@
 #include "landsite/stereo/StereoPipeline.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "landsite/core/Error.h"
 #include "landsite/core/Timing.h"
@@ -68,9 +70,44 @@ StereoResult StereoPipeline::process(const cv::Mat& left, const cv::Mat& right, 
     start = std::chrono::steady_clock::now();
     result.reference_image = options_.reference == ReferenceView::Left ? left_rect : right_rect;
     result.scene = reprojectDisparity(result.disparity, result.reference_image, rectifier.calibration().geometry(),
-                                      options_.reference, options_.max_depth, timestamp);
+                                      options_.reference, options_.max_depth, timestamp, &result.counts);
     result.times.reproject_ms = millisecondsSince(start);
     return result;
+}
+
+std::string thinCloudReason(const StereoResult& result, const StereoOptions& options, double min_share) {
+    const Scene& scene = result.scene;
+    const std::size_t pixels = static_cast<std::size_t>(std::max(0, scene.width())) * std::max(0, scene.height());
+    if (pixels == 0 || static_cast<double>(scene.points.size()) >= min_share * static_cast<double>(pixels)) return "";
+    const ReprojectionCounts& c = result.counts;
+    auto percent = [](std::size_t part, std::size_t whole) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%.0f %%", whole ? 100.0 * static_cast<double>(part) / whole : 0.0);
+        return std::string(text);
+    };
+    char head[160];
+    std::snprintf(head, sizeof head, "%zu points from a %dx%d view (%.1f %% of its pixels, under the %.0f %% a cloud of "
+                  "the ground gives): ", scene.points.size(), scene.width(), scene.height(),
+                  100.0 * static_cast<double>(scene.points.size()) / pixels, 100.0 * min_share);
+    std::string why;
+    if (c.matched == 0) {
+        why = "no pixel was matched; the images may be in the wrong order (left first), or the disparity range (--num-"
+              "disparities " + std::to_string(options.matcher.num_disparities) + ", --min-disparity " +
+              std::to_string(options.matcher.min_disparity) + ") may miss the scene's";
+    } else if (2 * c.beyond_max_depth >= c.matched) {
+        char text[160];
+        std::snprintf(text, sizeof text, "%s of the matched pixels lie beyond --max-depth %g m (the nearest at %.2f m); "
+                      "raise --max-depth", percent(c.beyond_max_depth, c.matched).c_str(), options.max_depth,
+                      c.nearest_beyond_m);
+        why = text;
+    } else if (2 * c.at_infinity >= c.matched) {
+        why = percent(c.at_infinity, c.matched) + " of the matched pixels are at or beyond infinity (disparity + doffs "
+              "<= 0); the images may be swapped (left first), or the calibration's principal points wrong";
+    } else {
+        why = "only " + percent(c.matched, pixels) + " of the pixels were matched; check the disparity range "
+              "(--num-disparities, --min-disparity), the calibration and the image order";
+    }
+    return head + why;
 }
 
 }  // namespace landsite

@@ -64,6 +64,13 @@ TEST(Reprojection, DepthLimitAndInfinityDropPoints) {
     EXPECT_EQ(s.points[2].r, 77);
     EXPECT_EQ(s.points[2].b, 77);
     EXPECT_EQ(reprojectDisparity(d, grey, g, ReferenceView::Left, 2.5, 0).points.size(), 1u);
+    // What became of the six matched pixels: three kept, one beyond 5 m (at 6 m), two at infinity.
+    ReprojectionCounts counts;
+    reprojectDisparity(d, grey, g, ReferenceView::Left, 5.0, 0, &counts);
+    EXPECT_EQ(counts.matched, 6u);
+    EXPECT_EQ(counts.beyond_max_depth, 1u);
+    EXPECT_NEAR(counts.nearest_beyond_m, 6.0, 1e-9);
+    EXPECT_EQ(counts.at_infinity, 2u);
 }
 
 }  // namespace

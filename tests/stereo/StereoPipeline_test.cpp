@@ -174,6 +174,50 @@ TEST(StereoPipeline, RawCalibratedPairGivesThePlaneAtItsDepth) {
     EXPECT_GT(near, 0.95 * r.scene.points.size());
 }
 
+// A result whose 100 x 100 view holds `points` points, with `counts` for the matched pixels.
+StereoResult thinResult(std::size_t points, ReprojectionCounts counts) {
+    StereoResult r;
+    r.scene.image = Image(100, 100);
+    r.scene.points.resize(points);
+    r.counts = counts;
+    return r;
+}
+
+TEST(StereoPipeline, AThinCloudIsToldByWhatBecameOfItsMatches) {
+    const StereoOptions options;
+    // 1 % of 10,000 pixels is 100 points: 100 pass, 99 do not.
+    EXPECT_EQ(thinCloudReason(thinResult(100, {5000, 0, 4900, 5.5}), options), "");
+    const std::string beyond = thinCloudReason(thinResult(99, {5000, 0, 4901, 5.85}), options);
+    EXPECT_NE(beyond.find("99 points from a 100x100 view"), std::string::npos) << beyond;
+    EXPECT_NE(beyond.find("beyond --max-depth 5 m (the nearest at 5.85 m)"), std::string::npos) << beyond;
+    const std::string none = thinCloudReason(thinResult(0, {}), options);
+    EXPECT_NE(none.find("no pixel was matched"), std::string::npos) << none;
+    EXPECT_NE(none.find("--num-disparities"), std::string::npos) << none;
+    const std::string infinity = thinCloudReason(thinResult(10, {4000, 3000, 990, 6.0}), options);
+    EXPECT_NE(infinity.find("swapped"), std::string::npos) << infinity;
+    const std::string few = thinCloudReason(thinResult(40, {60, 0, 20, 7.0}), options);
+    EXPECT_NE(few.find("only 1 % of the pixels were matched"), std::string::npos) << few;
+}
+
+// A car's stereo pair (Karlsruhe) seen with the default 5 m depth limit: the road begins beyond it.
+TEST(StereoPipeline, TheCarsPairUnderTheDefaultDepthLimitSaysRaiseMaxDepth) {
+    const auto dir = test::sharedData() / "karlsruhe";
+    LANDSITE_REQUIRE_DATA(dir);
+    const StereoPipeline pipeline(readStereoCalibration(dir / "calib.txt"), StereoOptions{});
+    const StereoResult r =
+        pipeline.process(readImageFile(dir / "I1_000000.png"), readImageFile(dir / "I2_000000.png"), 0);
+    EXPECT_TRUE(r.scene.points.empty());
+    EXPECT_GT(r.counts.matched, 100000u);
+    const std::string why = thinCloudReason(r, pipeline.options());
+    EXPECT_NE(why.find("raise --max-depth"), std::string::npos) << why;
+    StereoOptions far;
+    far.max_depth = 60;
+    const StereoPipeline deep(readStereoCalibration(dir / "calib.txt"), far);
+    const StereoResult ok =
+        deep.process(readImageFile(dir / "I1_000000.png"), readImageFile(dir / "I2_000000.png"), 0);
+    EXPECT_EQ(thinCloudReason(ok, deep.options()), "") << ok.scene.points.size() << " points";
+}
+
 TEST(StereoPipeline, MismatchedImagesAreInputErrors) {
     const StereoCalibration c = parseMiddleburyCalibration(
         "cam0=[500 0 100; 0 500 60; 0 0 1]\ncam1=[500 0 100; 0 500 60; 0 0 1]\nbaseline=100\nwidth=200\nheight=120\n",

@@ -4,11 +4,13 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <string>
 
 #include <opencv2/core.hpp>
 
 #include "landsite/core/Scene.h"
 #include "landsite/stereo/DisparityMatcher.h"
+#include "landsite/stereo/Reprojection.h"
 #include "landsite/stereo/StereoCalibration.h"
 #include "landsite/stereo/StereoRectifier.h"
 
@@ -33,6 +35,7 @@ struct StereoResult {
     Scene scene;
     cv::Mat disparity;        // CV_32F pixels of the reference view, NaN where no validated match
     cv::Mat reference_image;  // the rectified reference view (as given: BGR or grey)
+    ReprojectionCounts counts;  // what became of the matched pixels
     StereoTimes times;
 };
 
@@ -62,5 +65,17 @@ private:
 
 // The search range a calibration asks for: its ndisp rounded up to a multiple of 16, or `fallback`.
 int disparitiesFor(const StereoCalibration& calibration, int fallback);
+
+// A cloud with fewer points than this share of the reference view's pixels is not a picture of
+// the ground but of a set-up gone wrong (a real pair gives 30 to 90 %): `landsite stereo` refuses
+// to write it unless --allow-empty.
+inline constexpr double kMinPointShare = 0.01;
+
+// Why `result`'s cloud is that thin, for a person, naming the likely cause from what became of
+// the matched pixels: no match at all (the image order, the disparity range), most beyond
+// --max-depth (with the nearest of them), most at infinity (swapped images, the calibration's
+// principal points), or too few matches. Empty when the cloud holds at least `min_share`.
+std::string thinCloudReason(const StereoResult& result, const StereoOptions& options,
+                            double min_share = kMinPointShare);
 
 }  // namespace landsite
