@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <string_view>
 #include <vector>
@@ -129,6 +130,22 @@ std::optional<std::vector<double>> numbersAfter(const std::string& text, const s
     return std::nullopt;
 }
 
+// A key given twice is a calibration edited by hand, or two pasted into one: which to believe is
+// not for a reader to guess (OpenCV's and a map's would silently take one of them).
+void refuseRepeatedLineKeys(const std::string& text, char separator, const std::string& name) {
+    std::istringstream in(text);
+    std::string line;
+    std::set<std::string> seen;
+    while (std::getline(in, line)) {
+        line = std::string(trimmed(line));
+        if (line.empty() || line[0] == '#') continue;
+        const auto at = line.find(separator);
+        if (at == std::string::npos) continue;
+        const std::string key(trimmed(line.substr(0, at)));
+        if (!seen.insert(key).second) fail(name, quotedInput(key) + " is given twice");
+    }
+}
+
 bool looksLikeRowMajorLines(const std::string& text) {
     for (const char* key : {"P2_roi", "P2"}) {
         const auto n = numbersAfter(text, key);
@@ -140,6 +157,7 @@ bool looksLikeRowMajorLines(const std::string& text) {
 // The rectified projections of a "name: values" file: P1_roi P2_roi (images cropped to the
 // calibration's region of interest) when present, else P1 P2.
 StereoCalibration parseRowMajorLines(const std::string& text, const std::string& name) {
+    refuseRepeatedLineKeys(text, ':', name);
     const bool roi = numbersAfter(text, "P1_roi") && numbersAfter(text, "P2_roi");
     StereoCalibration c;
     c.source = name;
@@ -238,6 +256,11 @@ StereoCalibration parseFileStorage(const std::string& text, const std::string& n
         fail(name, "not an OpenCV calibration file (YAML/XML) nor a Middlebury calib.txt");
     }
     if (!fs.isOpened()) fail(name, "not an OpenCV calibration file (YAML/XML) nor a Middlebury calib.txt");
+    {
+        std::set<std::string> seen;
+        for (const cv::FileNode& node : fs.root())
+            if (!seen.insert(node.name()).second) fail(name, quotedInput(node.name()) + " is given twice");
+    }
 
     StereoCalibration c;
     c.source = name;
@@ -280,7 +303,12 @@ StereoCalibration parseFileStorage(const std::string& text, const std::string& n
     if (!c.T.empty()) {
         if (c.T.total() != 3) fail(name, "'T' should hold 3 numbers");
         c.T = c.T.reshape(1, 3);
+        if (!(cv::norm(c.T) > 0)) fail(name, "'T' is zero: the two cameras would sit at one place (no baseline)");
     }
+    if (all_raw)
+        for (auto [m, key] : {std::pair{&c.M1, "M1"}, {&c.M2, "M2"}})
+            if (!(m->at<double>(0, 0) > 0 && m->at<double>(1, 1) > 0))
+                fail(name, std::string("'") + key + "' needs positive focal lengths (fx, fy on its diagonal)");
     if (!c.R1.empty()) expectSize(c.R1, 3, 3, "R1", name);
     if (!c.R2.empty()) expectSize(c.R2, 3, 3, "R2", name);
     if (!c.P1.empty()) expectSize(c.P1, 3, 4, "P1", name);
@@ -297,6 +325,17 @@ StereoCalibration parseFileStorage(const std::string& text, const std::string& n
     }
     if (c.hasRectification()) {
         const RectifiedGeometry g = c.geometry();  // validates P1 P2
+        // P2's baseline is |T| in T's units when the rectification was made from this R and T
+        // (cv::stereoRectify); a P2 from another calibration would give another scale.
+        if (!c.T.empty()) {
+            const double t = cv::norm(c.T);
+            if (std::abs(g.baseline - t) > 0.01 * t) {
+                std::ostringstream why;
+                why << "P2's baseline (" << g.baseline << ") and T's length (" << t
+                    << ") disagree: the rectification is not of these cameras";
+                fail(name, why.str());
+            }
+        }
         if (c.Q.empty()) c.Q = disparityToDepth(g);
         requireFiniteProjections(c, name);
     }
@@ -337,7 +376,8 @@ StereoCalibration parseMiddleburyCalibration(const std::string& text, const std:
         if (line.empty() || line[0] == '#') continue;
         const auto eq = line.find('=');
         if (eq == std::string::npos) fail(name, "line " + quotedInput(line) + " is not key=value");
-        values[std::string(trimmed(line.substr(0, eq)))] = trimmed(line.substr(eq + 1));
+        const std::string key(trimmed(line.substr(0, eq)));
+        if (!values.emplace(key, trimmed(line.substr(eq + 1))).second) fail(name, quotedInput(key) + " is given twice");
     }
     auto get = [&](const char* key) -> const std::string& {
         auto it = values.find(key);

@@ -230,5 +230,53 @@ TEST(StereoCalibration, MiddleburyImageSizeIsBounded) {
     EXPECT_EQ(parseStereoCalibration(cams + "width=32768\nheight=5\n", "c.txt").image_size, cv::Size(32768, 5));
 }
 
+// Issue 11: a calibration is checked before any work. A key given twice is refused in every format
+// (OpenCV and a map would each silently keep one of them).
+TEST(StereoCalibration, AKeyGivenTwiceIsRefusedInEveryFormat) {
+    const std::string p = "P1: !!opencv-matrix\n   rows: 3\n   cols: 4\n   dt: d\n   data: [ 500, 0, 320, 0, 0, 500, 240, 0, 0, 0, 1, 0 ]\n"
+                          "P2: !!opencv-matrix\n   rows: 3\n   cols: 4\n   dt: d\n   data: [ 500, 0, 320, -60, 0, 500, 240, 0, 0, 0, 1, 0 ]\n";
+    EXPECT_EQ(parseMessage("%YAML:1.0\nimage_width: 640\nimage_height: 480\nimage_width: 320\n" + p),
+              "c.txt: 'image_width' is given twice");
+    EXPECT_EQ(parseMessage("<?xml version=\"1.0\"?>\n<opencv_storage>\n<num_disparities>64</num_disparities>\n"
+                           "<num_disparities>32</num_disparities>\n</opencv_storage>\n"),
+              "c.txt: 'num_disparities' is given twice");
+    const std::string cams = "cam0=[1 0 2; 0 1 3; 0 0 1]\ncam1=[1 0 4; 0 1 3; 0 0 1]\n";
+    EXPECT_EQ(parseMessage(cams + "baseline=5\nbaseline=50\n"), "c.txt: 'baseline' is given twice");
+    const std::string kit = "P1_roi: 500 0 320 0 0 500 240 0 0 0 1 0\nP2_roi: 500 0 320 -60 0 500 240 0 0 0 1 0\n";
+    EXPECT_NO_THROW(parseStereoCalibration(kit, "c.txt"));
+    EXPECT_EQ(parseMessage(kit + "P2_roi: 500 0 320 -30 0 500 240 0 0 0 1 0\n"), "c.txt: 'P2_roi' is given twice");
+}
+
+// The cameras' pose and focal lengths, and a rectification that is not of these cameras.
+TEST(StereoCalibration, TheCamerasPoseAndRectificationMustAgree) {
+    auto yaml = [](const std::string& m1, const std::string& t, const std::string& p2) {
+        return "%YAML:1.0\nimage_width: 640\nimage_height: 480\n"
+               "M1: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n   data: [ " + m1 + " ]\n"
+               "D1: [ 0, 0, 0, 0, 0 ]\n"
+               "M2: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n   data: [ 500, 0, 320, 0, 500, 240, 0, 0, 1 ]\n"
+               "D2: [ 0, 0, 0, 0, 0 ]\n"
+               "R: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n   data: [ 1, 0, 0, 0, 1, 0, 0, 0, 1 ]\n"
+               "T: [ " + t + " ]\n" + p2;
+    };
+    const std::string m1 = "500, 0, 320, 0, 500, 240, 0, 0, 1";
+    const std::string rect =
+        "R1: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n   data: [ 1, 0, 0, 0, 1, 0, 0, 0, 1 ]\n"
+        "R2: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n   data: [ 1, 0, 0, 0, 1, 0, 0, 0, 1 ]\n"
+        "P1: !!opencv-matrix\n   rows: 3\n   cols: 4\n   dt: d\n   data: [ 500, 0, 320, 0, 0, 500, 240, 0, 0, 0, 1, 0 ]\n";
+    auto p2 = [](const char* tx) {
+        return std::string("P2: !!opencv-matrix\n   rows: 3\n   cols: 4\n   dt: d\n   data: [ 500, 0, 320, ") + tx +
+               ", 0, 500, 240, 0, 0, 0, 1, 0 ]\n";
+    };
+    // -f |T| = -500 * 0.12 = -60: these agree.
+    EXPECT_NEAR(parseStereoCalibration(yaml(m1, "-0.12, 0, 0", rect + p2("-60")), "c.yml").geometry().baseline, 0.12,
+                1e-12);
+    const std::string other = parseMessage(yaml(m1, "-0.12, 0, 0", rect + p2("-120")));
+    EXPECT_NE(other.find("P2's baseline (0.24) and T's length (0.12) disagree"), std::string::npos) << other;
+    EXPECT_EQ(parseMessage(yaml(m1, "0, 0, 0", "")),
+              "c.txt: 'T' is zero: the two cameras would sit at one place (no baseline)");
+    EXPECT_EQ(parseMessage(yaml("-500, 0, 320, 0, 500, 240, 0, 0, 1", "-0.12, 0, 0", "")),
+              "c.txt: 'M1' needs positive focal lengths (fx, fy on its diagonal)");
+}
+
 }  // namespace
 }  // namespace landsite
