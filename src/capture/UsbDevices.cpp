@@ -1,5 +1,6 @@
 #include "landsite/capture/UsbDevices.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 
@@ -82,6 +83,23 @@ std::pair<std::uint16_t, std::uint16_t> parseUsbId(const std::string& text) {
     const auto colon = text.find(':');
     if (colon == std::string::npos) throw OptionsError("USB id must be VID:PID in hex, such as 1e10:2002, not '" + text + "'");
     return {hex(text.substr(0, colon)), hex(text.substr(colon + 1))};
+}
+
+std::string whyListedCameraIsUnusable(const std::vector<UsbDeviceInfo>& devices, std::uint16_t vendor,
+                                      std::uint16_t product) {
+    const bool any = vendor == 0 && product == 0;
+    const auto it = std::find_if(devices.begin(), devices.end(), [&](const UsbDeviceInfo& d) {
+        return any ? d.video : d.vendor == vendor && d.product == product;
+    });
+    if (it == devices.end()) return "";
+    char where[64];
+    std::snprintf(where, sizeof where, " (bus %d, device %d) is connected, but ", it->bus, it->address);
+    const std::string id = formatUsbId(it->vendor, it->product);
+    if (!it->accessible) return id + where + "there is no permission to open it: " + udevRuleAdvice(it->vendor, it->product);
+    if (!it->video)
+        return id + where + "it has no USB video class interface: landsite streams from UVC cameras (a Bumblebee "
+                            "over FireWire needs a UVC bridge)";
+    return id + where + "libuvc finds no video streaming interface on it that it can drive";
 }
 
 std::string udevRuleAdvice(std::uint16_t vendor, std::uint16_t product) {

@@ -106,6 +106,13 @@ UvcFrameSource::UvcFrameSource(const UvcOptions& options) : device_(std::make_un
                         options_.serial.empty() ? nullptr : options_.serial.c_str());
     if (e != UVC_SUCCESS) {
         d.device = nullptr;
+        // `landsite devices` may list it all the same: then say what it says of it.
+        std::string listed;
+        try {
+            listed = whyListedCameraIsUnusable(listUsbDevices(), options_.vendor, options_.product);
+        } catch (const DeviceError&) {
+        }
+        if (!listed.empty()) throw DeviceError(listed);
         throw DeviceError("no " + wanted + " found (libuvc: " + uvcError(e) +
                           "); `landsite devices` lists what is connected");
     }

@@ -21,6 +21,7 @@ if(UMOCKDEV_FOUND AND UMOCKDEV_WRAPPER)
     SOURCES UsbDevicesEmulated_test.cpp
     LIBS landsite_capture PkgConfig::UMOCKDEV
     RUN_UNDER ${UMOCKDEV_WRAPPER})
+  add_dependencies(landsite_capture_usb_tests landsite)
 else()
   message(STATUS "umockdev not found: the emulated USB tests are not built (apt-get install umockdev libumockdev-dev)")
 endif()

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include "EmulatedUsb.h"
+#include "common/CommandRun.h"
+#include "common/TempFolder.h"
 #include "common/SkipOrFail.h"
 #include "landsite/capture/UsbDevices.h"
 
@@ -38,6 +40,24 @@ TEST(UsbDevicesEmulated, EachDeviceIsListedWithItsIdsPlaceAndVideoInterface) {
     EXPECT_EQ(devices[2].bus, 1);
     EXPECT_EQ(devices[2].address, 4);
     EXPECT_FALSE(devices[2].video) << "the Bumblebee speaks its own protocol, not UVC";
+}
+
+// The emulated bus reaches the commands run from the test (they inherit umockdev's preload and
+// testbed): devices lists the camera, and capture, which cannot open it, says why in the same
+// words instead of "no USB camera found".
+TEST(UsbDevicesEmulated, DevicesAndCaptureAgreeOnACameraThatCannotBeOpened) {
+    EmulatedUsb usb;
+    if (!usb.active()) LANDSITE_SKIP_OR_FAIL("not run under umockdev-wrapper (apt-get install umockdev)");
+    usb.addDevice(0x1e10, 0x2002, 1, 4, 0x0e);
+    const test::CommandRun devices = test::landsite("devices");
+    EXPECT_EQ(devices.status, 0) << devices.out;
+    EXPECT_NE(devices.out.find("bus 001 device 004  1e10:2002  video"), std::string::npos) << devices.out;
+    test::TempFolder folder;
+    const test::CommandRun capture =
+        test::landsite("capture --source usb:1e10:2002 --frames 1 -o " + folder.path().string());
+    EXPECT_EQ(capture.status, 1) << capture.out;
+    EXPECT_NE(capture.out.find("1e10:2002 (bus 1, device 4) is connected, but"), std::string::npos) << capture.out;
+    EXPECT_EQ(capture.out.find("no USB camera"), std::string::npos) << capture.out;
 }
 
 }  // namespace

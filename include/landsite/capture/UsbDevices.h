@@ -27,4 +27,11 @@ std::pair<std::uint16_t, std::uint16_t> parseUsbId(const std::string& text);
 // The udev rule that lets every user open the device, and where it goes; for messages.
 std::string udevRuleAdvice(std::uint16_t vendor, std::uint16_t product);
 
+// When libuvc finds no camera that `devices` lists: what the listing says of the one asked for
+// (vendor and product 0: the first with a video interface), so that capture and devices agree.
+// "1e10:2002 (bus 1, device 4) is connected, but ..." no permission (with the udev rule), or no
+// video streaming interface libuvc can drive; empty when the listing has no such device.
+std::string whyListedCameraIsUnusable(const std::vector<UsbDeviceInfo>& devices, std::uint16_t vendor,
+                                      std::uint16_t product);
+
 }  // namespace landsite
