@@ -73,7 +73,7 @@ const char* toString(ViewAction action) {
         case ViewAction::Open: return "open";
         case ViewAction::Save: return "save";
         case ViewAction::Capture: return "capture";
-        case ViewAction::ToggleLive: return "toggle live";
+        case ViewAction::ToggleLive: return "toggle_live";
         case ViewAction::TogglePanel: return "toggle_panel";
         case ViewAction::Quit: return "quit";
     }
@@ -238,7 +238,7 @@ std::span<const KeyBinding> keyBindings() {
         {"Wheel", "Move along z (zoom)", true},
         {"L", "Live mode: capture from the source continuously, showing the newest frame", false},
         {"Click", "Select a cell (its figures go in the title bar and the panel)", false},
-        {"F5", "Colour the best three landing sites gold, silver, bronze", false},
+        {"F5", "Colour the best three landing sites yellow, sky blue and purple (1st, 2nd, 3rd)", false},
         {"P", "Perspective / orthographic projection", false},
         {"+ / -", "Larger / smaller points", false},
         {"H", "Show / hide this help", false},

@@ -80,7 +80,6 @@ std::vector<CellTableRow> cellTableRows(const CellResult& cell) {
         rows.push_back({Kind::Figure, "Roughness", printfText("%.1f mm", cell.roughness_m * 1000.0)});
         rows.push_back({Kind::Figure, "RMS residual", printfText("%.1f mm", cell.rms_m * 1000.0)});
         rows.push_back({Kind::Figure, "Max residual", printfText("%.1f mm", cell.max_residual_m * 1000.0)});
-        rows.push_back({Kind::Figure, "Roughness", printfText("%.1f mm", cell.roughness_m * 1000.0)});
         rows.push_back({Kind::Figure, "Size", printfText("%.2f x %.2f m", cell.size_m.x(), cell.size_m.y())});
         rows.push_back({Kind::Figure, "Centre", printfText("%.2f, %.2f, %.2f m", cell.centroid.x(), cell.centroid.y(), cell.centroid.z())});
     } else {

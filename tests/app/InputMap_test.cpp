@@ -1,7 +1,9 @@
 // Every row of Table 1 (and the viewer's own keys) as its effect on a ViewState.
 #include "landsite/app/InputMap.h"
 
+#include <regex>
 #include <set>
+#include <string>
 
 #include <GLFW/glfw3.h>
 #include <gtest/gtest.h>
@@ -223,6 +225,26 @@ TEST(InputMap, EveryActionHasAKey) {
     for (int key = GLFW_KEY_SPACE; key <= GLFW_KEY_LAST; ++key) reachable.insert(actionForKey(key, 0));
     for (int a = static_cast<int>(ViewAction::View2D); a <= static_cast<int>(ViewAction::Quit); ++a)
         EXPECT_TRUE(reachable.count(static_cast<ViewAction>(a))) << toString(static_cast<ViewAction>(a));
+}
+
+// The names a state file and the report use: snake_case, one per action.
+TEST(InputMap, ActionNamesAreSnakeCaseAndDistinct) {
+    std::set<std::string> names;
+    for (int a = static_cast<int>(ViewAction::View2D); a <= static_cast<int>(ViewAction::Quit); ++a) {
+        const std::string name = toString(static_cast<ViewAction>(a));
+        EXPECT_TRUE(std::regex_match(name, std::regex("[a-z0-9]+(_[a-z0-9]+)*"))) << name;
+        EXPECT_TRUE(names.insert(name).second) << name << " twice";
+    }
+    EXPECT_STREQ(toString(ViewAction::ToggleLive), "toggle_live");
+}
+
+// F5's help names the colours the rings are drawn in (Okabe and Ito's, kPickColors), not medals.
+TEST(InputMap, TheTopPicksHelpNamesTheRingsColours) {
+    std::string f5;
+    for (const KeyBinding& b : keyBindings())
+        if (std::string(b.input) == "F5") f5 = b.effect;
+    EXPECT_NE(f5.find("yellow, sky blue and purple"), std::string::npos) << f5;
+    EXPECT_EQ(f5.find("gold"), std::string::npos) << f5;
 }
 
 TEST(InputMap, OnlyCameraMovesAreNavigation) {

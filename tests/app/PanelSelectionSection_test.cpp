@@ -2,6 +2,9 @@
 // what a click on a landing site's row does to the selection.
 #include "PanelSelectionSection.h"
 
+#include <set>
+#include <string>
+
 #include <gtest/gtest.h>
 
 #include "PanelUnderTest.h"
@@ -34,7 +37,6 @@ TEST(PanelSelectionSection, ACellWithAPlaneShowsItsFiguresThenPointsVerdictAndRe
         {Kind::Figure, "Roughness", "12.3 mm"},
         {Kind::Figure, "RMS residual", "4.0 mm"},
         {Kind::Figure, "Max residual", "31.6 mm"},
-        {Kind::Figure, "Roughness", "12.3 mm"},
         {Kind::Figure, "Size", "0.50 x 0.25 m"},
         {Kind::Figure, "Centre", "0.10, -0.20, 4.50 m"},
         {Kind::Figure, "Points", "812"},
@@ -43,6 +45,10 @@ TEST(PanelSelectionSection, ACellWithAPlaneShowsItsFiguresThenPointsVerdictAndRe
         {Kind::Reason, "", "too_rough"},
     };
     EXPECT_EQ(rows, expected);
+    // Each figure once (issue 10: "Roughness" was listed twice).
+    std::set<std::string> names;
+    for (const CellTableRow& row : rows)
+        if (row.kind == Kind::Figure) EXPECT_TRUE(names.insert(row.name).second) << row.name << " twice";
 }
 
 TEST(PanelSelectionSection, ACellWithoutAPlaneShowsSlopeAsNotAvailable) {
