@@ -19,6 +19,12 @@ const char* colorModeLabel(ColorMode mode) {
 
 const char* maxPointsFormat(int max_points) { return max_points == 0 ? "all" : "%d"; }
 
+std::string pointBudgetLine(const std::string& reason, int max_points) {
+    if (max_points <= 0) return "";
+    return (reason.empty() ? std::string() : reason + ": ") + "3D view limited to " + std::to_string(max_points) +
+           " points";
+}
+
 void drawViewSection(ViewerSession& session, const PanelState& panel, PanelRequests& requests) {
     if (!ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) return;
     ViewState& view = session.view();
@@ -42,7 +48,9 @@ void drawViewSection(ViewerSession& session, const PanelState& panel, PanelReque
     ImGui::SliderInt("##maxpoints", &view.max_points, 0, 500000, maxPointsFormat(view.max_points),
                      ImGuiSliderFlags_AlwaysClamp);
     helpMarker("A budget for the 3D view: at most this many points are drawn, evenly thinned (0: all).");
-    if (!panel.point_budget_note.empty()) ImGui::TextColored(kMutedText, "%s", panel.point_budget_note.c_str());
+    // What the budget is now, not what it was at start: set to all, the line goes.
+    if (const std::string line = pointBudgetLine(panel.point_budget_reason, view.max_points); !line.empty())
+        ImGui::TextColored(kMutedText, "%s", line.c_str());
     rowLabel("Tint");
     ImGui::SliderFloat("##tint", &view.tint_opacity, 0.0f, 1.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp);
     helpMarker("How strongly the colour mode tints the image in the 2D view (0: the bare image).");

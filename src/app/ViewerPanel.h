@@ -25,7 +25,7 @@ struct PanelState {
     AnalysisOptions editing;            // the sliders; pushed to the session when one moves
     float width = 360.0f;               // screen coordinates; the view takes the rest
     bool visible = true;                // Tab
-    std::string point_budget_note;      // why the 3D view draws fewer points (a software GL driver)
+    std::string point_budget_reason;    // why the 3D view starts with a point budget ("software GL (llvmpipe)")
 };
 
 struct FrameStats {

@@ -12,6 +12,7 @@
 #include <backends/imgui_impl_opengl3.h>
 #include <nlohmann/json.hpp>
 
+#include "PanelViewSection.h"
 #include "landsite/app/CellSummary.h"
 #include "landsite/app/Screenshot.h"
 #include "landsite/app/ViewStateJson.h"
@@ -104,9 +105,8 @@ void ViewerWindow::applyPointBudget(const ViewerOptions& options) {
     const std::string renderer = name ? name : "";
     if (renderer.find("llvmpipe") == std::string::npos && renderer.find("softpipe") == std::string::npos) return;
     session_.view().max_points = kSoftwareGlPointBudget;
-    panel_.point_budget_note = "software GL (" + renderer.substr(0, renderer.find(' ')) + "): 3D view limited to " +
-                               std::to_string(kSoftwareGlPointBudget) + " points; --max-points 0 for all";
-    session_.say(panel_.point_budget_note);
+    panel_.point_budget_reason = "software GL (" + renderer.substr(0, renderer.find(' ')) + ")";
+    session_.say(pointBudgetLine(panel_.point_budget_reason, kSoftwareGlPointBudget) + "; --max-points 0 for all");
 }
 
 ViewerWindow::~ViewerWindow() {
