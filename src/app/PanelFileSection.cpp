@@ -43,8 +43,9 @@ void drawFileSection(ViewerSession& session, PanelState& panel, PanelRequests& r
     }
     const float open_width = ImGui::CalcTextSize("Open").x + ImGui::GetStyle().FramePadding.x * 2;
     ImGui::SetNextItemWidth(-open_width - ImGui::GetStyle().ItemSpacing.x);
+    // Focused (I, a click), the whole path is selected, so that what is typed replaces it.
     const bool entered = ImGui::InputTextWithHint("##path", "path/to/scene.ppm", &panel.path,
-                                                  ImGuiInputTextFlags_EnterReturnsTrue);
+                                                  ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll);
     ImGui::SameLine();
     if ((ImGui::Button("Open") || entered) && !panel.path.empty()) session.open(panel.path);
 

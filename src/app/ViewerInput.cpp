@@ -57,6 +57,8 @@ NavigationSteps ViewerWindow::steps() const {
 
 void ViewerWindow::onKey(int key, int action, int mods) {
     settle_frames_ = kSettleFrames;
+    if (action == GLFW_PRESS && key >= 0 && key < static_cast<int>(IM_ARRAYSIZE(ImGuiIO::KeysDown)))
+        tapped_keys_.push_back(key);
     if (action == GLFW_RELEASE) {
         held_.erase(key);
         return;
@@ -67,6 +69,36 @@ void ViewerWindow::onKey(int key, int action, int mods) {
     if (a == ViewAction::None) return;
     if (isNavigation(a)) held_[key] = {a, Clock::now()};
     runCommand(applyAction(session_.view(), a, steps(), session_.analysis()));
+}
+
+namespace {
+
+// ImGui 1.86's backend sets the modifiers from the keys in its key callback; the latch changes
+// the keys after it, so the modifiers follow them again.
+void modifiersFromKeys(ImGuiIO& io) {
+    const auto down = [&](int a, int b) { return io.KeysDown[a] || io.KeysDown[b]; };
+    io.KeyCtrl = down(GLFW_KEY_LEFT_CONTROL, GLFW_KEY_RIGHT_CONTROL);
+    io.KeyShift = down(GLFW_KEY_LEFT_SHIFT, GLFW_KEY_RIGHT_SHIFT);
+    io.KeyAlt = down(GLFW_KEY_LEFT_ALT, GLFW_KEY_RIGHT_ALT);
+    io.KeySuper = down(GLFW_KEY_LEFT_SUPER, GLFW_KEY_RIGHT_SUPER);
+}
+
+}  // namespace
+
+void ViewerWindow::latchTappedKeys() {
+    if (tapped_keys_.empty()) return;
+    ImGuiIO& io = ImGui::GetIO();
+    for (const int key : tapped_keys_) io.KeysDown[key] = true;
+    modifiersFromKeys(io);
+}
+
+void ViewerWindow::releaseTappedKeys() {
+    // Back to what the keyboard holds now, so that the next frame sees a tapped key's release.
+    ImGuiIO& io = ImGui::GetIO();
+    if (tapped_keys_.empty()) return;
+    for (const int key : tapped_keys_) io.KeysDown[key] = glfwGetKey(window_.get(), key) == GLFW_PRESS;
+    modifiersFromKeys(io);
+    tapped_keys_.clear();
 }
 
 void ViewerWindow::runCommand(AppCommand command) {

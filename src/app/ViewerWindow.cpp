@@ -190,7 +190,9 @@ void ViewerWindow::drawFrame() {
     }
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
+    latchTappedKeys();
     ImGui::NewFrame();
+    releaseTappedKeys();
     const PanelRequests requests =
         drawPanel(session_, panel_, FrameStats{frame_ms_, fps_}, static_cast<float>(l.window_h));
     if (requests.reset_view) session_.view().camera = session_.view().home;

@@ -65,6 +65,9 @@ private:
     }
     void setCallbacks();
     void onKey(int key, int action, int mods);
+    // Before and after ImGui::NewFrame: the keys tapped since the last frame down for that frame.
+    void latchTappedKeys();
+    void releaseTappedKeys();
     void onMouseButton(int button, int action, int mods);
     void onCursor(double x, double y);
     void onScroll(double dy);
@@ -104,6 +107,10 @@ private:
 
     bool screenshot_requested_ = false;
     bool swallow_chars_ = false;
+    // Keys pressed since the last frame. ImGui 1.86 reads a key as down or not once a frame, so a
+    // quick tap (down and up between two frames: Return in the path field) would never reach it;
+    // each is shown to it as down for one frame (latchTappedKeys).
+    std::vector<int> tapped_keys_;
     std::vector<std::string> screenshots_;
     std::vector<std::string> saved_;
     std::string title_;

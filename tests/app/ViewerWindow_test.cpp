@@ -297,6 +297,38 @@ xdotool key Escape; sleep 0.3
     EXPECT_TRUE(said_why) << report["messages"].dump(2);
 }
 
+// Issue 10, item 7: a quick Enter (down and up between two frames) opens the typed path, and the
+// path typed after a first open replaces the old one instead of being appended to it.
+TEST_F(ViewerWindowTest, AQuickEnterOpensAndTheNextPathReplacesTheLast) {
+    if (!onPath("xvfb-run") || !onPath("xdotool") || !onPath("Xvfb"))
+        LANDSITE_SKIP_OR_FAIL("xvfb-run, Xvfb or xdotool is not installed: the real-window test cannot run");
+    const auto second = folder / "second.ppm";
+    std::filesystem::copy_file(scene, second);
+    const auto state = folder / "state.json";
+    const auto script = folder / "quick.sh";
+    std::ofstream(script) << R"SH(set -u
+"$LANDSITE" view --grid 5x5 --size 900x600 --output-dir "$OUT" --report-state "$STATE" &
+pid=$!
+wid=$(timeout 60 xdotool search --sync --name '^landsite$' | head -n 1)
+[ -n "$wid" ] || { echo "no window" >&2; kill $pid; exit 3; }
+xdotool windowfocus "$wid"; sleep 0.5
+xdotool key i; sleep 0.4
+xdotool type --delay 5 "$SCENE"; sleep 0.2
+xdotool key Return
+timeout 60 xdotool search --sync --name 'ramp\.ppm$' > /dev/null || { echo "a quick Enter did not open it" >&2; kill $pid; exit 4; }
+xdotool key i; sleep 0.4
+xdotool type --delay 5 "$SECOND"; sleep 0.2
+xdotool key Return
+timeout 60 xdotool search --sync --name 'second\.ppm$' > /dev/null || { echo "the second path did not open" >&2; kill $pid; exit 5; }
+xdotool key Escape; sleep 0.3
+)SH" << kQuitAndWait;
+    const int status = runDriveScript(script, state, " SECOND=" + quoted(second));
+    const std::string log = readText(folder / "log.txt");
+    ASSERT_EQ(status, 0) << log;
+    const nlohmann::json report = nlohmann::json::parse(readText(state));
+    EXPECT_EQ(report["scene"]["path"], second.string());
+}
+
 TEST_F(ViewerWindowTest, ExitAfterFramesReportsTheStartingState) {
     if (!onPath("xvfb-run") || !onPath("Xvfb"))
         LANDSITE_SKIP_OR_FAIL("xvfb-run or Xvfb is not installed: the real-window test cannot run");
