@@ -58,7 +58,7 @@ void measureNeighbourAngles(std::vector<CellResult>& cells, int rows, int cols) 
             for (int k = 0; k < 4; ++k) {
                 const int nr = r + kAhead[k][0], nc = c + kAhead[k][1];
                 const bool both = cell.has_plane && nr < rows && nc >= 0 && nc < cols && at(nr, nc).has_plane;
-                slot(r, c, k) = both ? angleBetweenDegrees(cell.normal, at(nr, nc).normal) : kNoAngle;
+                slot(r, c, k) = both ? planeAngleDegrees(cell.normal, at(nr, nc).normal) : kNoAngle;
             }
         }
         // Row r - 1's slots are still those of row r - 1.

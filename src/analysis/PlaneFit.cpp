@@ -1,5 +1,6 @@
 #include "landsite/analysis/PlaneFit.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -250,6 +251,11 @@ double angleBetweenDegrees(const Vector3d& a, const Vector3d& b) {
     if (chord < 1.0 && std::abs(a.squaredNorm() - 1.0) < 1e-12 && std::abs(b.squaredNorm() - 1.0) < 1e-12)
         return degrees(2.0 * std::asin(0.5 * chord));
     return degrees(std::atan2(a.cross(b).norm(), a.dot(b)));
+}
+
+double planeAngleDegrees(const Vector3d& a, const Vector3d& b) {
+    const double angle = angleBetweenDegrees(a, b);
+    return std::min(angle, 180.0 - angle);
 }
 
 double slopeDegrees(const Vector3d& normal, const Vector3d& up) { return angleBetweenDegrees(normal, up); }

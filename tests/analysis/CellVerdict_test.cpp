@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "landsite/analysis/PlaneFit.h"
 #include "landsite/core/Units.h"
 
 namespace landsite {
@@ -46,6 +47,19 @@ TEST(CellVerdict, NeighbourAngleIsTheMeanOverTheNeighboursWithPlanes) {
     ASSERT_TRUE(cells[3].neighbor_deg);
     EXPECT_NEAR(*cells[3].neighbor_deg, 10.0 / 4, 1e-9);
     EXPECT_FALSE(cells[0].neighbor_deg) << "no plane, no angle";
+}
+
+// Issue 10: a wall cell showed a neighbour angle of 117 degrees. Two faces of a fold, each normal
+// turned toward the vertical (50 and 70 degrees off it, leaning apart), meet at 60 degrees.
+TEST(CellVerdict, TheAngleBetweenTwoPlanesIsAtMostNinety) {
+    std::vector<CellResult> cells = levelCells(1, 2);
+    cells[0].normal = tiltedAboutX(50.0);
+    cells[1].normal = tiltedAboutX(-70.0);
+    EXPECT_NEAR(angleBetweenDegrees(cells[0].normal, cells[1].normal), 120.0, 1e-9) << "the normals";
+    measureNeighbourAngles(cells, 1, 2);
+    ASSERT_TRUE(cells[0].neighbor_deg);
+    EXPECT_NEAR(*cells[0].neighbor_deg, 60.0, 1e-9);
+    EXPECT_NEAR(*cells[1].neighbor_deg, 60.0, 1e-9);
 }
 
 TEST(CellVerdict, AnAloneCellHasNoNeighbourAndIsUnknown) {

@@ -10,7 +10,8 @@
 namespace landsite {
 
 // Sets every cell's neighbor_deg: the mean angle between its plane and those of its (up to 8)
-// neighbours with planes; empty without a plane or such a neighbour. Row-major, rows x cols.
+// neighbours with planes (each at most 90 degrees: an angle between planes); empty without a
+// plane or such a neighbour. Row-major, rows x cols.
 void measureNeighbourAngles(std::vector<CellResult>& cells, int rows, int cols);
 
 // Sets verdict and reasons of one cell from its figures and neighbor_deg: unknown with too few

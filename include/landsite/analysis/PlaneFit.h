@@ -40,5 +40,8 @@ double slopeSigmaDegrees(const PlaneFit& fit, const Eigen::Vector3d& up);
 
 // Angle in degrees between two unit normals.
 double angleBetweenDegrees(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
+// Angle in degrees between the planes of two unit normals: at most 90, whichever way each normal
+// points (two walls of a fold, each normal turned toward the vertical, can be 120 degrees apart).
+double planeAngleDegrees(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
 
 }  // namespace landsite
