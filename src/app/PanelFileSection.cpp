@@ -86,9 +86,13 @@ void drawFileSection(ViewerSession& session, PanelState& panel, PanelRequests& r
     ImGui::EndChild();
     ImGui::TextColored(kMutedText, "or drop a file on the window");
 
-    if (ImGui::Button("Save as <timestamp>.ppm  (O)")) session.save();
+    if (ImGui::Button("Save  (O)")) session.save();
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Save the scene as <timestamp>.ppm in the output folder");
     ImGui::SameLine();
     if (ImGui::Button("Capture  (C)")) requests.capture = true;
+    // On a line of its own with the screenshot: beside Save and Capture it fell past the panel's
+    // edge, where it was drawn but never seen.
+    if (ImGui::Button("Screenshot  (F12)")) requests.screenshot = true;
     ImGui::SameLine();
     bool live = session.live();
     if (ImGui::Checkbox("Live  (L)", &live)) session.setLive(live);
@@ -97,7 +101,6 @@ void drawFileSection(ViewerSession& session, PanelState& panel, PanelRequests& r
         ImGui::TextWrapped("%s", liveCaptureLine(session.liveFps(), session.captureTimes()).c_str());
         ImGui::PopStyleColor();
     }
-    if (ImGui::Button("Screenshot  (F12)")) requests.screenshot = true;
 }
 
 }  // namespace landsite::app

@@ -1,5 +1,7 @@
 #include "PanelMessages.h"
 
+#include <algorithm>
+
 #include <imgui.h>
 
 #include "PanelWidgets.h"
@@ -22,13 +24,29 @@ StatusLine statusLineShown(bool loading, const std::vector<StatusMessage>& messa
     if (loading) return StatusLine::Progress;
     if (fresh) return StatusLine::Message;
     if (!scene_open) return StatusLine::OpenHint;
-    return StatusLine::None;
+    return StatusLine::State;
 }
 
 std::string progressLine(const ViewerSession::LoadProgress& progress) {
     return printfText("%s %s (%s)\xE2\x80\xA6 %.1f s", progress.analysing ? "Analysing" : "Reading",
                       progress.path.filename().string().c_str(), formatSize(progress.bytes).c_str(),
                       progress.seconds);
+}
+
+std::string statusBarText(const std::string& scene_name, const GridAnalysis* analysis) {
+    if (!analysis) return scene_name + "  |  analysing\xE2\x80\xA6  |  H: help";
+    const std::size_t sites = analysis->sites.size();
+    std::string text = printfText("%s  |  %zu cells: %d safe, %d unsafe, %d unknown  |  %zu site%s", scene_name.c_str(),
+                                  analysis->cells.size(), analysis->count(Verdict::Safe),
+                                  analysis->count(Verdict::Unsafe), analysis->count(Verdict::Unknown), sites,
+                                  sites == 1 ? "" : "s");
+    if (analysis->ground.valid)
+        text += printfText("  |  ground tilted %.1f\xC2\xB0 from the camera axis, %.0f %% of the points",
+                           analysis->ground.camera_tilt_deg, 100.0 * analysis->ground_support);
+    else
+        text += "  |  no ground found";
+    if (const std::size_t n = analysis->warnings.size()) text += printfText("  |  %zu warning%s (Messages)", n, n == 1 ? "" : "s");
+    return text + "  |  H: help";
 }
 
 void drawMessages(const ViewerSession& session) {
@@ -45,7 +63,6 @@ void drawStatusOverlay(const ViewerSession& session, float view_x, float view_wi
     const auto progress = session.loadProgress();
     const StatusLine shown = statusLineShown(progress.has_value(), session.messages(), session.scene() != nullptr,
                                              std::chrono::steady_clock::now());
-    if (shown == StatusLine::None) return;
 
     const float pad = ImGui::GetFontSize();
     ImGui::SetNextWindowPos(ImVec2(view_x + view_width * 0.5f, window_height - pad), ImGuiCond_Always,
@@ -57,16 +74,22 @@ void drawStatusOverlay(const ViewerSession& session, float view_x, float view_wi
                                    ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove |
                                    ImGuiWindowFlags_NoInputs;
     if (ImGui::Begin("##status", nullptr, flags)) {
+        // Long lines wrap within the view rather than being cut at its edge.
+        ImGui::PushTextWrapPos(std::max(pad, view_width - 3 * pad));
         if (shown == StatusLine::Progress) {
             ImGui::TextUnformatted(progressLine(*progress).c_str());
         } else if (shown == StatusLine::Message) {
             const StatusMessage& m = session.messages().back();
             ImGui::TextColored(m.error ? kErrorText : ImVec4(0.9f, 0.92f, 0.95f, 1.0f), "%s", m.text.c_str());
+        } else if (shown == StatusLine::State) {
+            ImGui::TextColored(kMutedText, "%s",
+                               statusBarText(session.scenePath().filename().string(), session.analysis()).c_str());
         } else {
             ImGui::TextColored(kMutedText,
                                "Open a data set: type its path in the panel, pick it in the browser, "
                                "or drop it on the window.  H: keys");
         }
+        ImGui::PopTextWrapPos();
     }
     ImGui::End();
 }

@@ -19,13 +19,21 @@ inline constexpr double kToastSeconds = 5.0;
 std::vector<const StatusMessage*> newestMessages(const std::vector<StatusMessage>& messages,
                                                  std::size_t most = 12);
 
-// What the line over the view shows: nothing, the load's progress (over all else), the newest
-// message while it is fresh (under kToastSeconds old), or, with no scene open, how to open one.
-enum class StatusLine { None, Progress, Message, OpenHint };
+// What the line over the view shows: the load's progress (over all else), the newest message
+// while it is fresh (under kToastSeconds old), with no scene open how to open one, and else the
+// scene's state (statusBarText), which stays.
+enum class StatusLine { Progress, Message, OpenHint, State };
 StatusLine statusLineShown(bool loading, const std::vector<StatusMessage>& messages, bool scene_open,
                            std::chrono::steady_clock::time_point now);
 
 // The progress line, e.g. "Reading ramp.ppm (1.2 MB)… 0.8 s".
 std::string progressLine(const ViewerSession::LoadProgress& progress);
+
+// The persistent status of an open scene: its name, the cells by verdict, the sites, the ground's
+// tilt from the camera axis and its support, how many warnings the Messages section holds, and
+// the key for help. "ramp.ppm | 900 cells: 812 safe, 60 unsafe, 28 unknown | 3 sites | ground
+// tilted 2.1° from the camera axis, 91 % of the points | 1 warning | H: help"; "analysing…" for
+// a scene whose analysis is not there yet.
+std::string statusBarText(const std::string& scene_name, const GridAnalysis* analysis);
 
 }  // namespace landsite::app

@@ -29,7 +29,7 @@ PanelRequests drawPanel(ViewerSession& session, PanelState& panel, const FrameSt
     if (!panel.visible) return requests;
     ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
     ImGui::SetNextWindowSize(ImVec2(panel.width, window_height), ImGuiCond_Always);
-    ImGui::SetNextWindowSizeConstraints(ImVec2(260, window_height), ImVec2(900, window_height));
+    ImGui::SetNextWindowSizeConstraints(ImVec2(kPanelMinWidth, window_height), ImVec2(900, window_height));
     const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoTitleBar |
                                    ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
                                    ImGuiWindowFlags_NoBringToFrontOnFocus;

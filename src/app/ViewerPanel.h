@@ -14,6 +14,9 @@
 
 namespace landsite::app {
 
+// The narrowest the panel may be dragged to: every section must fit in it.
+inline constexpr float kPanelMinWidth = 260.0f;
+
 struct PanelState {
     std::string path;                   // the file field
     std::filesystem::path folder;       // what the browser lists

@@ -5,6 +5,8 @@
 #include <fstream>
 
 #include <gtest/gtest.h>
+#include <imgui.h>
+#include <imgui_internal.h>
 
 #include "PanelUnderTest.h"
 
@@ -71,6 +73,24 @@ TEST(PanelFileSection, TheLiveLineAddsTheStereoStages) {
     t.analyse_ms = 8;
     EXPECT_EQ(liveCaptureLine(2.54, t),
               "live 2.5 frames/s; last frame: capture 12, stereo 40, analyse 8 ms (Timing)");
+}
+
+// Issue 10: the Live checkbox stood beside Save and Capture, past the panel's right edge, unseen.
+// No item of the section may reach past the edge of the narrowest panel.
+TEST(PanelFileSection, EveryItemFitsInTheNarrowestPanel) {
+    test::PanelUnderTest ui;
+    float reached = 0, edge = 0;
+    ui.imgui.frame([&] {
+        ImGui::SetNextWindowPos(ImVec2(0, 0));
+        ImGui::SetNextWindowSize(ImVec2(kPanelMinWidth, 700));
+        ImGui::Begin("panel");
+        drawFileSection(ui.session, ui.panel, ui.requests);
+        reached = ImGui::GetCurrentWindow()->DC.CursorMaxPos.x;  // the right edge of the widest item
+        edge = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+        ImGui::End();
+    });
+    EXPECT_GT(reached, 0.0f);
+    EXPECT_LE(reached, edge + 0.5f) << "an item ends past the panel's edge";
 }
 
 TEST(PanelFileSection, KeyIsFocusIsTakenAndTheBrowserStartsInTheWorkingFolder) {

@@ -38,10 +38,10 @@ TEST(PanelMessages, TheLineOverTheViewShowsProgressThenAFreshMessageThenTheHint)
     const std::vector<StatusMessage> old = {message("saved", now - milliseconds(5100))};
     EXPECT_EQ(statusLineShown(true, fresh, true, now), StatusLine::Progress);
     EXPECT_EQ(statusLineShown(false, fresh, true, now), StatusLine::Message);
-    EXPECT_EQ(statusLineShown(false, old, true, now), StatusLine::None);
+    EXPECT_EQ(statusLineShown(false, old, true, now), StatusLine::State) << "the scene's state stays";
     EXPECT_EQ(statusLineShown(false, old, false, now), StatusLine::OpenHint);
     EXPECT_EQ(statusLineShown(false, {}, false, now), StatusLine::OpenHint);
-    EXPECT_EQ(statusLineShown(false, {}, true, now), StatusLine::None);
+    EXPECT_EQ(statusLineShown(false, {}, true, now), StatusLine::State);
 }
 
 TEST(PanelMessages, TheProgressLineNamesTheFileItsSizeAndTheTime) {
@@ -60,6 +60,29 @@ TEST(PanelMessages, AnEmptyWindowShowsTheHintOverTheView) {
     const ImGuiWindow* window = test::HeadlessImGui::drawnWindow("##status");
     ASSERT_NE(window, nullptr);
     EXPECT_LE(window->Pos.y + window->Size.y, 700.0f);
+}
+
+// Issue 10, item 6: what the persistent status line says of an open scene.
+TEST(PanelMessages, TheStatusBarGivesTheSceneCountsSitesGroundAndHelp) {
+    EXPECT_EQ(statusBarText("ramp.ppm", nullptr), "ramp.ppm  |  analysing\xE2\x80\xA6  |  H: help");
+    GridAnalysis a;
+    a.cells.resize(4);
+    a.cells[0].verdict = a.cells[1].verdict = Verdict::Safe;
+    a.cells[2].verdict = Verdict::Unsafe;
+    a.cells[3].verdict = Verdict::Unknown;
+    a.sites.resize(1);
+    a.ground.valid = true;
+    a.ground.camera_tilt_deg = 2.14;
+    a.ground_support = 0.913;
+    a.warnings = {"the ground found is 57 degrees off", "--disparity-noise is low"};
+    EXPECT_EQ(statusBarText("ramp.ppm", &a),
+              "ramp.ppm  |  4 cells: 2 safe, 1 unsafe, 1 unknown  |  1 site  |  ground tilted 2.1\xC2\xB0 from the "
+              "camera axis, 91 % of the points  |  2 warnings (Messages)  |  H: help");
+    a.ground.valid = false;
+    a.warnings.clear();
+    a.sites.clear();
+    EXPECT_EQ(statusBarText("ramp.ppm", &a),
+              "ramp.ppm  |  4 cells: 2 safe, 1 unsafe, 1 unknown  |  0 sites  |  no ground found  |  H: help");
 }
 
 }  // namespace
