@@ -70,6 +70,15 @@ wid=$(timeout 60 xdotool search --sync --name 'ramp\.ppm$' | head -n 1)
 xdotool windowfocus "$wid"; sleep 0.3
 )SH";
 
+// The start of a driving script for the path field: an empty 900 x 600 viewer reporting to $STATE,
+// focused ($wid), its process $pid.
+const char* const kOpenAnEmptyWindow = R"SH("$LANDSITE" view --grid 5x5 --size 900x600 --output-dir "$OUT" --report-state "$STATE" &
+pid=$!
+wid=$(timeout 60 xdotool search --sync --name '^landsite$' | head -n 1)
+[ -n "$wid" ] || { echo "no window" >&2; kill $pid; exit 3; }
+xdotool windowfocus "$wid"; sleep 0.5
+)SH";
+
 // The end of a driving script: Escape, then the viewer's exit status once it has written $STATE.
 const char* const kQuitAndWait = R"SH(xdotool key Escape
 for i in $(seq 100); do kill -0 $pid 2>/dev/null || break; sleep 0.1; done
@@ -269,12 +278,7 @@ TEST_F(ViewerWindowTest, KeyIOpensTheTypedPathAndABadFileKeepsTheScene) {
     // as held or not once a frame, so the keys meant for ImGui (Return, Ctrl+A) are held a while.
     std::ofstream(script) << R"SH(set -u
 hold() { xdotool keydown "$1"; sleep 0.15; xdotool keyup "$1"; }
-"$LANDSITE" view --grid 5x5 --size 900x600 --output-dir "$OUT" --report-state "$STATE" &
-pid=$!
-wid=$(timeout 60 xdotool search --sync --name '^landsite$' | head -n 1)
-[ -n "$wid" ] || { echo "no window" >&2; kill $pid; exit 3; }
-xdotool windowfocus "$wid"; sleep 0.5
-xdotool key i; sleep 0.4
+)SH" << kOpenAnEmptyWindow << R"SH(xdotool key i; sleep 0.4
 xdotool type --delay 5 "$SCENE"; sleep 0.2
 hold Return
 timeout 60 xdotool search --sync --name 'ramp\.ppm$' > /dev/null || { echo "the scene never loaded" >&2; kill $pid; exit 4; }
@@ -307,12 +311,7 @@ TEST_F(ViewerWindowTest, AQuickEnterOpensAndTheNextPathReplacesTheLast) {
     const auto state = folder / "state.json";
     const auto script = folder / "quick.sh";
     std::ofstream(script) << R"SH(set -u
-"$LANDSITE" view --grid 5x5 --size 900x600 --output-dir "$OUT" --report-state "$STATE" &
-pid=$!
-wid=$(timeout 60 xdotool search --sync --name '^landsite$' | head -n 1)
-[ -n "$wid" ] || { echo "no window" >&2; kill $pid; exit 3; }
-xdotool windowfocus "$wid"; sleep 0.5
-xdotool key i; sleep 0.4
+)SH" << kOpenAnEmptyWindow << R"SH(xdotool key i; sleep 0.4
 xdotool type --delay 5 "$SCENE"; sleep 0.2
 xdotool key Return
 timeout 60 xdotool search --sync --name 'ramp\.ppm$' > /dev/null || { echo "a quick Enter did not open it" >&2; kill $pid; exit 4; }
