@@ -408,7 +408,7 @@ void measureClearances(const ElevationMap& map, FootprintMap& out) {
         const std::vector<double> to_obstruction = squaredDistancesToBlocked(blocked, h, w, false);
         for (std::size_t c = 0; c < n; ++c)
             out.obstacle_distance_m[c] =
-                blocked[c] ? 0.0f : static_cast<float>(std::max(0.0, std::sqrt(to_obstruction[c]) - 0.5) * res);
+                blocked[c] ? 0.0f : static_cast<float>(clearRadiusCells(to_obstruction[c]) * res);
     }
 }
 

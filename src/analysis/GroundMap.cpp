@@ -257,7 +257,7 @@ void computeClearances(GroundMap& map) {
     const std::vector<double> to_unsafe = squaredDistancesToBlocked(blocked, map.height, map.width, true);
     for (std::size_t k = 0; k < n; ++k)
         map.clearance_m[k] = blocked[k] ? 0.0f
-                                        : static_cast<float>((std::sqrt(to_unsafe[k]) - 0.5) * map.resolution_m);
+                                        : static_cast<float>(clearRadiusCells(to_unsafe[k]) * map.resolution_m);
 
     bool any = false;
     for (std::size_t k = 0; k < n; ++k) any |= (blocked[k] = map.obstruction[k]) != 0;
@@ -265,7 +265,7 @@ void computeClearances(GroundMap& map) {
     const std::vector<double> to_obstacle = squaredDistancesToBlocked(blocked, map.height, map.width, false);
     for (std::size_t k = 0; k < n; ++k)
         map.obstacle_distance_m[k] =
-            blocked[k] ? 0.0f : static_cast<float>(std::max(0.0, std::sqrt(to_obstacle[k]) - 0.5) * map.resolution_m);
+            blocked[k] ? 0.0f : static_cast<float>(clearRadiusCells(to_obstacle[k]) * map.resolution_m);
 }
 
 }  // namespace landsite

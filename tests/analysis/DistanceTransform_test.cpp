@@ -12,11 +12,10 @@
 namespace landsite {
 namespace {
 
-// The radius of the clear disc about each cell, as the maps measure it: sqrt(d2) - 0.5, 0 on a
-// blocked cell.
+// The radius of the clear disc about each cell, as the maps measure it.
 std::vector<double> clearanceInCells(const std::vector<std::uint8_t>& blocked, int rows, int cols) {
     std::vector<double> d = squaredDistancesToBlocked(blocked, rows, cols, true);
-    for (double& v : d) v = v > 0 ? std::sqrt(v) - 0.5 : 0.0;
+    for (double& v : d) v = clearRadiusCells(v);
     return d;
 }
 

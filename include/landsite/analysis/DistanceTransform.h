@@ -2,6 +2,8 @@
 // Exact Euclidean distance transforms on a grid (Felzenszwalb and Huttenlocher 2012), what the
 // clearances of the ground map (GroundMap.h), the footprint map (FootprintMap.h) and the landing
 // sites are measured with.
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -15,5 +17,11 @@ namespace landsite {
 // cell generous on a diagonal.
 std::vector<double> squaredDistancesToBlocked(std::span<const std::uint8_t> blocked, int rows, int cols,
                                               bool edge_blocks);
+
+// From one of those squared distances, the distance in cells from a cell's centre to the near side
+// of the nearest blocked cell: the radius of the clear disc about it (0 on a blocked cell).
+inline double clearRadiusCells(double squared_distance) {
+    return std::max(0.0, std::sqrt(squared_distance) - 0.5);
+}
 
 }  // namespace landsite
