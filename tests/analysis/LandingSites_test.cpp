@@ -50,7 +50,9 @@ void expectWellFormed(const std::vector<LandingSite>& sites, const GroundMap& ma
     for (std::size_t k = 0; k < sites.size(); ++k) {
         const LandingSite& s = sites[k];
         EXPECT_EQ(s.rank, static_cast<int>(k) + 1);
-        if (k > 0) EXPECT_LE(s.score, sites[k - 1].score);
+        if (k > 0) {
+            EXPECT_LE(s.score, sites[k - 1].score);
+        }
         EXPECT_GE(s.clearance_m, o.vehicle_radius_m - 1e-6);
         EXPECT_DOUBLE_EQ(s.radius_m(), s.clearance_m);
         EXPECT_NEAR(s.distance_m, s.ground.norm(), 1e-12);
@@ -58,10 +60,12 @@ void expectWellFormed(const std::vector<LandingSite>& sites, const GroundMap& ma
             for (int x = 0; x < map.width; ++x) {
                 const double d = (map.centre(x, y) - s.ground).norm();
                 const std::size_t i = map.index(x, y);
-                if (d + 0.5 * map.resolution_m <= o.vehicle_radius_m)
+                if (d + 0.5 * map.resolution_m <= o.vehicle_radius_m) {
                     ASSERT_EQ(map.state[i], GroundState::Safe) << "site " << k << " covers pixel " << x << "," << y;
-                if (d + 0.5 * map.resolution_m <= o.vehicle_radius_m + o.margin_m)
+                }
+                if (d + 0.5 * map.resolution_m <= o.vehicle_radius_m + o.margin_m) {
                     ASSERT_FALSE(map.obstruction[i]) << "site " << k << " has an obstruction at " << x << "," << y;
+                }
             }
         for (std::size_t m = 0; m < k; ++m)
             EXPECT_GE((sites[m].ground - s.ground).norm(), 2 * o.vehicle_radius_m - 1e-9);

@@ -47,8 +47,11 @@ TEST(PanelSelectionSection, ACellWithAPlaneShowsItsFiguresThenPointsVerdictAndRe
     EXPECT_EQ(rows, expected);
     // Each figure once (issue 10: "Roughness" was listed twice).
     std::set<std::string> names;
-    for (const CellTableRow& row : rows)
-        if (row.kind == Kind::Figure) EXPECT_TRUE(names.insert(row.name).second) << row.name << " twice";
+    for (const CellTableRow& row : rows) {
+        if (row.kind == Kind::Figure) {
+            EXPECT_TRUE(names.insert(row.name).second) << row.name << " twice";
+        }
+    }
 }
 
 TEST(PanelSelectionSection, ACellWithoutAPlaneShowsSlopeAsNotAvailable) {

@@ -44,8 +44,12 @@ TEST(EvaluationSuite, CasesPerFamilyAndSeed) {
             EXPECT_DOUBLE_EQ(c.spec.max_depth_m, 20.0);
             EXPECT_DOUBLE_EQ(c.spec.camera_height_m, kWideBaselineHeights[(wide - 1) % 3]);
         }
-        if (c.family == SuiteFamily::Overhang) EXPECT_GE(c.spec.camera_pitch_deg, 35.0) << c.name;
-        if (c.family == SuiteFamily::Road) EXPECT_GE(c.spec.camera_pitch_deg, 78.0) << c.name;
+        if (c.family == SuiteFamily::Overhang) {
+            EXPECT_GE(c.spec.camera_pitch_deg, 35.0) << c.name;
+        }
+        if (c.family == SuiteFamily::Road) {
+            EXPECT_GE(c.spec.camera_pitch_deg, 78.0) << c.name;
+        }
     }
     EXPECT_EQ(wide, 6);
     for (const char* name : {"wide", "overhang", "road"}) EXPECT_STREQ(toString(parseSuiteFamily(name)), name);

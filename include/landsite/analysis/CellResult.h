@@ -60,8 +60,9 @@ struct CellResult {
     bool obstruction = false;
     Eigen::Vector2d size_m = Eigen::Vector2d::Zero();  // extent on the plane along image x, y
     // The cell's patch of plane, for drawing: corners in the order (x0,y0) (x1,y0) (x1,y1) (x0,y1)
-    // of the image directions.
-    std::array<Eigen::Vector3d, 4> corners{};
+    // of the image directions. Zero without a plane (Eigen leaves a vector's numbers unset).
+    std::array<Eigen::Vector3d, 4> corners{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
+                                           Eigen::Vector3d::Zero()};
 };
 
 }  // namespace landsite
