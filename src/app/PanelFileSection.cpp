@@ -56,10 +56,18 @@ void drawFileSection(ViewerSession& session, PanelState& panel, PanelRequests& r
     if (ImGui::ArrowButton("##up", ImGuiDir_Up) && panel.folder.has_parent_path())
         panel.folder = panel.folder.parent_path();
     ImGui::SameLine();
-    ImGui::TextColored(kMutedText, "%s", panel.folder.string().c_str());
+    // A deep folder's path would run past the panel's edge: its end is kept, the whole path hovered.
+    const std::string folder = panel.folder.string();
+    const std::string shown = elideFront(folder, ImGui::GetContentRegionAvail().x);
+    ImGui::TextColored(kMutedText, "%s", shown.c_str());
+    if (shown != folder && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", folder.c_str());
     const float list_height = ImGui::GetTextLineHeightWithSpacing() * 6.5f;
     if (ImGui::BeginChild("##browser", ImVec2(0, list_height), true)) {
-        if (!panel.folder_error.empty()) ImGui::TextColored(kErrorText, "%s", panel.folder_error.c_str());
+        if (!panel.folder_error.empty()) {
+            ImGui::PushStyleColor(ImGuiCol_Text, kErrorText);
+            ImGui::TextWrapped("%s", panel.folder_error.c_str());  // the reason names the whole path
+            ImGui::PopStyleColor();
+        }
         if (panel.entries.empty() && panel.folder_error.empty())
             ImGui::TextColored(kMutedText, "no folders or scenes (.ppm, .pcd, .ply) here");
         std::filesystem::path enter;

@@ -26,3 +26,21 @@ void helpMarker(const char* text) {
 }
 
 }  // namespace landsite::app
+
+namespace landsite::app {
+
+std::string elideFront(const std::string& text, float max_width) {
+    if (ImGui::CalcTextSize(text.c_str()).x <= max_width) return text;
+    static const char kEllipsis[] = "...";  // ImGui's own font has no U+2026
+    const float room = max_width - ImGui::CalcTextSize(kEllipsis).x;
+    // The tail widens as its start moves left; take the widest that fits.
+    std::size_t start = text.size();
+    for (std::size_t i = text.size(); i-- > 0;) {
+        if ((static_cast<unsigned char>(text[i]) & 0xC0) == 0x80) continue;  // inside a character
+        if (ImGui::CalcTextSize(text.c_str() + i, text.c_str() + text.size()).x > room) break;
+        start = i;
+    }
+    return kEllipsis + text.substr(start);
+}
+
+}  // namespace landsite::app

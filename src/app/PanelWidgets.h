@@ -1,6 +1,8 @@
 #pragma once
 // What the panel's sections share: their colours and the small widgets that lay out a row.
 // Private to the viewer; only the panel's files include it (it needs imgui.h).
+#include <string>
+
 #include <imgui.h>
 
 #include "landsite/render/ColorMap.h"
@@ -23,5 +25,10 @@ void rowLabel(const char* label);
 
 // The last item's tooltip, shown while it is hovered.
 void helpMarker(const char* text);
+
+// `text` as wide as `max_width` at most in the current font: whole if it fits, else "..." and as
+// much of its end as fits (a path's end names the folder; its start is the same for every folder).
+// Never cuts inside a UTF-8 character.
+std::string elideFront(const std::string& text, float max_width);
 
 }  // namespace landsite::app

@@ -77,8 +77,12 @@ TEST(PanelFileSection, TheLiveLineAddsTheStereoStages) {
 
 // Issue 10: the Live checkbox stood beside Save and Capture, past the panel's right edge, unseen.
 // No item of the section may reach past the edge of the narrowest panel.
+// The browser's folder line too, in a folder as deep as a build tree on a CI machine.
 TEST(PanelFileSection, EveryItemFitsInTheNarrowestPanel) {
     test::PanelUnderTest ui;
+    test::TempFolder folder;
+    ui.panel.folder = folder / "a-rather-long-folder-name" / "and-another-one-below-it" / "scenes";
+    std::filesystem::create_directories(ui.panel.folder);
     float reached = 0, edge = 0;
     ui.imgui.frame([&] {
         ImGui::SetNextWindowPos(ImVec2(0, 0));

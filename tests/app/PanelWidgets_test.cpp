@@ -64,5 +64,36 @@ TEST(PanelWidgets, AHelpMarkerShowsItsTooltipWhileTheItemIsHovered) {
     EXPECT_NE(test::HeadlessImGui::drawnWindow("##Tooltip_00"), nullptr);
 }
 
+TEST(PanelWidgets, TextThatFitsIsKeptWhole) {
+    test::HeadlessImGui imgui;
+    imgui.frame([] {
+        const std::string path = "/home/op/scenes";
+        EXPECT_EQ(elideFront(path, ImGui::CalcTextSize(path.c_str()).x), path);
+    });
+}
+
+TEST(PanelWidgets, TextTooWideKeepsTheLongestEndThatFitsBehindAnEllipsis) {
+    test::HeadlessImGui imgui;
+    imgui.frame([] {
+        const std::string path = "/check/work/main/build/tests/app/scenes";
+        const float max_width = ImGui::CalcTextSize("...build/tests/app/scenes").x + 1.0f;
+        const std::string shown = elideFront(path, max_width);
+        EXPECT_EQ(shown, "...build/tests/app/scenes");
+        EXPECT_LE(ImGui::CalcTextSize(shown.c_str()).x, max_width);
+    });
+}
+
+TEST(PanelWidgets, EllipsisNeverCutsACharacterInTwo) {
+    test::HeadlessImGui imgui;
+    imgui.frame([] {
+        const std::string path = "/data/\xc3\xa9t\xc3\xa9/\xc3\xa9t\xc3\xa9";  // été/été
+        for (float width = 0; width < ImGui::CalcTextSize(path.c_str()).x; width += 1.0f) {
+            const std::string shown = elideFront(path, width);
+            ASSERT_EQ(shown.rfind("...", 0), 0u) << width;
+            ASSERT_NE(static_cast<unsigned char>(shown[3]) & 0xC0, 0x80) << "starts inside a character at " << width;
+        }
+    });
+}
+
 }  // namespace
 }  // namespace landsite::app
