@@ -11,6 +11,7 @@ add_library(landsite_analysis STATIC
   ElevationMap.cpp
   FootprintMap.cpp
   LandingSites.cpp
+  NearestMiss.cpp
   GridAnalysis.cpp
   GroundMemory.cpp)
 target_include_directories(landsite_analysis PUBLIC ${PROJECT_SOURCE_DIR}/include)

@@ -488,7 +488,8 @@ void evaluateFootprints(const ElevationMap& map, const AnalysisOptions& options,
     measureSafety(map, options, log_clear, radius_cells, out);
 }
 
-SiteCheck checkSite(const ElevationMap& map, const FootprintMap& f, int x, int y, const AnalysisOptions& options) {
+SiteCheck checkSite(const ElevationMap& map, const FootprintMap& f, int x, int y, const AnalysisOptions& options,
+                    std::vector<FlaggedCell>* flagged) {
     SiteCheck check;
     const std::size_t at = map.index(x, y);
     if (!f.has_plane[at]) {
@@ -519,14 +520,24 @@ SiteCheck checkSite(const ElevationMap& map, const FootprintMap& f, int x, int y
             // A cell whose sigma is half the obstacle limit or more cannot tell ground from an
             // obstacle: over the margin it counts as unseen, in the disc its p_safe tells.
             const bool seen = on_map && map.known(k) && map.in_view[k];
+            std::uint8_t found = 0;  // this cell's reasons
+            const auto flag = [&](std::uint8_t reasons) {
+                if (!reasons) return;
+                found |= reasons;
+                check.reasons |= reasons;
+            };
+            const auto report = [&] {
+                if (flagged && found && on_map) flagged->push_back({k, found});
+            };
             if (!seen || (!in_disc && f.deviation_sigma_m[k] >= 0.5 * obstacle)) {
                 ++unknown;
-                if (in_disc) check.reasons |= kMapUnknown;
-                if (on_map) check.reasons |= f.reasons[k] & kMapObstruction;  // it may hide one
+                if (in_disc) flag(kMapUnknown);
+                if (on_map) flag(f.reasons[k] & kMapObstruction);  // it may hide one
+                report();
                 continue;
             }
             if (d2 <= hazard_radius * hazard_radius)
-                check.reasons |= f.reasons[k] & (kMapUneven | kMapSteep | kMapOffGround | kMapObstruction);
+                flag(f.reasons[k] & (kMapUneven | kMapSteep | kMapOffGround | kMapObstruction));
             // The cell's figures were taken against its own plane (or the ground frame's): move them
             // onto the site's.
             const double own = f.has_plane[k] ? f.plane_height_m[k] : 0.0;
@@ -535,15 +546,19 @@ SiteCheck checkSite(const ElevationMap& map, const FootprintMap& f, int x, int y
             // Within the margin nothing may stand over max_obstacle above the site's plane, within
             // kMarginSigmas of the cell's sigma: where the noise is large (SGBM at altitude, a
             // blurred pallet edge) what might be an obstacle is taken for one.
-            if (f.rise_m[k] + shift + kMarginSigmas * sigma > obstacle) check.reasons |= kMapObstruction;
-            if (check.reasons) return check;  // a candidate fails at its first hazard
-            if (!in_disc) continue;
+            if (f.rise_m[k] + shift + kMarginSigmas * sigma > obstacle) flag(kMapObstruction);
+            if (check.reasons && !flagged) return check;  // a candidate fails at its first hazard
+            if (!in_disc) {
+                report();
+                continue;
+            }
             const double e = f.deviation_m[k] + shift;
-            if (std::abs(e) - kUnevenSigmas * sigma > uneven) check.reasons |= kMapUneven;
+            if (std::abs(e) - kUnevenSigmas * sigma > uneven) flag(kMapUneven);
             // Ground whose points are each noisier than a step the vehicle cannot stand on is not
             // known to be flat, however many points average it: a matcher smooths away what its
             // depth resolution cannot show (SGBM's small stones at 4 m).
-            if (map.point_sigma_m[k] > kFlatPointSigma * options.max_step_m) check.reasons |= kMapUnknown;
+            if (map.point_sigma_m[k] > kFlatPointSigma * options.max_step_m) flag(kMapUnknown);
+            report();
             if (std::abs(e) > check.deviation_m) {
                 check.deviation_m = std::abs(e);
                 check.deviation_sigma_m = sigma;

@@ -317,7 +317,11 @@ void analyzeScene(const Scene& scene, AnalysisOptions options, GridAnalysis& ana
     if (options.criteria == Criteria::Landsite) {
         findMapSites(analysis.elevation, analysis.footprints, analysis.ground, options, analysis.sites);
         locateSites(analysis.sites, analysis.camera, binning);
+        analysis.nearest_miss.reset();
+        if (analysis.sites.empty())
+            analysis.nearest_miss = findNearestMiss(analysis.elevation, analysis.footprints, analysis.ground, options);
     } else {
+        analysis.nearest_miss.reset();
         findLandingSites(analysis.map, options, analysis.sites);
         placeSites(analysis.sites, analysis.cells, analysis.options.cols, analysis.ground);
     }

@@ -55,9 +55,8 @@ std::vector<float> safeSquareMax(const GroundMap& map, const std::vector<float>&
     return out;
 }
 
-// The disc's rim, at the height of its centre, seen inside the image with a pixel to spare: the
-// view's edge exactly, where the map's cells only know it to a cell (a disc 4.5 m out in a tilted
-// view reached 0.4 pixel past it).
+}  // namespace
+
 bool discInView(const ElevationMap& map, const GroundFrame& frame, const Eigen::Vector3d& centre_point,
                 const Eigen::Vector2d& centre, double radius) {
     if (!map.camera.valid || map.image_width <= 0 || !frame.valid) return true;
@@ -74,8 +73,6 @@ bool discInView(const ElevationMap& map, const GroundFrame& frame, const Eigen::
     }
     return true;
 }
-
-}  // namespace
 
 double siteScore(double clearance_m, double slope_deg, double roughness_m, double distance_m, double resolution_m,
                  const AnalysisOptions& options) {

@@ -238,7 +238,7 @@ std::span<const KeyBinding> keyBindings() {
         {"Wheel", "Move along z (zoom)", true},
         {"L", "Live mode: capture from the source continuously, showing the newest frame", false},
         {"Click", "Select a cell (its figures go in the title bar and the panel)", false},
-        {"F5", "Colour the best three landing sites yellow, sky blue and purple (1st, 2nd, 3rd)", false},
+        {"F5", "Colour the best three landing sites yellow, sky blue and purple (1st, 2nd, 3rd); with none, the place nearest to one, white, and what stops it", false},
         {"P", "Perspective / orthographic projection", false},
         {"+ / -", "Larger / smaller points", false},
         {"H", "Show / hide this help", false},

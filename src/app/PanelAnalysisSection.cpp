@@ -98,6 +98,25 @@ void drawAnalysisSection(ViewerSession& session, PanelState& panel) {
     helpMarker("A safe cell needs slope + k\xC2\xB7sigma within the limit: thin data must show the "
                "cell is flat. 0 is the thesis's test.");
 
+    // The vehicle and the vertical: what the landing decision on the elevation map is made for.
+    rowLabel("Vehicle radius");
+    changed |= ImGui::SliderScalar("##radius", ImGuiDataType_Double, &o.vehicle_radius_m, &kVehicleRadiusSpan.lo,
+                                   &kVehicleRadiusSpan.hi, "%.2f m",
+                                   ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
+    helpMarker("A landing site is a disc of this radius on clear, level ground (--vehicle-radius).");
+    rowLabel("Margin");
+    changed |= ImGui::SliderScalar("##margin", ImGuiDataType_Double, &o.margin_m, &kMarginSpan.lo, &kMarginSpan.hi,
+                                   "%.2f m", ImGuiSliderFlags_AlwaysClamp);
+    helpMarker("No obstruction may stand within the radius plus this margin of a site's centre (--margin).");
+    rowLabel("Max obstacle");
+    changed |= ImGui::SliderScalar("##obstacle", ImGuiDataType_Double, &o.max_obstacle_m, &kMaxObstacleSpan.lo,
+                                   &kMaxObstacleSpan.hi, "%.2f m",
+                                   ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
+    helpMarker("Anything standing higher than this above the ground is an obstruction (--max-obstacle).");
+    changed |= ImGui::Checkbox("Vertical from the ground (--up auto)", &o.up_auto);
+    helpMarker("Judge slopes against the ground plane found in the scene instead of the given vertical: "
+               "for a camera whose tilt is unknown. On uniformly sloped ground it calls the slope level.");
+
     if (ImGui::Button("Defaults")) {
         o = defaultsKeepingSetup(o);
         changed = true;

@@ -40,6 +40,8 @@ std::string statusBarText(const std::string& scene_name, const GridAnalysis* ana
                                   analysis->cells.size(), analysis->count(Verdict::Safe),
                                   analysis->count(Verdict::Unsafe), analysis->count(Verdict::Unknown), sites,
                                   sites == 1 ? "" : "s");
+    // Top picks (F5) draws the place nearest to a site and what stops it.
+    if (sites == 0 && analysis->nearest_miss) text += " (F5 shows why)";
     if (analysis->ground.valid)
         text += printfText("  |  ground tilted %.1f\xC2\xB0 from the camera axis, %.0f %% of the points",
                            analysis->ground.camera_tilt_deg, 100.0 * analysis->ground_support);

@@ -19,8 +19,8 @@ add_custom_command(
   VERBATIM)
 
 # Renderer.cpp orchestrates the GL passes, one file per thing drawn (CellQuadPass, PointPass,
-# RingPass, RankLabelPass, ColorBarPass, WindowTexturePass) and picking's PickTarget; the
-# vertices they draw come from GL-free files (QuadGeometry, RingGeometry, WindowGeometry,
+# RingPass, MarkPass, RankLabelPass, ColorBarPass, WindowTexturePass) and picking's PickTarget; the
+# vertices they draw come from GL-free files (QuadGeometry, RingGeometry, MarkGeometry, WindowGeometry,
 # ViewTransforms, CellPicking) that tests/render checks without a GPU; VertexStream holds the
 # vertices a pass streams to the GL each frame.
 add_library(landsite_render STATIC
@@ -32,6 +32,8 @@ add_library(landsite_render STATIC
   ColorBarImage.cpp
   ColorBarPass.cpp
   ColorMap.cpp
+  MarkGeometry.cpp
+  MarkPass.cpp
   PickTarget.cpp
   PointPass.cpp
   QuadGeometry.cpp

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "landsite/analysis/FootprintMap.h"
+
 namespace landsite {
 namespace {
 
@@ -55,5 +57,30 @@ Rgba viridis(double t) {
     };
     return {channel(0), channel(1), channel(2), 1.0f};
 }
+
+namespace {
+
+struct MissReason {
+    std::uint8_t bits;
+    Rgba color;
+    const char* label;
+};
+// Gravest first: what the operator must see is what would hurt the vehicle.
+constexpr MissReason kMissReasons[] = {
+    {kMapObstruction, kObstructionColor, "OBSTRUCTION"}, {kMapSteep, kSteepColor, "TOO STEEP"},
+    {kMapUneven, kUnevenColor, "UNEVEN"},                {kMapOffGround, kOffGroundColor, "OFF GROUND"},
+    {kMapUnknown | kMapNoPlane, kUnseenColor, "UNSEEN"},
+};
+
+const MissReason& gravest(std::uint8_t reasons) {
+    for (const MissReason& r : kMissReasons)
+        if (reasons & r.bits) return r;
+    return kMissReasons[std::size(kMissReasons) - 1];
+}
+
+}  // namespace
+
+Rgba missReasonColor(std::uint8_t map_reasons) { return gravest(map_reasons).color; }
+const char* missReasonLabel(std::uint8_t map_reasons) { return gravest(map_reasons).label; }
 
 }  // namespace landsite

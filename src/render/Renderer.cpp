@@ -9,6 +9,7 @@
 #include "CellPicking.h"
 #include "CellQuadPass.h"
 #include "ColorBarPass.h"
+#include "MarkPass.h"
 #include "PickTarget.h"
 #include "PointPass.h"
 #include "RankLabelPass.h"
@@ -55,6 +56,8 @@ void keepForView(const GridAnalysis& from, GridAnalysis& kept) {
     kept.options = from.options;
     kept.cells = from.cells;
     kept.sites = from.sites;
+    kept.nearest_miss = from.nearest_miss;
+    kept.elevation.resolution_m = from.elevation.resolution_m;  // the size of a miss's blocking cells
     kept.ground = from.ground;
     kept.camera = from.camera;
     kept.binning = GridBinning();
@@ -77,18 +80,19 @@ struct Renderer::Impl {
     PointPass points;
     WindowTexturePass window;
     RingPass rings;
+    MarkPass marks;
     ColorBarPass color_bar;
     RankLabelPass rank_labels;
     PickTarget pick_target;
 
     std::unique_ptr<SceneBuffers> scene;
     // What the view shows of the analysis: options, cells, sites, the ground frame and camera
-    // model, and of the ground map its geometry, states and cells (what the picks' discs cover);
-    // not the binning nor the map's other layers.
+    // model, the nearest miss, and of the ground map its geometry, states and cells (what the picks'
+    // discs cover); not the binning nor the map's other layers.
     GridAnalysis analysis;
 
     explicit Impl(const std::optional<std::filesystem::path>& shader_dir)
-        : cells(shader_dir), points(shader_dir), window(shader_dir), rings(shader_dir) {}
+        : cells(shader_dir), points(shader_dir), window(shader_dir), rings(shader_dir), marks(shader_dir) {}
 
     ImagePlacement imagePlacement(int width, int height) const {
         return placeImage(scene->imageWidth(), scene->imageHeight(), width, height);
@@ -107,6 +111,7 @@ struct Renderer::Impl {
             cells.drawPlanes(model, analysis.cells, model.overlay_cells, false, view.camera, *scene, mvp,
                              PassOutput::Colours);
         }
+        marks.draw2D(model, image, width, height);
         return rings.draw2D(model, image, width, height);
     }
 
@@ -126,6 +131,7 @@ struct Renderer::Impl {
     // The 3D view: the cloud, the planes, the rings. Returns the rings in window pixels.
     std::vector<std::vector<WindowPoint>> draw3D(const ViewModel& model, const ViewState& view, int width, int height) {
         const glm::mat4 mvp = drawCloudAndPlanes(model, view, width, height, PassOutput::Colours);
+        marks.draw3D(model, mvp);
         return rings.draw3D(model, mvp, width, height);
     }
 

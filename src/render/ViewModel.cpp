@@ -139,39 +139,123 @@ double ringLiftM(const LandingSite& site, double radius_m, std::span<const CellR
     return kClearance + standing + rise;
 }
 
+namespace {
+
+// The ring of `radius` about `site` as both views draw it, lifted `lift_m` for 3D; pixels through
+// the camera model for 2D (none when part of it is behind the camera).
+PickRing ringAbout(const GridAnalysis& analysis, const LandingSite& site, double radius, double lift_m, int segments) {
+    const GroundFrame& ground = analysis.ground;
+    PickRing ring;
+    ring.radius_m = radius;
+    ring.lift_m = lift_m;
+    const std::vector<Eigen::Vector3d> edge = siteRing(site, radius, ground, segments);
+    ring.points.reserve(edge.size());
+    for (const Eigen::Vector3d& p : edge) ring.points.push_back(p + lift_m * ground.up);
+    if (analysis.camera.valid) {
+        ring.pixels.reserve(edge.size());
+        for (const Eigen::Vector3d& p : edge) {
+            const std::optional<Eigen::Vector2d> pixel = analysis.camera.project(p);
+            if (!pixel || !pixel->allFinite()) {
+                ring.pixels.clear();  // a ring cut by the image plane: no half ellipse
+                break;
+            }
+            ring.pixels.emplace_back(pixel->y(), pixel->x());  // project gives (row, column)
+        }
+    }
+    return ring;
+}
+
+// The nearest miss as a site, for the ring's geometry and lift.
+LandingSite missAsSite(const NearestMiss& miss) {
+    LandingSite site;
+    site.row = site.col = -1;
+    site.ground = miss.ground;
+    site.centroid = miss.centre;
+    site.slope_deg = miss.slope_deg;
+    site.roughness_m = 0;
+    return site;
+}
+
+}  // namespace
+
 std::vector<PickRing> pickRings(const GridAnalysis& analysis, int segments) {
     std::vector<PickRing> rings;
-    const GroundFrame& ground = analysis.ground;
     const double radius = analysis.options.vehicle_radius_m;
-    if (!ground.valid || !(radius > 0) || segments < 3) return rings;
+    if (!analysis.ground.valid || !(radius > 0) || segments < 3) return rings;
     for (int k : topPicks(analysis)) {
         const LandingSite& site = analysis.sites[static_cast<std::size_t>(k)];
-        PickRing ring;
+        const double lift = ringLiftM(site, radius, analysis.cells, pickCells(analysis, site));
+        PickRing ring = ringAbout(analysis, site, radius, lift, segments);
         ring.rank = static_cast<int>(rings.size()) + 1;
         ring.color = kPickColors[ring.rank - 1];
         ring.site = k;
-        ring.radius_m = radius;
-        const std::vector<Eigen::Vector3d> edge = siteRing(site, radius, ground, segments);
-        ring.lift_m = ringLiftM(site, radius, analysis.cells, pickCells(analysis, site));
-        ring.points.reserve(edge.size());
-        for (const Eigen::Vector3d& p : edge) ring.points.push_back(p + ring.lift_m * ground.up);
-        if (analysis.camera.valid) {
-            ring.pixels.reserve(edge.size());
-            for (const Eigen::Vector3d& p : edge) {
-                const std::optional<Eigen::Vector2d> pixel = analysis.camera.project(p);
-                if (!pixel || !pixel->allFinite()) {
-                    ring.pixels.clear();  // a ring cut by the image plane: no half ellipse
-                    break;
-                }
-                ring.pixels.emplace_back(pixel->y(), pixel->x());  // project gives (row, column)
-            }
-        }
         rings.push_back(std::move(ring));
     }
     return rings;
 }
 
+std::vector<PickRing> missRings(const GridAnalysis& analysis, int segments) {
+    std::vector<PickRing> rings;
+    const double radius = analysis.options.vehicle_radius_m;
+    if (!analysis.nearest_miss || !analysis.ground.valid || !(radius > 0) || segments < 3) return rings;
+    const NearestMiss& miss = *analysis.nearest_miss;
+    const LandingSite site = missAsSite(miss);
+    const double lift = ringLiftM(site, radius, analysis.cells, pickCells(analysis, site));
+    std::vector<double> radii{radius};
+    if (miss.failed == SiteTest::Margin) radii.push_back(radius + analysis.options.margin_m);
+    for (double r : radii) {
+        PickRing ring = ringAbout(analysis, site, r, lift, segments);
+        ring.rank = 0;
+        ring.color = kMissColor;
+        ring.site = -1;
+        rings.push_back(std::move(ring));
+    }
+    return rings;
+}
+
+std::vector<BlockingMark> blockingMarks(const GridAnalysis& analysis) {
+    std::vector<BlockingMark> marks;
+    if (!analysis.nearest_miss || !analysis.ground.valid) return marks;
+    const GroundFrame& ground = analysis.ground;
+    const double half = 0.5 * analysis.elevation.resolution_m;
+    // Over the cloud and the planes under it, as the rings are, but below the rings.
+    constexpr double kLift = 0.01;
+    static constexpr double kCorner[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+    marks.reserve(analysis.nearest_miss->blocking.size());
+    for (const BlockingCell& cell : analysis.nearest_miss->blocking) {
+        BlockingMark mark;
+        mark.color = missReasonColor(cell.reasons);
+        mark.has_pixels = analysis.camera.valid;
+        for (int c = 0; c < 4; ++c) {
+            const Eigen::Vector2d g = cell.ground + half * Eigen::Vector2d(kCorner[c][0], kCorner[c][1]);
+            const Eigen::Vector3d p = ground.fromGround(g, cell.height_m);
+            mark.corners[static_cast<std::size_t>(c)] = p + kLift * ground.up;
+            if (!mark.has_pixels) continue;
+            const std::optional<Eigen::Vector2d> pixel = analysis.camera.project(p);
+            if (!pixel || !pixel->allFinite())
+                mark.has_pixels = false;
+            else
+                mark.pixels[static_cast<std::size_t>(c)] = {pixel->y(), pixel->x()};
+        }
+        marks.push_back(mark);
+    }
+    return marks;
+}
+
 namespace {
+
+// Top picks with no site: the miss's circle and the reasons its marks show, gravest first.
+ColorBar missColorBar(const std::vector<BlockingMark>& marks) {
+    ColorBar bar;
+    bar.title = "NO SITE";
+    bar.swatches.push_back({"NEAREST MISS", kMissColor});
+    for (std::uint8_t bit : {kMapObstruction, kMapSteep, kMapUneven, kMapOffGround, kMapUnknown}) {
+        const Rgba color = missReasonColor(bit);
+        if (std::any_of(marks.begin(), marks.end(), [&](const BlockingMark& m) { return m.color == color; }))
+            bar.swatches.push_back({missReasonLabel(bit), color});
+    }
+    return bar;
+}
 
 ColorBar colorBarFor(ColorMode mode, const AnalysisOptions& options) {
     ColorBar bar;
@@ -223,8 +307,15 @@ ViewModel buildViewModel(const GridAnalysis& analysis, const ViewState& view) {
         if (view.mode == ViewMode::View3D && view.show_planes && v.has_plane)
             model.plane_cells.push_back(v.index);
     }
-    if (view.color == ColorMode::TopPicks) model.rings = pickRings(analysis);
     model.bar = colorBarFor(view.color, analysis.options);
+    if (view.color == ColorMode::TopPicks) {
+        model.rings = pickRings(analysis);
+        if (model.rings.empty() && analysis.nearest_miss) {
+            model.rings = missRings(analysis);
+            model.marks = blockingMarks(analysis);
+            model.bar = missColorBar(model.marks);
+        }
+    }
     return model;
 }
 

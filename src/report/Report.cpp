@@ -85,48 +85,76 @@ std::map<std::string, std::size_t> cellsByReason(const FootprintMap& f) {
 
 }  // namespace
 
+namespace {
+
+// "12 unknown, 3 uneven": the blocking cells counted by reason, most first.
+std::string blockingCounts(const NearestMiss& miss) {
+    std::map<std::string, std::size_t> counts;
+    for (const BlockingCell& c : miss.blocking)
+        for (const std::string& name : mapReasonNames(c.reasons)) ++counts[name];
+    std::vector<std::pair<std::size_t, std::string>> order;
+    for (const auto& [name, count] : counts) order.emplace_back(count, name);
+    std::sort(order.begin(), order.end(), [](const auto& a, const auto& b) {
+        return a.first != b.first ? a.first > b.first : a.second < b.second;
+    });
+    std::string text;
+    for (const auto& [count, name] : order) text += (text.empty() ? "" : ", ") + std::to_string(count) + " " + name;
+    return text;
+}
+
+std::string joined(const std::vector<std::string>& names) {
+    std::string text;
+    for (const std::string& name : names) text += (text.empty() ? "" : ", ") + name;
+    return text;
+}
+
+}  // namespace
+
 std::string explainNoSite(const GridAnalysis& a) {
     const AnalysisOptions& o = a.options;
     if (o.criteria == Criteria::Thesis) return "no safe cell";
     const FootprintMap& f = a.footprints;
-    char text[320];
     if (!a.ground.valid) return "no ground plane found (too few cells with planes agree)";
-    if (f.size() == 0) return "no point falls on the ground map";
-    std::size_t roomiest = 0;
-    for (std::size_t k = 1; k < f.size(); ++k)
-        if (f.clearance_m[k] > f.clearance_m[roomiest]) roomiest = k;
-    if (f.clearance_m[roomiest] < o.vehicle_radius_m) {
-        std::vector<std::pair<std::size_t, std::string>> order;
-        for (const auto& [name, count] : cellsByReason(f)) order.emplace_back(count, name);
-        std::sort(order.rbegin(), order.rend());
-        std::string why;
-        for (const auto& [count, name] : order) {
-            if (!why.empty()) why += ", ";
-            why += name + " " + std::to_string(static_cast<int>(std::lround(100.0 * count / f.size()))) + " %";
+    if (f.size() == 0 || !a.nearest_miss) return "no point falls on the ground map";
+    const NearestMiss& miss = *a.nearest_miss;
+    char text[400];
+    switch (miss.failed) {
+        case SiteTest::Room: {
+            std::vector<std::pair<std::size_t, std::string>> order;
+            for (const auto& [name, count] : cellsByReason(f)) order.emplace_back(count, name);
+            std::sort(order.rbegin(), order.rend());
+            std::string why;
+            for (const auto& [count, name] : order) {
+                if (!why.empty()) why += ", ";
+                why += name + " " + std::to_string(static_cast<int>(std::lround(100.0 * count / f.size()))) + " %";
+            }
+            std::snprintf(text, sizeof text,
+                          "the widest clear ground is %.2f m in radius, under the vehicle's %.2f m (map cells: %s)",
+                          miss.clearance_m, o.vehicle_radius_m, why.c_str());
+            std::string out = text;
+            if (!miss.blocking.empty()) out += "; what stops the roomiest disc: " + blockingCounts(miss) + " map cells";
+            return out;
         }
-        std::snprintf(text, sizeof text, "the widest clear ground is %.2f m in radius, under the vehicle's %.2f m (map cells: ",
-                      f.clearance_m[roomiest], o.vehicle_radius_m);
-        return text + why + ")";
+        case SiteTest::Margin:
+            std::snprintf(text, sizeof text,
+                          "every disc of %.2f m radius with clear ground has an obstruction within the margin (the "
+                          "farthest %.2f m away, needs %.2f m)",
+                          o.vehicle_radius_m, miss.obstacle_distance_m, o.vehicle_radius_m + o.margin_m);
+            return text;
+        case SiteTest::Confidence:
+            std::snprintf(text, sizeof text,
+                          "the best clear disc is safe with probability %.4f under the noise model (slope %.1f +- "
+                          "%.1f deg), below --confidence %.4f",
+                          miss.p_safe, miss.slope_deg, miss.slope_sigma_deg, o.confidence);
+            return text;
+        case SiteTest::OwnPlane:
+            std::snprintf(text, sizeof text, "the best clear disc fails on its own plane: %s (%s map cells)",
+                          joined(mapReasonNames(miss.own_plane_reasons)).c_str(), blockingCounts(miss).c_str());
+            return text;
+        case SiteTest::View:
+            return "the best clear disc reaches past the edge of the view";
     }
-    // Room enough somewhere: the roomy place judged most likely safe, and what stops it.
-    std::size_t best = roomiest;
-    for (std::size_t k = 0; k < f.size(); ++k)
-        if (f.clearance_m[k] >= o.vehicle_radius_m &&
-            (f.clearance_m[best] < o.vehicle_radius_m || f.obstacle_distance_m[k] > f.obstacle_distance_m[best] ||
-             (f.obstacle_distance_m[k] >= o.vehicle_radius_m + o.margin_m && f.p_safe[k] > f.p_safe[best])))
-            best = k;
-    if (f.obstacle_distance_m[best] < o.vehicle_radius_m + o.margin_m) {
-        std::snprintf(text, sizeof text,
-                      "every disc of %.2f m radius with clear ground has an obstruction within the margin (the "
-                      "farthest %.2f m away, needs %.2f m)",
-                      o.vehicle_radius_m, f.obstacle_distance_m[best], o.vehicle_radius_m + o.margin_m);
-        return text;
-    }
-    std::snprintf(text, sizeof text,
-                  "the best clear disc is safe with probability %.4f under the noise model (slope %.1f +- %.1f deg), "
-                  "below --confidence %.4f",
-                  f.p_safe[best], f.slope_deg[best], f.slope_sigma_deg[best], o.confidence);
-    return text;
+    return "no site";
 }
 
 std::string formatJson(const nlohmann::json& value) {
@@ -157,6 +185,28 @@ std::string formatTime(std::int64_t timestamp) {
     char text[32];
     std::strftime(text, sizeof text, "%Y-%m-%d %H:%M:%S UTC", &tm);
     return text;
+}
+
+// Why there is no site (null when there is one): the sentence, and the nearest miss with the test
+// it fails and its blocking map cells counted by reason.
+json noSiteJson(const GridAnalysis& analysis) {
+    if (!analysis.sites.empty()) return nullptr;
+    json j = {{"reason", explainNoSite(analysis)}};
+    if (const auto& miss = analysis.nearest_miss) {
+        std::map<std::string, std::size_t> blocking;
+        for (const BlockingCell& c : miss->blocking)
+            for (const std::string& name : mapReasonNames(c.reasons)) ++blocking[name];
+        j["nearest_miss"] = {{"failed_test", toString(miss->failed)},
+                             {"ground", json::array({miss->ground.x(), miss->ground.y()})},
+                             {"centroid", vec3(miss->centre)},
+                             {"clearance_m", number(miss->clearance_m)},
+                             {"obstacle_distance_m", number(miss->obstacle_distance_m)},
+                             {"p_safe", number(miss->p_safe)},
+                             {"slope_deg", number(miss->slope_deg)},
+                             {"slope_sigma_deg", number(miss->slope_sigma_deg)},
+                             {"blocking_cells", blocking}};
+    }
+    return j;
 }
 
 // Everything of the report but its cells, which are most of it (a 1000x1000 grid's cells take
@@ -234,6 +284,7 @@ json reportWithoutCells(const Scene& scene, const GridAnalysis& analysis, const 
           {"unsafe", analysis.count(Verdict::Unsafe)},
           {"unknown", analysis.count(Verdict::Unknown)}}},
         {"sites", std::move(sites)},
+        {"no_site", noSiteJson(analysis)},
     };
 }
 

@@ -11,6 +11,7 @@ landsite_add_test(landsite_analysis_tests
     GroundMap_test.cpp
     ElevationMap_test.cpp
     FootprintMap_test.cpp
+    NearestMiss_test.cpp
     RasterDisc_test.cpp
   LIBS landsite_analysis)
 landsite_add_test(landsite_ground_memory_tests

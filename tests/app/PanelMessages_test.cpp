@@ -83,6 +83,8 @@ TEST(PanelMessages, TheStatusBarGivesTheSceneCountsSitesGroundAndHelp) {
     a.sites.clear();
     EXPECT_EQ(statusBarText("ramp.ppm", &a),
               "ramp.ppm  |  4 cells: 2 safe, 1 unsafe, 1 unknown  |  0 sites  |  no ground found  |  H: help");
+    a.nearest_miss = NearestMiss{};
+    EXPECT_NE(statusBarText("ramp.ppm", &a).find("0 sites (F5 shows why)"), std::string::npos);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@ landsite_add_test(landsite_headless_tests
   SOURCES
     CellQuadPass_test.cpp
     ColorBarPass_test.cpp
+    MarkPass_test.cpp
     MultisampledFramebuffer_test.cpp
     OffscreenContext_test.cpp
     OffscreenRender_test.cpp

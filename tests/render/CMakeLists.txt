@@ -10,6 +10,7 @@ landsite_add_test(landsite_render_tests
     ColorMap_test.cpp
     QuadGeometry_test.cpp
     RankLabel_test.cpp
+    MarkGeometry_test.cpp
     RingGeometry_test.cpp
     Shaders_test.cpp
     ViewModel_test.cpp

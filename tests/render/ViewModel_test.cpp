@@ -289,6 +289,83 @@ TEST(ViewModel, ARingReachingBehindTheCameraHasNoPixels) {
     EXPECT_TRUE(rings[0].pixels.empty());
 }
 
+// No site, and a miss at the centre that an obstruction 0.6 m out, within the margin, stops; an
+// unseen map cell under its disc too.
+GridAnalysis noSiteBelowTheCamera(double height) {
+    GridAnalysis a = levelGround(height);
+    a.elevation.resolution_m = 0.05;
+    NearestMiss miss;
+    miss.failed = SiteTest::Margin;
+    miss.ground = {0, 0};
+    miss.centre = a.ground.fromGround(miss.ground);
+    miss.blocking = {{0, 0, {0.6, 0.0}, 0.2, kMapObstruction}, {0, 0, {0.2, 0.0}, 0.0, kMapUnknown | kMapNoPlane}};
+    a.nearest_miss = miss;
+    return a;
+}
+
+TEST(ViewModel, WithNoSiteTopPicksDrawsTheNearestMissAndWhatStopsIt) {
+    const GridAnalysis a = noSiteBelowTheCamera(4.0);
+    ViewState view;
+    view.color = ColorMode::TopPicks;
+    const ViewModel m = buildViewModel(a, view);
+    // The vehicle's disc and, the margin being what stops it, radius + margin: white, unranked.
+    ASSERT_EQ(m.rings.size(), 2u);
+    EXPECT_DOUBLE_EQ(m.rings[0].radius_m, 0.5);
+    EXPECT_DOUBLE_EQ(m.rings[1].radius_m, 0.75);
+    for (const PickRing& ring : m.rings) {
+        EXPECT_EQ(ring.rank, 0) << "no rank label";
+        EXPECT_EQ(ring.color, kMissColor);
+        ASSERT_EQ(ring.pixels.size(), 48u);
+        EXPECT_NEAR((ring.pixels[0] - Eigen::Vector2d(320, 240)).norm(), 500.0 * ring.radius_m / 4.0, 1e-9);
+    }
+    ASSERT_EQ(m.marks.size(), 2u);
+    EXPECT_EQ(m.marks[0].color, kObstructionColor);
+    EXPECT_EQ(m.marks[1].color, kUnseenColor);
+    // The post's top, 0.2 m up, 3.8 m from the lens: its 5 cm square 6.58 px wide, 78.9 px right.
+    ASSERT_TRUE(m.marks[0].has_pixels);
+    Eigen::Vector2d middle = Eigen::Vector2d::Zero();
+    for (const Eigen::Vector2d& p : m.marks[0].pixels) middle += p / 4.0;
+    EXPECT_NEAR(middle.x(), 320.0 + 500.0 * 0.6 / 3.8, 1e-9);
+    EXPECT_NEAR(middle.y(), 240.0, 1e-9);
+    EXPECT_NEAR(m.marks[0].pixels[1].x() - m.marks[0].pixels[0].x(), 500.0 * 0.05 / 3.8, 1e-9);
+    // In 3D lifted a centimetre toward the camera.
+    for (const Eigen::Vector3d& p : m.marks[0].corners) EXPECT_NEAR(p.z(), 4.0 - 0.2 - 0.01, 1e-12);
+    // The legend names the circle and the two reasons shown, gravest first.
+    EXPECT_EQ(m.bar.title, "NO SITE");
+    ASSERT_EQ(m.bar.swatches.size(), 3u);
+    EXPECT_EQ(m.bar.swatches[0].label, "NEAREST MISS");
+    EXPECT_EQ(m.bar.swatches[1].label, "OBSTRUCTION");
+    EXPECT_EQ(m.bar.swatches[1].color, kObstructionColor);
+    EXPECT_EQ(m.bar.swatches[2].label, "UNSEEN");
+}
+
+TEST(ViewModel, TheMissIsDrawnOnlyInTopPicksAndOnlyWithoutASite) {
+    GridAnalysis a = noSiteBelowTheCamera(4.0);
+    ViewState view;
+    view.color = ColorMode::Threshold;
+    EXPECT_TRUE(buildViewModel(a, view).marks.empty());
+    EXPECT_TRUE(buildViewModel(a, view).rings.empty());
+    view.color = ColorMode::TopPicks;
+    a.nearest_miss->failed = SiteTest::Confidence;  // no margin ring when the margin is not it
+    EXPECT_EQ(buildViewModel(a, view).rings.size(), 1u);
+    a.sites = {siteAt(a, 1, {1, 0})};
+    const ViewModel with_site = buildViewModel(a, view);
+    ASSERT_EQ(with_site.rings.size(), 1u);
+    EXPECT_EQ(with_site.rings[0].rank, 1);
+    EXPECT_TRUE(with_site.marks.empty());
+    EXPECT_EQ(with_site.bar.title, "TOP PICKS");
+}
+
+TEST(ViewModel, ABlockingCellTakesTheColourOfItsGravestReason) {
+    EXPECT_EQ(missReasonColor(kMapUnknown | kMapObstruction), kObstructionColor);
+    EXPECT_EQ(missReasonColor(kMapUneven | kMapSteep), kSteepColor);
+    EXPECT_EQ(missReasonColor(kMapUneven | kMapUnknown), kUnevenColor);
+    EXPECT_EQ(missReasonColor(kMapOffGround), kOffGroundColor);
+    EXPECT_EQ(missReasonColor(kMapNoPlane), kUnseenColor);
+    EXPECT_STREQ(missReasonLabel(kMapUneven), "UNEVEN");
+    EXPECT_STREQ(missReasonLabel(kMapUnknown), "UNSEEN");
+}
+
 // A 4 x 4 ground map of 0.25 m pixels over u, v in [-0.5, 0.25], every pixel its own cell
 // k = 4 y + x, all safe but cell 5.
 GroundMap smallMap() {

@@ -225,5 +225,46 @@ TEST(Report, NoSiteSaysWhyForEitherCriteria) {
     EXPECT_NE(explainNoSite(a).find("no ground plane found"), std::string::npos);
 }
 
+// With a footprint map and no site, the sentence comes from the nearest miss: the test it fails
+// and what stops it; the JSON carries the same under "no_site".
+TEST(Report, NoSiteNamesTheTestTheNearestMissFailsAndWhatStopsIt) {
+    GridAnalysis a = twoByTwo();
+    a.sites.clear();
+    a.footprints.width = 2;
+    a.footprints.height = 1;
+    a.footprints.reasons = {kMapUneven, 0};
+    NearestMiss miss;
+    miss.failed = SiteTest::Room;
+    miss.clearance_m = 0.42;
+    miss.blocking = {{0, 0, {0.3, 0}, 0, kMapUneven}, {1, 0, {0.35, 0}, 0, kMapUneven | kMapUnknown},
+                     {2, 0, {0.4, 0}, 0, kMapUneven}};
+    a.nearest_miss = miss;
+    EXPECT_EQ(explainNoSite(a),
+              "the widest clear ground is 0.42 m in radius, under the vehicle's 0.50 m (map cells: uneven 50 %); "
+              "what stops the roomiest disc: 3 uneven, 1 unknown map cells");
+    a.nearest_miss->failed = SiteTest::Margin;
+    a.nearest_miss->obstacle_distance_m = 0.61;
+    EXPECT_NE(explainNoSite(a).find("obstruction within the margin (the farthest 0.61 m away, needs 0.75 m)"),
+              std::string::npos);
+    a.nearest_miss->failed = SiteTest::Confidence;
+    a.nearest_miss->p_safe = 0.9312;
+    EXPECT_NE(explainNoSite(a).find("safe with probability 0.9312"), std::string::npos);
+    a.nearest_miss->failed = SiteTest::OwnPlane;
+    a.nearest_miss->own_plane_reasons = kMapUnknown | kMapObstruction;
+    EXPECT_EQ(explainNoSite(a),
+              "the best clear disc fails on its own plane: unknown, obstruction (3 uneven, 1 unknown map cells)");
+    a.nearest_miss->failed = SiteTest::View;
+    EXPECT_EQ(explainNoSite(a), "the best clear disc reaches past the edge of the view");
+
+    const nlohmann::json report = makeReport(smallScene(), a, {}, "scene.ppm");
+    const nlohmann::json& no_site = report.at("no_site");
+    EXPECT_EQ(no_site.at("reason"), explainNoSite(a));
+    EXPECT_EQ(no_site.at("nearest_miss").at("failed_test"), "view");
+    EXPECT_EQ(no_site.at("nearest_miss").at("blocking_cells").at("uneven"), 3);
+    EXPECT_EQ(no_site.at("nearest_miss").at("blocking_cells").at("unknown"), 1);
+    a.sites.push_back(LandingSite{});
+    EXPECT_TRUE(makeReport(smallScene(), a, {}, "scene.ppm").at("no_site").is_null()) << "a site: nothing to explain";
+}
+
 }  // namespace
 }  // namespace landsite

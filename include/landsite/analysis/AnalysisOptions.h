@@ -44,6 +44,9 @@ inline constexpr OptionSpan kMaxNeighborSpan{0.5, 180};   // check(): (0, 180] d
 inline constexpr OptionSpan kMaxResidualSpan{0.001, 1.0};  // check(): any positive distance
 inline constexpr OptionSpan kMinPointsSpan{4, 500};       // check(): at least 4
 inline constexpr OptionSpan kSlopeConfidenceSpan{0, 5};   // check(): any finite number >= 0
+inline constexpr OptionSpan kVehicleRadiusSpan{0.1, 5.0};  // check(): any positive distance
+inline constexpr OptionSpan kMarginSpan{0, 2.0};            // check(): any distance >= 0
+inline constexpr OptionSpan kMaxObstacleSpan{0.01, 1.0};    // check(): any positive height
 
 struct AnalysisOptions {
     int rows = 30;  // the thesis divided every image into 30 x 30 cells

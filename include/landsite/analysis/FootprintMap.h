@@ -86,8 +86,15 @@ struct SiteCheck {
     double unknown_share = 0;                        // of the disc with the margin
     std::uint8_t reasons = 0;                        // MapReason bits of what failed
 };
+// A map cell a site's check found wanting, and why (MapReason bits).
+struct FlaggedCell {
+    std::size_t cell = 0;  // ElevationMap::index
+    std::uint8_t reasons = 0;
+};
+// `flagged`, when given, receives every cell that fails and the check goes on past the first
+// (what the viewer draws to say why no site); without it the check stops at the first.
 SiteCheck checkSite(const ElevationMap& map, const FootprintMap& footprints, int x, int y,
-                    const AnalysisOptions& options);
+                    const AnalysisOptions& options, std::vector<FlaggedCell>* flagged = nullptr);
 
 // The z for which the second highest of n standard normal samples exceeds it with probability at
 // most `alpha` (the highest, for n = 1): a bound, C(n, 2) (1 - Phi(z))^2 = alpha.

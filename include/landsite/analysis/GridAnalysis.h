@@ -16,6 +16,7 @@
 #include "landsite/analysis/GroundFrame.h"
 #include "landsite/analysis/GroundMap.h"
 #include "landsite/analysis/LandingSites.h"
+#include "landsite/analysis/NearestMiss.h"
 #include "landsite/analysis/PinholeModel.h"
 #include "landsite/core/Scene.h"
 
@@ -40,6 +41,8 @@ struct GridAnalysis {
     // What the operator should know about the vertical and the noise model, one sentence each.
     std::vector<std::string> warnings;
     std::vector<LandingSite> sites;
+    // No site on the elevation map: the place nearest to being one and what stops it.
+    std::optional<NearestMiss> nearest_miss;
 
     int rows() const { return options.rows; }
     int cols() const { return options.cols; }

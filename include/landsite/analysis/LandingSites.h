@@ -70,6 +70,13 @@ struct FootprintMap;
 void findMapSites(const ElevationMap& map, const FootprintMap& footprints, const GroundFrame& frame,
                   const AnalysisOptions& options, std::vector<LandingSite>& sites);
 
+// Whether a disc of `radius` about ground `centre` (its centre point `centre_point`, camera frame)
+// has its rim, at the height of its centre, inside the map's image with a pixel to spare: the
+// view's edge exactly, where the map's cells only know it to a cell (a disc 4.5 m out in a tilted
+// view reached 0.4 pixel past it). True without a camera.
+bool discInView(const ElevationMap& map, const GroundFrame& frame, const Eigen::Vector3d& centre_point,
+                const Eigen::Vector2d& centre, double radius);
+
 // Each site's centroid: the point of its cell's plane on the vertical through its ground centre
 // (the ground plane there when the cell has no plane). `cells` is row-major with `cols` columns.
 void placeSites(std::span<LandingSite> sites, std::span<const CellResult> cells, int cols, const GroundFrame& frame);

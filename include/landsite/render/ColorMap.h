@@ -28,5 +28,20 @@ inline constexpr Rgba kPickColors[3] = {
 // Dark grey rather than black, so that a dimmed plane still shows against the 3D background.
 inline constexpr Rgba kDimmedColor{0.20f, 0.20f, 0.20f, 1.0f};
 inline constexpr int kTopPickCount = 3;  // the thesis's TopPickCount
+// Top-picks mode with no site: the nearest miss's circles in white (no ground's colour, and no
+// pick's: there are none), and what stops it in Okabe and Ito's vermilion (an obstruction),
+// reddish purple (too steep), orange (uneven: an edge, a bump, too rough), yellow (off the ground
+// found) and a light grey (unseen: no points, cut by the view's edge, or too noisy to tell).
+inline constexpr Rgba kMissColor{1.0f, 1.0f, 1.0f, 1.0f};
+inline constexpr Rgba kObstructionColor{0.84f, 0.37f, 0.0f, 1.0f};
+inline constexpr Rgba kSteepColor{0.80f, 0.47f, 0.65f, 1.0f};
+inline constexpr Rgba kUnevenColor{0.90f, 0.62f, 0.0f, 1.0f};
+inline constexpr Rgba kOffGroundColor{0.94f, 0.89f, 0.26f, 1.0f};
+inline constexpr Rgba kUnseenColor{0.82f, 0.82f, 0.82f, 1.0f};
+
+// The colour of a blocking map cell by the gravest of its MapReason bits (obstruction, steep,
+// uneven, off the ground, then unseen: unknown or no plane), and that reason's legend label.
+Rgba missReasonColor(std::uint8_t map_reasons);
+const char* missReasonLabel(std::uint8_t map_reasons);
 
 }  // namespace landsite

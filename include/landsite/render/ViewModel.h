@@ -3,6 +3,7 @@
 // it decides what is shown (which cells, which colours, which points go over the 2D view, what the
 // colour bar says) without touching OpenGL, so that all of it is testable without a GPU. The GL
 // back end (Renderer) only uploads and draws what this gives.
+#include <array>
 #include <optional>
 #include <span>
 #include <string>
@@ -64,6 +65,18 @@ struct PickRing {
     std::vector<Eigen::Vector2d> pixels;
 };
 
+// Why there is no site, drawn where it is (TopPicks mode, no site, a nearest miss): one map cell
+// that stops the vehicle (NearestMiss.h) as a square in its reason's colour (missReasonColor).
+struct BlockingMark {
+    Rgba color;
+    // The cell's square on the ground at its height, camera frame, lifted as the rings are.
+    std::array<Eigen::Vector3d, 4> corners{};
+    // The same square at the cell's height through the camera model, image pixel coordinates as
+    // PickRing::pixels; false when the camera model is invalid or a corner is behind the camera.
+    std::array<Eigen::Vector2d, 4> pixels{};
+    bool has_pixels = false;
+};
+
 // The legend: a gradient with labelled ends and a threshold tick for continuous modes, swatches
 // for the discrete ones.
 struct ColorBar {
@@ -84,8 +97,11 @@ struct ViewModel {
     std::vector<int> overlay_cells;
     // Planes drawn in 3D (show_planes on and the cell has a plane).
     std::vector<int> plane_cells;
-    // TopPicks mode with a valid ground frame: the best sites' discs, best first.
+    // TopPicks mode with a valid ground frame: the best sites' discs, best first. With no site,
+    // the nearest miss's disc (rank 0, kMissColor), and the margin's circle when an obstruction
+    // there is what stops it.
     std::vector<PickRing> rings;
+    std::vector<BlockingMark> marks;  // TopPicks, no site: what stops the nearest miss
 };
 
 // The best kTopPickCount sites of GridAnalysis::sites by rank, as indices into it, best first:
@@ -114,6 +130,13 @@ double ringLiftM(const LandingSite& site, double radius_m, std::span<const CellR
 
 // The rings of the top picks (nothing without a valid ground frame); `segments` points a ring.
 std::vector<PickRing> pickRings(const GridAnalysis& analysis, int segments = 48);
+
+// The nearest miss's circles (rank 0): the vehicle's disc, and radius + margin when the margin is
+// the test it fails. Empty without a miss or a valid ground frame.
+std::vector<PickRing> missRings(const GridAnalysis& analysis, int segments = 48);
+
+// The blocking cells of the nearest miss as squares of a map cell each.
+std::vector<BlockingMark> blockingMarks(const GridAnalysis& analysis);
 
 ViewModel buildViewModel(const GridAnalysis& analysis, const ViewState& view);
 
