@@ -51,6 +51,9 @@ const char* toString(ViewAction action) {
         case ViewAction::ColorThreshold: return "color_threshold";
         case ViewAction::ColorKurtosis: return "color_kurtosis";
         case ViewAction::ColorTopPicks: return "color_top_picks";
+        case ViewAction::ColorElevation: return "color_elevation";
+        case ViewAction::ColorPSafe: return "color_p_safe";
+        case ViewAction::ColorUnseen: return "color_unseen";
         case ViewAction::ToggleSticky: return "toggle_sticky";
         case ViewAction::SelectSafe: return "select_safe";
         case ViewAction::MoveLeft: return "move_left";
@@ -94,6 +97,9 @@ ViewAction actionForKey(int key, int mods) {
         case GLFW_KEY_F3: return ViewAction::ColorThreshold;
         case GLFW_KEY_F4: return ViewAction::ColorKurtosis;
         case GLFW_KEY_F5: return ViewAction::ColorTopPicks;
+        case GLFW_KEY_F6: return ViewAction::ColorElevation;
+        case GLFW_KEY_F7: return ViewAction::ColorPSafe;
+        case GLFW_KEY_F8: return ViewAction::ColorUnseen;
         case GLFW_KEY_T: return ViewAction::ToggleSticky;
         case GLFW_KEY_M: return ViewAction::SelectSafe;
         case GLFW_KEY_LEFT: return ViewAction::MoveLeft;
@@ -161,6 +167,9 @@ AppCommand applyAction(ViewState& view, ViewAction action, const NavigationSteps
         case ViewAction::ColorThreshold: view.color = ColorMode::Threshold; break;
         case ViewAction::ColorKurtosis: view.color = ColorMode::Kurtosis; break;
         case ViewAction::ColorTopPicks: view.color = ColorMode::TopPicks; break;
+        case ViewAction::ColorElevation: view.color = ColorMode::Elevation; break;
+        case ViewAction::ColorPSafe: view.color = ColorMode::PSafe; break;
+        case ViewAction::ColorUnseen: view.color = ColorMode::Unseen; break;
         case ViewAction::ToggleSticky: view.sticky_selection = !view.sticky_selection; break;
         case ViewAction::SelectSafe:
             if (analysis) selectSafeCells(view, *analysis);
@@ -239,6 +248,9 @@ std::span<const KeyBinding> keyBindings() {
         {"L", "Live mode: capture from the source continuously, showing the newest frame", false},
         {"Click", "Select a cell (its figures go in the title bar and the panel)", false},
         {"F5", "Colour the best three landing sites yellow, sky blue and purple (1st, 2nd, 3rd); with none, the place nearest to one, white, and what stops it", false},
+        {"F6", "The elevation map: each map cell's height above the ground plane", false},
+        {"F7", "The elevation map: the chance a vehicle set down there lands safely (in nines)", false},
+        {"F8", "The elevation map: ground it holds no point for (grey) and one-cell gaps filled (green)", false},
         {"P", "Perspective / orthographic projection", false},
         {"+ / -", "Larger / smaller points", false},
         {"H", "Show / hide this help", false},

@@ -13,6 +13,9 @@ const char* colorModeLabel(ColorMode mode) {
         case ColorMode::Threshold: return "Verdict  (F3)";
         case ColorMode::Kurtosis: return "Kurtosis  (F4)";
         case ColorMode::TopPicks: return "Top picks  (F5)";
+        case ColorMode::Elevation: return "Map: height  (F6)";
+        case ColorMode::PSafe: return "Map: p_safe  (F7)";
+        case ColorMode::Unseen: return "Map: unseen  (F8)";
     }
     return "";
 }
@@ -36,8 +39,7 @@ void drawViewSection(ViewerSession& session, const PanelState& panel, PanelReque
 
     rowLabel("Colour by");
     if (ImGui::BeginCombo("##color", colorModeLabel(view.color))) {
-        for (ColorMode mode : {ColorMode::Slope, ColorMode::Neighbor, ColorMode::Threshold,
-                               ColorMode::Kurtosis, ColorMode::TopPicks})
+        for (ColorMode mode : kColorModes)
             if (ImGui::Selectable(colorModeLabel(mode), view.color == mode)) view.color = mode;
         ImGui::EndCombo();
     }

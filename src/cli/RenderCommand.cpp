@@ -50,10 +50,10 @@ struct RenderArgs {
 };
 
 ColorMode parseColor(const std::string& text) {
-    for (ColorMode m : {ColorMode::Slope, ColorMode::Neighbor, ColorMode::Threshold, ColorMode::Kurtosis,
-                        ColorMode::TopPicks})
+    for (ColorMode m : kColorModes)
         if (text == toString(m)) return m;
-    throw OptionsError("--color: expected slope, neighbor, threshold, kurtosis or picks, got '" + text + "'");
+    throw OptionsError("--color: expected slope, neighbor, threshold, kurtosis, picks, elevation, psafe or unseen, got '" +
+                       text + "'");
 }
 
 ViewMode parseView(const std::string& text) {
@@ -167,7 +167,7 @@ void addRenderCommand(CLI::App& app) {
     addAnalysisFlags(cmd, args->flags);
     cmd->add_option("--view", args->view, "2d: the image with the grid tinted; 3d: the cloud and planes")
         ->capture_default_str();
-    cmd->add_option("--color", args->color, "slope, neighbor, threshold, kurtosis or picks (F1..F4, top picks)")
+    cmd->add_option("--color", args->color, "slope, neighbor, threshold, kurtosis, picks, elevation, psafe or unseen (F1..F8)")
         ->capture_default_str();
     cmd->add_option("--size", args->size, "picture size as WIDTHxHEIGHT (default: the image's)");
     cmd->add_option("--camera", args->camera,

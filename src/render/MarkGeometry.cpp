@@ -15,7 +15,7 @@ void appendSquare(std::vector<MarkVertex>& out, const std::array<glm::vec3, 4>& 
 
 void buildMarks2D(std::vector<MarkVertex>& out, const ViewModel& model, const ImagePlacement& image) {
     out.clear();
-    for (const BlockingMark& mark : model.marks) {
+    for (const GroundMark& mark : model.marks) {
         if (!mark.has_pixels) continue;
         std::array<glm::vec3, 4> corner;
         for (std::size_t c = 0; c < 4; ++c) {
@@ -29,7 +29,7 @@ void buildMarks2D(std::vector<MarkVertex>& out, const ViewModel& model, const Im
 
 void buildMarks3D(std::vector<MarkVertex>& out, const ViewModel& model) {
     out.clear();
-    for (const BlockingMark& mark : model.marks) {
+    for (const GroundMark& mark : model.marks) {
         std::array<glm::vec3, 4> corner;
         for (std::size_t c = 0; c < 4; ++c) corner[c] = toGlm(mark.corners[c]);
         appendSquare(out, corner, mark.color);

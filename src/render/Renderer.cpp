@@ -57,7 +57,24 @@ void keepForView(const GridAnalysis& from, GridAnalysis& kept) {
     kept.cells = from.cells;
     kept.sites = from.sites;
     kept.nearest_miss = from.nearest_miss;
-    kept.elevation.resolution_m = from.elevation.resolution_m;  // the size of a miss's blocking cells
+    // Of the elevation map, what the map layers (F6..F8) and a miss's squares show: not the
+    // per-point cells, which are as many as the points.
+    const ElevationMap& em = from.elevation;
+    ElevationMap& km = kept.elevation;
+    km.resolution_m = em.resolution_m;
+    km.origin = em.origin;
+    km.width = em.width;
+    km.height = em.height;
+    km.count = em.count;
+    km.mean_m = em.mean_m;
+    km.filled = em.filled;
+    km.in_view = em.in_view;
+    FootprintMap& kf = kept.footprints;
+    kf.width = from.footprints.width;
+    kf.height = from.footprints.height;
+    kf.has_plane = from.footprints.has_plane;
+    kf.plane_height_m = from.footprints.plane_height_m;
+    kf.p_safe = from.footprints.p_safe;
     kept.ground = from.ground;
     kept.camera = from.camera;
     kept.binning = GridBinning();
@@ -87,8 +104,9 @@ struct Renderer::Impl {
 
     std::unique_ptr<SceneBuffers> scene;
     // What the view shows of the analysis: options, cells, sites, the ground frame and camera
-    // model, the nearest miss, and of the ground map its geometry, states and cells (what the picks'
-    // discs cover); not the binning nor the map's other layers.
+    // model, the nearest miss, the elevation map's heights and coverage and the footprints' planes
+    // and p_safe (the map layers), and of the ground map its geometry, states and cells (what the
+    // picks' discs cover); not the binning nor the maps' other layers.
     GridAnalysis analysis;
 
     explicit Impl(const std::optional<std::filesystem::path>& shader_dir)

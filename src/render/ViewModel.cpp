@@ -26,7 +26,10 @@ std::optional<ColorScale> colorScale(ColorMode mode, const AnalysisOptions& opti
             // outliers (a post, a cable) standing off an otherwise good plane.
             return ColorScale{"KURTOSIS", "", -2.0, 6.0, std::nullopt};
         case ColorMode::Threshold:
-        case ColorMode::TopPicks: return std::nullopt;
+        case ColorMode::TopPicks:
+        case ColorMode::Elevation:  // the map's layers scale with the data: mapLayerScale
+        case ColorMode::PSafe:
+        case ColorMode::Unseen: return std::nullopt;
     }
     return std::nullopt;
 }
@@ -41,6 +44,9 @@ Rgba cellColor(ColorMode mode, const CellResult& cell, const AnalysisOptions& op
         case ColorMode::TopPicks:
             return pick_rank >= 1 && pick_rank <= kTopPickCount ? kPickColors[pick_rank - 1]
                                                                 : kDimmedColor;
+        case ColorMode::Elevation:
+        case ColorMode::PSafe:
+        case ColorMode::Unseen: return kNoTint;  // the map's squares carry the layer
         case ColorMode::Slope:
         case ColorMode::Neighbor:
         case ColorMode::Kurtosis: break;
@@ -213,45 +219,128 @@ std::vector<PickRing> missRings(const GridAnalysis& analysis, int segments) {
     return rings;
 }
 
-std::vector<BlockingMark> blockingMarks(const GridAnalysis& analysis) {
-    std::vector<BlockingMark> marks;
-    if (!analysis.nearest_miss || !analysis.ground.valid) return marks;
-    const GroundFrame& ground = analysis.ground;
-    const double half = 0.5 * analysis.elevation.resolution_m;
+namespace {
+
+// The map cell of side `side` about ground `centre` at `height_m`, as both views draw it.
+GroundMark squareOnGround(const GridAnalysis& analysis, const Eigen::Vector2d& centre, double height_m, double side,
+                          const Rgba& color) {
     // Over the cloud and the planes under it, as the rings are, but below the rings.
     constexpr double kLift = 0.01;
     static constexpr double kCorner[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
-    marks.reserve(analysis.nearest_miss->blocking.size());
-    for (const BlockingCell& cell : analysis.nearest_miss->blocking) {
-        BlockingMark mark;
-        mark.color = missReasonColor(cell.reasons);
-        mark.has_pixels = analysis.camera.valid;
-        for (int c = 0; c < 4; ++c) {
-            const Eigen::Vector2d g = cell.ground + half * Eigen::Vector2d(kCorner[c][0], kCorner[c][1]);
-            const Eigen::Vector3d p = ground.fromGround(g, cell.height_m);
-            mark.corners[static_cast<std::size_t>(c)] = p + kLift * ground.up;
-            if (!mark.has_pixels) continue;
-            const std::optional<Eigen::Vector2d> pixel = analysis.camera.project(p);
-            if (!pixel || !pixel->allFinite())
-                mark.has_pixels = false;
-            else
-                mark.pixels[static_cast<std::size_t>(c)] = {pixel->y(), pixel->x()};
-        }
-        marks.push_back(mark);
+    const GroundFrame& ground = analysis.ground;
+    GroundMark mark;
+    mark.color = color;
+    mark.has_pixels = analysis.camera.valid;
+    for (int c = 0; c < 4; ++c) {
+        const Eigen::Vector2d g = centre + 0.5 * side * Eigen::Vector2d(kCorner[c][0], kCorner[c][1]);
+        const Eigen::Vector3d p = ground.fromGround(g, height_m);
+        mark.corners[static_cast<std::size_t>(c)] = p + kLift * ground.up;
+        if (!mark.has_pixels) continue;
+        const std::optional<Eigen::Vector2d> pixel = analysis.camera.project(p);
+        if (!pixel || !pixel->allFinite())
+            mark.has_pixels = false;
+        else
+            mark.pixels[static_cast<std::size_t>(c)] = {pixel->y(), pixel->x()};
     }
+    return mark;
+}
+
+// -log10(1 - p), "nines": 2 is 0.99; capped at 4 (0.9999), past which no colour tells them apart.
+double nines(double p_safe) { return std::clamp(-std::log10(std::max(1.0 - p_safe, 1e-4)), 0.0, 4.0); }
+
+// The value a map cell shows in a map layer, NaN where it has none.
+double mapLayerValue(const GridAnalysis& analysis, ColorMode mode, std::size_t k) {
+    const ElevationMap& map = analysis.elevation;
+    const FootprintMap& f = analysis.footprints;
+    if (mode == ColorMode::Elevation) return 100.0 * map.mean_m[k];  // NaN where unknown
+    if (mode == ColorMode::PSafe) return f.has_plane[k] ? nines(f.p_safe[k]) : std::nan("");
+    return std::nan("");
+}
+
+}  // namespace
+
+std::vector<GroundMark> blockingMarks(const GridAnalysis& analysis) {
+    std::vector<GroundMark> marks;
+    if (!analysis.nearest_miss || !analysis.ground.valid) return marks;
+    marks.reserve(analysis.nearest_miss->blocking.size());
+    for (const BlockingCell& cell : analysis.nearest_miss->blocking)
+        marks.push_back(squareOnGround(analysis, cell.ground, cell.height_m, analysis.elevation.resolution_m,
+                                       missReasonColor(cell.reasons)));
+    return marks;
+}
+
+std::optional<ColorScale> mapLayerScale(const GridAnalysis& analysis, ColorMode mode) {
+    if (mode == ColorMode::PSafe)
+        return ColorScale{"P SAFE", "NINES", 0.0, 4.0, nines(analysis.options.confidence)};
+    if (mode != ColorMode::Elevation) return std::nullopt;
+    // The middle 96 % of the known heights, so that one tall thing does not wash out the ground;
+    // at least two obstacle limits of range, so that level ground under noise is not a rainbow.
+    std::vector<float> heights;
+    for (float h : analysis.elevation.mean_m)
+        if (std::isfinite(h)) heights.push_back(h);
+    double lo = 0, hi = 0;
+    if (!heights.empty()) {
+        const auto at = [&](double q) {
+            auto nth = heights.begin() + static_cast<std::ptrdiff_t>(q * (heights.size() - 1));
+            std::nth_element(heights.begin(), nth, heights.end());
+            return 100.0 * *nth;
+        };
+        lo = at(0.02);
+        hi = at(0.98);
+    }
+    hi = std::max(hi, lo + 200.0 * analysis.options.max_obstacle_m);
+    return ColorScale{"HEIGHT", "CM", std::floor(lo), std::ceil(hi), std::nullopt};
+}
+
+std::vector<GroundMark> mapLayerMarks(const GridAnalysis& analysis, ColorMode mode, const ColorScale* scale) {
+    std::vector<GroundMark> marks;
+    const ElevationMap& map = analysis.elevation;
+    const FootprintMap& f = analysis.footprints;
+    if (!isMapLayer(mode) || !analysis.ground.valid || map.size() == 0 || f.size() != map.size()) return marks;
+    for (int y = 0; y < map.height; ++y)
+        for (int x = 0; x < map.width; ++x) {
+            const std::size_t k = map.index(x, y);
+            Rgba color;
+            if (mode == ColorMode::Unseen) {
+                if (map.known(k) && map.in_view[k] && !map.filled[k]) continue;
+                color = map.filled[k] && map.in_view[k] ? kFilledColor : kUnseenColor;
+            } else {
+                const double value = mapLayerValue(analysis, mode, k);
+                if (!std::isfinite(value) || !scale) continue;
+                color = viridis(scale->position(value));
+            }
+            // Where the map holds no height, the footprint's plane or the ground plane stands in.
+            const double height = std::isfinite(map.mean_m[k]) ? map.mean_m[k]
+                                  : f.has_plane[k]              ? f.plane_height_m[k]
+                                                                : 0.0;
+            marks.push_back(squareOnGround(analysis, map.centre(x, y), height, map.resolution_m, color));
+        }
     return marks;
 }
 
 namespace {
 
+// A map layer's legend: its gradient, or for Unseen its two swatches.
+ColorBar mapLayerBar(ColorMode mode, const std::optional<ColorScale>& scale) {
+    ColorBar bar;
+    if (scale) {
+        bar.title = scale->title + " (" + scale->unit + ")";
+        bar.scale = scale;
+        return bar;
+    }
+    bar.title = mode == ColorMode::Unseen ? "MAP" : "NO MAP";
+    if (mode == ColorMode::Unseen) bar.swatches = {{"UNSEEN", kUnseenColor}, {"FILLED GAP", kFilledColor}};
+    return bar;
+}
+
 // Top picks with no site: the miss's circle and the reasons its marks show, gravest first.
-ColorBar missColorBar(const std::vector<BlockingMark>& marks) {
+ColorBar missColorBar(const std::vector<GroundMark>& marks) {
     ColorBar bar;
     bar.title = "NO SITE";
     bar.swatches.push_back({"NEAREST MISS", kMissColor});
     for (std::uint8_t bit : {kMapObstruction, kMapSteep, kMapUneven, kMapOffGround, kMapUnknown}) {
         const Rgba color = missReasonColor(bit);
-        if (std::any_of(marks.begin(), marks.end(), [&](const BlockingMark& m) { return m.color == color; }))
+        if (std::any_of(marks.begin(), marks.end(), [&](const GroundMark& m) { return m.color == color; }))
             bar.swatches.push_back({missReasonLabel(bit), color});
     }
     return bar;
@@ -304,7 +393,8 @@ ViewModel buildViewModel(const GridAnalysis& analysis, const ViewState& view) {
     for (const CellView& v : model.cells) {
         if (view.mode == ViewMode::View2D && view.overlay3d && v.selected)
             model.overlay_cells.push_back(v.index);
-        if (view.mode == ViewMode::View3D && view.show_planes && v.has_plane)
+        // A map layer's squares lie on the ground the planes would cover: only selected planes stay.
+        if (view.mode == ViewMode::View3D && view.show_planes && v.has_plane && (!isMapLayer(view.color) || v.selected))
             model.plane_cells.push_back(v.index);
     }
     model.bar = colorBarFor(view.color, analysis.options);
@@ -315,6 +405,11 @@ ViewModel buildViewModel(const GridAnalysis& analysis, const ViewState& view) {
             model.marks = blockingMarks(analysis);
             model.bar = missColorBar(model.marks);
         }
+    }
+    if (isMapLayer(view.color)) {
+        const std::optional<ColorScale> scale = mapLayerScale(analysis, view.color);
+        model.marks = mapLayerMarks(analysis, view.color, scale ? &*scale : nullptr);
+        model.bar = mapLayerBar(view.color, scale);
     }
     return model;
 }

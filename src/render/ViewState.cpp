@@ -17,8 +17,15 @@ const char* toString(ColorMode mode) {
         case ColorMode::Threshold: return "threshold";
         case ColorMode::Kurtosis: return "kurtosis";
         case ColorMode::TopPicks: return "picks";
+        case ColorMode::Elevation: return "elevation";
+        case ColorMode::PSafe: return "psafe";
+        case ColorMode::Unseen: return "unseen";
     }
     return "?";
+}
+
+bool isMapLayer(ColorMode mode) {
+    return mode == ColorMode::Elevation || mode == ColorMode::PSafe || mode == ColorMode::Unseen;
 }
 
 }  // namespace landsite

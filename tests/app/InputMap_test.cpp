@@ -97,6 +97,9 @@ TEST(InputMap, FunctionKeysChooseTheColourMode) {
     EXPECT_EQ(press(GLFW_KEY_F2).view.color, ColorMode::Neighbor);
     EXPECT_EQ(press(GLFW_KEY_F4).view.color, ColorMode::Kurtosis);
     EXPECT_EQ(press(GLFW_KEY_F5).view.color, ColorMode::TopPicks);
+    EXPECT_EQ(press(GLFW_KEY_F6).view.color, ColorMode::Elevation);
+    EXPECT_EQ(press(GLFW_KEY_F7).view.color, ColorMode::PSafe);
+    EXPECT_EQ(press(GLFW_KEY_F8).view.color, ColorMode::Unseen);
     ViewState slope = startView();
     slope.color = ColorMode::Slope;
     EXPECT_EQ(press(GLFW_KEY_F3, slope).view.color, ColorMode::Threshold);

@@ -18,7 +18,7 @@ constexpr int kW = 160, kH = 120;
 // One obstruction mark over image pixels (40..60, 30..50) of a 160 x 120 image, and in 3D a
 // 0.4 m square 2 m ahead of the camera.
 ViewModel oneMark() {
-    BlockingMark mark;
+    GroundMark mark;
     mark.color = kObstructionColor;
     mark.has_pixels = true;
     mark.pixels = {Eigen::Vector2d(40, 30), Eigen::Vector2d(60, 30), Eigen::Vector2d(60, 50), Eigen::Vector2d(40, 50)};

@@ -9,13 +9,13 @@ namespace {
 
 ViewModel twoMarks() {
     ViewModel model;
-    BlockingMark seen;
+    GroundMark seen;
     seen.color = kObstructionColor;
     seen.has_pixels = true;
     seen.pixels = {Eigen::Vector2d(10, 20), Eigen::Vector2d(14, 20), Eigen::Vector2d(14, 24), Eigen::Vector2d(10, 24)};
     seen.corners = {Eigen::Vector3d(0, 0, 3), Eigen::Vector3d(0.05, 0, 3), Eigen::Vector3d(0.05, 0.05, 3),
                     Eigen::Vector3d(0, 0.05, 3)};
-    BlockingMark unseen = seen;  // behind the camera in 2D
+    GroundMark unseen = seen;  // behind the camera in 2D
     unseen.color = kUnseenColor;
     unseen.has_pixels = false;
     model.marks = {seen, unseen};

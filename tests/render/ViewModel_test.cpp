@@ -366,6 +366,104 @@ TEST(ViewModel, ABlockingCellTakesTheColourOfItsGravestReason) {
     EXPECT_STREQ(missReasonLabel(kMapUnknown), "UNSEEN");
 }
 
+// A 4 x 3 elevation map of 0.1 m cells under levelGround's camera: heights 0 to 11 cm in
+// reading order, cell 5 unknown, cell 6 a filled gap, cell 11 outside the view; the footprints'
+// plane everywhere but cell 0, p_safe 0.999 (three nines) but cell 1's 0.9.
+GridAnalysis groundWithAMap(double height) {
+    GridAnalysis a = levelGround(height);
+    ElevationMap& m = a.elevation;
+    m.resolution_m = 0.1;
+    m.width = 4;
+    m.height = 3;
+    m.origin = {-0.15, -0.1};
+    m.count.assign(12, 10);
+    m.filled.assign(12, 0);
+    m.in_view.assign(12, 1);
+    m.mean_m.resize(12);
+    for (int k = 0; k < 12; ++k) m.mean_m[k] = 0.01f * k;
+    m.count[5] = 0;
+    m.mean_m[5] = std::nanf("");
+    m.count[6] = 0;
+    m.filled[6] = 1;
+    m.in_view[11] = 0;
+    FootprintMap& f = a.footprints;
+    f.width = 4;
+    f.height = 3;
+    f.has_plane.assign(12, 1);
+    f.has_plane[0] = 0;
+    f.plane_height_m.assign(12, 0.02f);
+    f.p_safe.assign(12, 0.999f);
+    f.p_safe[1] = 0.9f;
+    return a;
+}
+
+TEST(ViewModel, TheHeightLayerIsASquareAMapCellOnItsHeightScaledOverTheKnownHeights) {
+    GridAnalysis a = groundWithAMap(4.0);
+    a.options.max_obstacle_m = 0.02;  // two limits: 4 cm, narrower than the heights' spread
+    const std::optional<ColorScale> scale = mapLayerScale(a, ColorMode::Elevation);
+    ASSERT_TRUE(scale);
+    EXPECT_EQ(scale->unit, "CM");
+    // Of the 11 known heights sorted (0..11 cm but 5), entry floor(0.02 x 10) = 0 and
+    // floor(0.98 x 10) = 9: 0 and 10 cm; the 11 cm cell clamps to the top.
+    EXPECT_DOUBLE_EQ(scale->min, 0.0);
+    EXPECT_DOUBLE_EQ(scale->max, 10.0);
+    ViewState view;
+    view.color = ColorMode::Elevation;
+    const ViewModel m = buildViewModel(a, view);
+    ASSERT_EQ(m.marks.size(), 11u) << "every cell with a height; the unknown one has none";
+    EXPECT_EQ(m.marks[0].color, viridis(0.0));
+    EXPECT_EQ(m.marks.back().color, viridis(1.0));
+    // Cell 1 (centre u -0.05, v -0.1) at 1 cm: 3.99 m from the lens, lifted 1 cm in 3D.
+    Eigen::Vector2d middle = Eigen::Vector2d::Zero();
+    for (const Eigen::Vector2d& p : m.marks[1].pixels) middle += p / 4.0;
+    EXPECT_NEAR(middle.x(), 320.0 - 500.0 * 0.05 / 3.99, 1e-9);
+    EXPECT_NEAR(middle.y(), 240.0 - 500.0 * 0.1 / 3.99, 1e-9);
+    EXPECT_NEAR(m.marks[1].corners[0].z(), 4.0 - 0.01 - 0.01, 1e-6);
+    EXPECT_EQ(m.bar.title, "HEIGHT (CM)");
+    for (const CellView& c : m.cells) EXPECT_EQ(c.fill.a, 0.0f) << "the image is not tinted under the map";
+    // A level map under noise: at least two obstacle limits of range.
+    a.options.max_obstacle_m = 0.1;
+    EXPECT_DOUBLE_EQ(mapLayerScale(a, ColorMode::Elevation)->max, 20.0);
+}
+
+TEST(ViewModel, ThePSafeLayerIsInNinesWithTheConfidenceAsItsLimit) {
+    const GridAnalysis a = groundWithAMap(4.0);
+    const std::optional<ColorScale> scale = mapLayerScale(a, ColorMode::PSafe);
+    ASSERT_TRUE(scale);
+    EXPECT_NEAR(*scale->threshold, 2.0, 1e-9);  // --confidence 0.99
+    ViewState view;
+    view.color = ColorMode::PSafe;
+    const ViewModel m = buildViewModel(a, view);
+    ASSERT_EQ(m.marks.size(), 11u) << "cell 0 has no footprint plane";
+    const auto nines = [](float p) { return -std::log10(1.0 - double(p)); };
+    EXPECT_NEAR(nines(0.9f), 1.0, 1e-6);
+    EXPECT_EQ(m.marks[0].color, viridis(nines(0.9f) / 4.0));    // cell 1: one nine of four
+    EXPECT_EQ(m.marks[1].color, viridis(nines(0.999f) / 4.0));  // cell 2: three
+}
+
+TEST(ViewModel, TheUnseenLayerShowsTheGroundWithoutPointsAndTheFilledGaps) {
+    const GridAnalysis a = groundWithAMap(4.0);
+    ViewState view;
+    view.color = ColorMode::Unseen;
+    const ViewModel m = buildViewModel(a, view);
+    ASSERT_EQ(m.marks.size(), 3u);
+    EXPECT_EQ(m.marks[0].color, kUnseenColor);  // cell 5: no point
+    EXPECT_EQ(m.marks[1].color, kFilledColor);  // cell 6: filled from both sides
+    EXPECT_EQ(m.marks[2].color, kUnseenColor);  // cell 11: outside the view
+    // Cell 5 stands on its footprint's plane, 2 cm up.
+    EXPECT_NEAR(m.marks[0].corners[0].z(), 4.0 - 0.02 - 0.01, 1e-6);
+    EXPECT_EQ(m.bar.swatches.size(), 2u);
+    EXPECT_EQ(m.bar.swatches[1].label, "FILLED GAP");
+    // In 3D the cells' planes make way for the map, but selected ones stay.
+    view.mode = ViewMode::View3D;
+    GridAnalysis planes = a;
+    planes.cells[0].has_plane = planes.cells[1].has_plane = true;
+    view.selection = {{0, 1}};
+    const ViewModel in3d = buildViewModel(planes, view);
+    ASSERT_EQ(in3d.plane_cells.size(), 1u);
+    EXPECT_EQ(in3d.plane_cells[0], 1);
+}
+
 // A 4 x 4 ground map of 0.25 m pixels over u, v in [-0.5, 0.25], every pixel its own cell
 // k = 4 y + x, all safe but cell 5.
 GroundMap smallMap() {

@@ -27,6 +27,9 @@ enum class ViewAction {
     ColorThreshold,  // F3
     ColorKurtosis,   // F4
     ColorTopPicks,   // F5
+    ColorElevation,  // F6
+    ColorPSafe,      // F7
+    ColorUnseen,     // F8
     ToggleSticky,    // T
     SelectSafe,      // M
     MoveLeft,        // left arrow: points move -x

@@ -38,6 +38,11 @@ inline constexpr Rgba kSteepColor{0.80f, 0.47f, 0.65f, 1.0f};
 inline constexpr Rgba kUnevenColor{0.90f, 0.62f, 0.0f, 1.0f};
 inline constexpr Rgba kOffGroundColor{0.94f, 0.89f, 0.26f, 1.0f};
 inline constexpr Rgba kUnseenColor{0.82f, 0.82f, 0.82f, 1.0f};
+// The unseen map layer (F8): a one-cell gap the map filled from both sides, Okabe and Ito's bluish green.
+inline constexpr Rgba kFilledColor{0.0f, 0.62f, 0.45f, 1.0f};
+// A colour that leaves the 2D image as it is (tint strength is the colour's alpha): the map layers
+// draw squares of their own instead of tinting the cells.
+inline constexpr Rgba kNoTint{0.0f, 0.0f, 0.0f, 0.0f};
 
 // The colour of a blocking map cell by the gravest of its MapReason bits (obstruction, steep,
 // uneven, off the ground, then unseen: unknown or no plane), and that reason's legend label.

@@ -65,9 +65,10 @@ struct PickRing {
     std::vector<Eigen::Vector2d> pixels;
 };
 
-// Why there is no site, drawn where it is (TopPicks mode, no site, a nearest miss): one map cell
-// that stops the vehicle (NearestMiss.h) as a square in its reason's colour (missReasonColor).
-struct BlockingMark {
+// One elevation-map cell drawn as a square on the ground: a cell that stops the nearest miss
+// (TopPicks, no site; NearestMiss.h) in its reason's colour (missReasonColor), or a cell of a map
+// layer (F6..F8) in the layer's colour.
+struct GroundMark {
     Rgba color;
     // The cell's square on the ground at its height, camera frame, lifted as the rings are.
     std::array<Eigen::Vector3d, 4> corners{};
@@ -101,7 +102,8 @@ struct ViewModel {
     // the nearest miss's disc (rank 0, kMissColor), and the margin's circle when an obstruction
     // there is what stops it.
     std::vector<PickRing> rings;
-    std::vector<BlockingMark> marks;  // TopPicks, no site: what stops the nearest miss
+    // TopPicks, no site: what stops the nearest miss; a map layer mode: the map's cells.
+    std::vector<GroundMark> marks;
 };
 
 // The best kTopPickCount sites of GridAnalysis::sites by rank, as indices into it, best first:
@@ -136,7 +138,18 @@ std::vector<PickRing> pickRings(const GridAnalysis& analysis, int segments = 48)
 std::vector<PickRing> missRings(const GridAnalysis& analysis, int segments = 48);
 
 // The blocking cells of the nearest miss as squares of a map cell each.
-std::vector<BlockingMark> blockingMarks(const GridAnalysis& analysis);
+std::vector<GroundMark> blockingMarks(const GridAnalysis& analysis);
+
+// The scale of a map layer from the analysis: Elevation in centimetres over the middle 96 % of
+// the known heights (at least two --max-obstacle of range); PSafe in nines, -log10(1 - p_safe),
+// 0 to 4, the limit at --confidence's; nullopt for Unseen (swatches) and the cells' modes.
+std::optional<ColorScale> mapLayerScale(const GridAnalysis& analysis, ColorMode mode);
+
+// A map layer as squares, one per map cell that has the layer's figure (Elevation: a height;
+// PSafe: a footprint plane), through `scale`; Unseen: the cells with no point or outside the view
+// (kUnseenColor) and the filled one-cell gaps (kFilledColor). At the cell's height, else its
+// footprint plane's, else the ground plane's. Empty without a map.
+std::vector<GroundMark> mapLayerMarks(const GridAnalysis& analysis, ColorMode mode, const ColorScale* scale);
 
 ViewModel buildViewModel(const GridAnalysis& analysis, const ViewState& view);
 

@@ -7,8 +7,14 @@
 namespace landsite {
 
 enum class ViewMode { View2D, View3D };
-// F1..F4 as the thesis, plus the top-picks mode it left unwritten.
-enum class ColorMode { Slope, Neighbor, Threshold, Kurtosis, TopPicks };
+// F1..F4 as the thesis, plus the top-picks mode it left unwritten, and the elevation map's layers
+// (F6..F8): each map cell's height, its footprint's p_safe, and the ground it holds no point for.
+enum class ColorMode { Slope, Neighbor, Threshold, Kurtosis, TopPicks, Elevation, PSafe, Unseen };
+inline constexpr ColorMode kColorModes[] = {ColorMode::Slope,    ColorMode::Neighbor,  ColorMode::Threshold,
+                                            ColorMode::Kurtosis, ColorMode::TopPicks,  ColorMode::Elevation,
+                                            ColorMode::PSafe,    ColorMode::Unseen};
+// Whether the mode colours the elevation map's cells rather than the image's.
+bool isMapLayer(ColorMode mode);
 
 const char* toString(ViewMode mode);
 const char* toString(ColorMode mode);
