@@ -32,6 +32,7 @@ add_library(landsite_render STATIC
   ColorBarImage.cpp
   ColorBarPass.cpp
   ColorMap.cpp
+  ImageView.cpp
   PickTarget.cpp
   PointPass.cpp
   QuadGeometry.cpp

@@ -29,6 +29,14 @@ struct CameraPose {
 
 using CellId = std::pair<int, int>;  // (row, col)
 
+// The 2D view's zoom and pan over the image as fitted to the viewport (ImageView.h does the
+// arithmetic). Pan is in widths and heights of the fitted image rather than pixels, so that a
+// resized window keeps showing the same part of the image.
+struct ImageView {
+    float zoom = 1.0f;  // 1: the whole image fitted to the viewport
+    float pan_x = 0.0f, pan_y = 0.0f;  // the image's centre moved off the fitted centre (x right, y down)
+};
+
 struct ViewState {
     ViewMode mode = ViewMode::View2D;  // 2D at start, as the thesis
     ColorMode color = ColorMode::Threshold;
@@ -39,6 +47,7 @@ struct ViewState {
     float point_size = 2.0f;     // +/- keys
     CameraPose camera;           // the current pose
     CameraPose home;             // what key 0 returns to (fitted to the cloud on load)
+    ImageView image;             // the 2D view's zoom and pan (the wheel and a drag in 2D; key 0 resets)
     std::set<CellId> selection;  // drawn blue
     bool has_last_selected = false;
     CellId last_selected{0, 0};  // its figures go in the title bar
