@@ -68,6 +68,10 @@ void keepForView(const GridAnalysis& from, GridAnalysis& kept) {
     map.cell = from.map.cell;
 }
 
+// The pose whose eye is the reference camera's (the camera frame's origin, looking along +z): what
+// the 2D overlay's planes are lifted towards.
+const CameraPose kReferenceCamera{};
+
 }  // namespace
 
 // The passes are made in the order of the shaders they compile (cell, points, ui, ring), so that a
@@ -86,25 +90,28 @@ struct Renderer::Impl {
     // model, and of the ground map its geometry, states and cells (what the picks' discs cover);
     // not the binning nor the map's other layers.
     GridAnalysis analysis;
+    DepthRange overlay_depth;  // the 2D overlay's near and far, from the scene's points
 
     explicit Impl(const std::optional<std::filesystem::path>& shader_dir)
         : cells(shader_dir), points(shader_dir), window(shader_dir), rings(shader_dir) {}
 
-    ImagePlacement imagePlacement(int width, int height) const {
-        return placeImage(scene->imageWidth(), scene->imageHeight(), width, height);
+    ImagePlacement imagePlacement(const ViewState& view, int width, int height) const {
+        return placeImage(scene->imageWidth(), scene->imageHeight(), width, height, view.image);
     }
 
-    // The 2D view: the tinted image, the selected cells' points and planes seen by the 3D camera
-    // over it (Figure 33), the rings. Returns the rings in window pixels.
+    // The 2D view: the tinted image, the selected cells' points and planes over it (Figure 33),
+    // the rings. Returns the rings in window pixels.
     std::vector<std::vector<WindowPoint>> draw2D(const ViewModel& model, const ViewState& view, int width, int height) {
         glDisable(GL_DEPTH_TEST);
-        const ImagePlacement image = imagePlacement(width, height);
+        const ImagePlacement image = imagePlacement(view, width, height);
         cells.drawImage(model, view, image, *scene, windowProjection(width, height), PassOutput::Colours);
-        if (!model.overlay_cells.empty()) {
+        // Seen through the reference camera itself, so each point lands on the pixel it came from;
+        // without a camera model there is nowhere true to put them, and nothing is drawn.
+        if (!model.overlay_cells.empty() && analysis.camera.valid) {
             depthTestNearest();
-            const glm::mat4 mvp = cameraMatrix(view.camera, width, height);
+            const glm::mat4 mvp = pinholeMatrix(analysis.camera, image, width, height, overlay_depth);
             points.drawCells(*scene, mvp, view.point_size, model.overlay_cells);
-            cells.drawPlanes(model, analysis.cells, model.overlay_cells, false, view.camera, *scene, mvp,
+            cells.drawPlanes(model, analysis.cells, model.overlay_cells, false, kReferenceCamera, *scene, mvp,
                              PassOutput::Colours);
         }
         return rings.draw2D(model, image, width, height);
@@ -141,7 +148,7 @@ struct Renderer::Impl {
             flat ? draw2D(model, view, width, height) : draw3D(model, view, width, height);
         rank_labels.draw(model, ring_windows, width, height, window);
         if (view.show_color_bar) {
-            const ImagePlacement image = imagePlacement(width, height);
+            const ImagePlacement image = imagePlacement(view, width, height);
             const float ring_margin = static_cast<float>(rank_labels.labelHeight() + rank_labels.labelWidth());
             color_bar.draw(model.bar, width, height,
                            colorBarAvoidRects(model, view, ring_windows, ring_margin, flat ? &image : nullptr), window);
@@ -154,8 +161,8 @@ struct Renderer::Impl {
     void drawCellIds(const ViewModel& model, const ViewState& view, int width, int height) {
         if (view.mode == ViewMode::View2D) {
             glDisable(GL_DEPTH_TEST);
-            cells.drawImage(model, view, imagePlacement(width, height), *scene, windowProjection(width, height),
-                            PassOutput::CellIds);
+            cells.drawImage(model, view, imagePlacement(view, width, height), *scene,
+                            windowProjection(width, height), PassOutput::CellIds);
             return;
         }
         drawCloudAndPlanes(model, view, width, height, PassOutput::CellIds);
@@ -182,6 +189,7 @@ Renderer::~Renderer() = default;
 void Renderer::setScene(const Scene& scene, const GridAnalysis& analysis) {
     auto buffers = std::make_unique<SceneBuffers>(scene, analysis.rows(), analysis.cols());
     impl_->scene = std::move(buffers);
+    impl_->overlay_depth = depthRangeOf(scene.points);
     keepForView(analysis, impl_->analysis);
 }
 
@@ -200,9 +208,9 @@ std::optional<CellId> Renderer::pick(const ViewState& view, int width, int heigh
     return impl_->pick(view, width, height, x, y);
 }
 
-Renderer::ImageRect Renderer::imageRect(int width, int height) const {
+Renderer::ImageRect Renderer::imageRect(int width, int height, const ImageView& view) const {
     if (!impl_->scene || width <= 0 || height <= 0) return {};
-    return impl_->imagePlacement(width, height).rect;
+    return placeImage(impl_->scene->imageWidth(), impl_->scene->imageHeight(), width, height, view).rect;
 }
 
 }  // namespace landsite

@@ -1,10 +1,12 @@
 // The renderer's pictures, read back from an EGL offscreen framebuffer and checked pixel by pixel
 // against what the view model, the colour map and an independent GLM projection say.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include <epoxy/gl.h>
@@ -613,23 +615,171 @@ TEST_F(OffscreenRender, PickIn3DFindsAPointsCellWithinThreePixels) {
     }
 }
 
-TEST_F(OffscreenRender, OverlayDrawsTheSelectedCellsPointsOverThe2DView) {
+// The window pixels of fold-scene cell (row, col) (20 x 20 image pixels) where `rect` shows the image.
+struct PixelBox {
+    float x0, y0, x1, y1;
+};
+PixelBox cellBox(const Renderer::ImageRect& rect, int row, int col) {
+    const float sx = rect.width / kW, sy = rect.height / kH;
+    return {rect.x + col * 20 * sx, rect.y + row * 20 * sy, rect.x + (col + 1) * 20 * sx,
+            rect.y + (row + 1) * 20 * sy};
+}
+
+// The pixels (x, y) where two pictures of one size differ by more than a few levels.
+std::vector<std::pair<int, int>> changedPixels(const Picture& a, const Picture& b, int width, int height) {
+    std::vector<std::pair<int, int>> changed;
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x)
+            if (!near(a.at(x, y), b.at(x, y), 3)) changed.emplace_back(x, y);
+    return changed;
+}
+
+// How many of the changed pixels lie outside `box` grown by `allowance` pixels each side (a pixel
+// counts by its centre).
+int outside(const std::vector<std::pair<int, int>>& pixels, const PixelBox& box, float allowance) {
+    int n = 0;
+    for (const auto& [x, y] : pixels) {
+        const float cx = x + 0.5f, cy = y + 0.5f;
+        n += cx < box.x0 - allowance || cx > box.x1 + allowance || cy < box.y0 - allowance || cy > box.y1 + allowance;
+    }
+    return n;
+}
+
+// The 2D overlay is drawn through the reference camera's own projection: a selected cell's points
+// and plane land on that cell's pixels, zoomed or not, wherever the 3D camera was left.
+TEST_F(OffscreenRender, OverlayIn2DLiesOnTheSelectedCellsPixelsWhateverThe3DCamera) {
+    const Scene scene = foldScene(true);  // the points carry their pixel's colour
+    const GridAnalysis analysis = analyzeScene(scene, foldOptions());
+    ASSERT_TRUE(analysis.camera.valid);
+    ASSERT_TRUE(analysis.cell(2, 1).has_plane);
+    renderer_->setScene(scene, analysis);
+    const int w = 240, h = 150;  // scale 1.25, 20 px of margin either side
+    ViewState view;
+    view.show_color_bar = false;
+    view.tint_opacity = 0.0f;
+    view.selection = {{2, 1}};
+    for (const ImageView& image : {ImageView{}, ImageView{2.5f, 0.75f, 0.2f}}) {
+        view.image = image;
+        view.overlay3d = false;
+        const Picture bare = render(view, w, h);
+        view.overlay3d = true;
+        view.camera = CameraPose{};
+        const Picture overlaid = render(view, w, h);
+        const std::vector<std::pair<int, int>> drawn = changedPixels(bare, overlaid, w, h);
+        const PixelBox box = cellBox(renderer_->imageRect(w, h, image), 2, 1);
+        const float cell_area = (box.x1 - box.x0) * (box.y1 - box.y0);
+        // The plane covers the cell (its points' extent, half a pixel in from each edge).
+        EXPECT_GT(static_cast<float>(drawn.size()), 0.8f * cell_area) << "zoom " << image.zoom;
+        // Every drawn pixel is in the cell, give or take one pixel for a 2-pixel point on its edge.
+        EXPECT_EQ(outside(drawn, box, 1.0f), 0) << "zoom " << image.zoom << ", cell box (" << box.x0 << ", "
+                                                 << box.y0 << ") - (" << box.x1 << ", " << box.y1 << ")";
+        // The 3D camera turned and moved: the 2D overlay stays where it was, pixel for pixel.
+        view.camera = testPose();
+        view.camera.yaw = 70.0f;
+        view.camera.z = 12.0f;
+        const Picture turned = render(view, w, h);
+        EXPECT_TRUE(changedPixels(overlaid, turned, w, h).empty()) << "zoom " << image.zoom;
+    }
+}
+
+// On the steep side a plane's patch is the rectangle the points span on the tilted plane, which in
+// perspective reaches a few pixels past the cell's rows at its near edge; it stays within a fifth
+// of a cell, where the 3D camera's projection put it two cells away.
+TEST_F(OffscreenRender, OverlayOfASteepCellStaysOnItsCell) {
+    const Scene scene = foldScene(true);
+    const GridAnalysis analysis = analyzeScene(scene, foldOptions());
+    ASSERT_TRUE(analysis.cell(3, 6).has_plane);
+    renderer_->setScene(scene, analysis);
+    ViewState view;
+    view.show_color_bar = false;
+    view.tint_opacity = 0.0f;
+    view.selection = {{3, 6}};
+    view.camera = testPose();  // wherever the 3D camera is
+    view.overlay3d = false;
+    const Picture bare = render(view);
+    view.overlay3d = true;
+    const std::vector<std::pair<int, int>> drawn = changedPixels(bare, render(view), kW, kH);
+    const PixelBox box = cellBox(renderer_->imageRect(kW, kH), 3, 6);
+    EXPECT_GT(drawn.size(), 300u);
+    EXPECT_EQ(outside(drawn, box, 4.0f), 0);
+}
+
+// Without a camera model (the four points below are too few to fit one) there is nowhere true to
+// put the overlay: the 2D view is drawn without it.
+TEST_F(OffscreenRender, OverlayIsNotDrawnWithoutACameraModel) {
     const PointsFixture f = fourPoints();
+    ASSERT_FALSE(f.analysis.camera.valid);
     renderer_->setScene(f.scene, f.analysis);
     ViewState view;
     view.show_color_bar = false;
     view.point_size = 5.0f;
     view.camera = testPose();
-    view.selection = {{1, 1}};  // the yellow point's cell
+    view.selection = {{1, 1}};
     const int w = 200, h = 150;
-    const auto [x, y] = projectIndependently(view.camera, f.scene.points[3], w, h);
-    const auto [bx, by] = projectIndependently(view.camera, f.scene.points[2], w, h);
-    Picture pic = render(view, w, h);
-    EXPECT_TRUE(near(pic.at(static_cast<int>(x), static_cast<int>(y)), {255, 255, 0}, 1));
-    EXPECT_FALSE(near(pic.at(static_cast<int>(bx), static_cast<int>(by)), {0, 0, 255}, 40));
-    view.overlay3d = false;  // key 5
-    pic = render(view, w, h);
-    EXPECT_FALSE(near(pic.at(static_cast<int>(x), static_cast<int>(y)), {255, 255, 0}, 40));
+    const Picture with_overlay = render(view, w, h);
+    view.overlay3d = false;
+    EXPECT_TRUE(changedPixels(with_overlay, render(view, w, h), w, h).empty());
+}
+
+// The pixels near `colour` in a picture, and their bounding box.
+struct ColourRegion {
+    int count = 0;
+    int x0 = 1 << 20, y0 = 1 << 20, x1 = -1, y1 = -1;
+};
+ColourRegion regionOf(const Picture& pic, int width, int height, Rgb8 colour) {
+    ColourRegion r;
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x)
+            if (near(pic.at(x, y), colour, 2)) {
+                ++r.count;
+                r.x0 = std::min(r.x0, x);
+                r.y0 = std::min(r.y0, y);
+                r.x1 = std::max(r.x1, x);
+                r.y1 = std::max(r.y1, y);
+            }
+    return r;
+}
+
+// Zoomed, a cell is drawn larger, where ImageView says, and picking finds the cells where they
+// are now drawn.
+TEST_F(OffscreenRender, AZoomedTwoDViewShowsACellLargerAndPicksWhereItIsDrawn) {
+    const Scene scene = foldScene(false);
+    renderer_->setScene(scene, analyzeScene(scene, foldOptions()));
+    ViewState view;
+    view.show_color_bar = false;
+    view.overlay3d = false;
+    view.selection = {{2, 3}};
+    const Rgb8 blue = blend({128, 128, 128}, kSelectedColor, 0.6f);
+    // The cell's blue inside its one-pixel outline (shaders/cell2d.frag): 18 x 18 at zoom 1.
+    const ColourRegion fitted = regionOf(render(view), kW, kH, blue);
+    EXPECT_EQ(fitted.count, 18 * 18);
+    // Three notches about the cell's centre (70, 50): zoom 1.25^3 = 1.95, the cell 39 pixels wide.
+    view.image = zoomImageAbout(ImageView{}, renderer_->imageRect(kW, kH), 1.953125f, 70.0f, 50.0f);
+    const ColourRegion zoomed = regionOf(render(view), kW, kH, blue);
+    const PixelBox box = cellBox(renderer_->imageRect(kW, kH, view.image), 2, 3);
+    const double inner = 20 * 1.953125 - 2;  // less the outline either side
+    EXPECT_NEAR(zoomed.count, inner * inner, 2 * inner);
+    EXPECT_NEAR(zoomed.x0, box.x0 + 1, 1.0);
+    EXPECT_NEAR(zoomed.x1 + 1, box.x1 - 1, 1.0);
+    EXPECT_NEAR(zoomed.y0, box.y0 + 1, 1.0);
+    EXPECT_NEAR(zoomed.y1 + 1, box.y1 - 1, 1.0);
+    // The cell's centre stayed under the cursor, and the picks follow the zoom and a pan.
+    EXPECT_NEAR(0.5f * (box.x0 + box.x1), 70.0f, 0.5f);
+    view.image = panImage(view.image, renderer_->imageRect(kW, kH), -30.0f, 10.0f);
+    const Renderer::ImageRect shown = renderer_->imageRect(kW, kH, view.image);
+    int picked = 0;
+    for (int r = 0; r < kRows; ++r)
+        for (int c = 0; c < kCols; ++c) {
+            const PixelBox cell = cellBox(shown, r, c);
+            const int x = static_cast<int>(0.5f * (cell.x0 + cell.x1)), y = static_cast<int>(0.5f * (cell.y0 + cell.y1));
+            if (x < 0 || y < 0 || x >= kW || y >= kH) continue;
+            EXPECT_EQ(renderer_->pick(view, kW, kH, x, y), (CellId{r, c})) << "at " << x << ", " << y;
+            ++picked;
+        }
+    EXPECT_GE(picked, 6);
+    // Window pixel (0, 10) shows cell (0, 0) at zoom 1; zoomed and panned, image pixel (50, 25):
+    // cell (1, 2).
+    EXPECT_EQ(renderer_->pick(view, kW, kH, 0, 10), (CellId{1, 2}));
 }
 
 TEST_F(OffscreenRender, DrawWithoutASceneClearsToTheBackground) {

@@ -10,6 +10,7 @@
 
 #include "landsite/analysis/GridAnalysis.h"
 #include "landsite/core/Scene.h"
+#include "landsite/render/ImageView.h"
 #include "landsite/render/ViewState.h"
 
 namespace landsite {
@@ -47,11 +48,10 @@ public:
     std::optional<CellId> pick(const ViewState& view, int width, int height, int x, int y);
 
     // The window rectangle the image occupies in the 2D view at this viewport size: the image is
-    // scaled to fit and centred, so at width x height equal to the image's it is (0, 0, w, h).
-    struct ImageRect {
-        float x = 0, y = 0, width = 0, height = 0;  // window pixels, origin top left
-    };
-    ImageRect imageRect(int width, int height) const;
+    // scaled to fit and centred, so at width x height equal to the image's it is (0, 0, w, h),
+    // then zoomed and panned by `view` (ViewState::image; the default: as fitted).
+    using ImageRect = landsite::ImageRect;
+    ImageRect imageRect(int width, int height, const ImageView& view = {}) const;
 
 private:
     struct Impl;
