@@ -165,7 +165,10 @@ AppCommand applyAction(ViewState& view, ViewAction action, const NavigationSteps
         case ViewAction::SelectSafe:
             if (analysis) selectSafeCells(view, *analysis);
             break;
-        case ViewAction::ResetView: view.camera = view.home; break;
+        case ViewAction::ResetView:
+            view.camera = view.home;
+            view.image = ImageView{};
+            break;
         case ViewAction::PointSizeUp:
             view.point_size = std::min(kMaxPointSize, view.point_size + 1.0f);
             break;
@@ -191,9 +194,13 @@ void applyHeld(ViewState& view, ViewAction action, const NavigationSteps& steps,
 }
 
 void applyDrag(ViewState& view, MouseButton button, bool shift, double dx_px, double dy_px,
-               const NavigationSteps& steps) {
-    CameraPose& c = view.camera;
+               const NavigationSteps& steps, const ImageRect& image_fitted) {
     const float dx = static_cast<float>(dx_px), dy = static_cast<float>(dy_px);
+    if (view.mode == ViewMode::View2D) {
+        if (button != MouseButton::Middle) view.image = panImage(view.image, image_fitted, dx, dy);
+        return;
+    }
+    CameraPose& c = view.camera;
     if (button == MouseButton::Left) {
         c.pitch += dy * steps.drag_rotate_deg_per_px;
         if (shift)
@@ -226,16 +233,16 @@ std::span<const KeyBinding> keyBindings() {
         {"A / D", "Yaw + / -", true},
         {"W / S", "Pitch + / -", true},
         {"Q / E", "Roll + / -", true},
-        {"0", "Reset the view to the home pose (fitted to the cloud)", true},
+        {"0", "Reset the view: the 3D camera to the home pose (fitted to the cloud), the 2D image to fit", true},
         {"F1", "Colour cells by slope", true},
         {"F2", "Colour cells by mean angle to the neighbouring planes", true},
         {"F3", "Colour cells by verdict: safe green, unsafe red, unknown grey", true},
         {"F4", "Colour cells by kurtosis of the residuals", true},
-        {"Left drag", "Pitch and yaw", true},
-        {"Shift + left drag", "Pitch and roll", true},
-        {"Right drag", "Move along x and y", true},
-        {"Shift + right drag", "Move along x and z", true},
-        {"Wheel", "Move along z (zoom)", true},
+        {"Left drag", "Pitch and yaw (3D); pan the image (2D)", true},
+        {"Shift + left drag", "Pitch and roll (3D)", true},
+        {"Right drag", "Move along x and y (3D); pan the image (2D)", true},
+        {"Shift + right drag", "Move along x and z (3D)", true},
+        {"Wheel", "Move along z (3D); zoom the image about the cursor (2D)", true},
         {"L", "Live mode: capture from the source continuously, showing the newest frame", false},
         {"Click", "Select a cell (its figures go in the title bar and the panel)", false},
         {"F5", "Colour the best three landing sites yellow, sky blue and purple (1st, 2nd, 3rd)", false},
@@ -250,7 +257,12 @@ std::span<const KeyBinding> keyBindings() {
     return kBindings;
 }
 
-void applyWheel(ViewState& view, double notches, const NavigationSteps& steps) {
+void applyWheel(ViewState& view, double notches, const NavigationSteps& steps, const ImagePointer& pointer) {
+    if (view.mode == ViewMode::View2D) {
+        const float factor = std::pow(kImageZoomPerNotch, static_cast<float>(notches));
+        view.image = zoomImageAbout(view.image, pointer.fitted, factor, pointer.x, pointer.y);
+        return;
+    }
     view.camera.z -= static_cast<float>(notches) * steps.wheel_translate;
 }
 

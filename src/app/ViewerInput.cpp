@@ -48,6 +48,12 @@ bool ViewerWindow::insideView(double x, double y) const {
     return x >= l.view_x && x < l.window_w && y >= 0 && y < l.window_h;
 }
 
+ImageRect ViewerWindow::fittedImage() const {
+    const Layout l = layout();
+    const ImageRect r = renderer_->imageRect(l.view_px_w, l.view_px_h);
+    return {l.view_x + r.x / l.scale_x, r.y / l.scale_y, r.width / l.scale_x, r.height / l.scale_y};
+}
+
 NavigationSteps ViewerWindow::steps() const {
     const ViewState& view = session_.view();
     // The pivot is camera.z in front of the eye; never let the steps shrink to nothing near it.
@@ -145,7 +151,7 @@ void ViewerWindow::onCursor(double x, double y) {
     GLFWwindow* w = window_.get();
     const bool shift = glfwGetKey(w, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ||
                        glfwGetKey(w, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
-    applyDrag(session_.view(), drag_.button, shift, x - drag_.last_x, y - drag_.last_y, steps());
+    applyDrag(session_.view(), drag_.button, shift, x - drag_.last_x, y - drag_.last_y, steps(), fittedImage());
     drag_.last_x = x;
     drag_.last_y = y;
 }
@@ -155,7 +161,8 @@ void ViewerWindow::onScroll(double dy) {
     double x = 0, y = 0;
     glfwGetCursorPos(window_.get(), &x, &y);
     if (ImGui::GetIO().WantCaptureMouse || !insideView(x, y)) return;
-    applyWheel(session_.view(), dy, steps());
+    applyWheel(session_.view(), dy, steps(),
+               ImagePointer{static_cast<float>(x), static_cast<float>(y), fittedImage()});
 }
 
 void ViewerWindow::onDrop(int count, const char** paths) {

@@ -183,6 +183,7 @@ void ViewerSession::showScene(std::shared_ptr<const Scene> scene, std::shared_pt
     view_.home = fitted;
     view_.home.perspective = view_.camera.perspective;
     view_.camera = view_.home;
+    view_.image = ImageView{};  // a new scene is seen whole, as its camera is fitted to it
 }
 
 bool ViewerSession::setCaptureSource(const CaptureSetup& setup) {

@@ -195,7 +195,7 @@ void ViewerWindow::drawFrame() {
     releaseTappedKeys();
     const PanelRequests requests =
         drawPanel(session_, panel_, FrameStats{frame_ms_, fps_}, static_cast<float>(l.window_h));
-    if (requests.reset_view) session_.view().camera = session_.view().home;
+    if (requests.reset_view) applyAction(session_.view(), ViewAction::ResetView, steps(), session_.analysis());
     if (requests.capture) session_.capture();
     if (requests.screenshot) screenshot_requested_ = true;
     l = layout();  // the panel may have been resized or hidden

@@ -59,6 +59,9 @@ private:
     Layout layout() const;
     bool insideView(double x, double y) const;
     NavigationSteps steps() const;
+    // The 2D view's image at zoom 1 in cursor units (window units, origin the window's top left),
+    // what the wheel zooms about and a drag pans: the cursor's units cancel out of ImageView.
+    ImageRect fittedImage() const;
 
     static ViewerWindow& self(GLFWwindow* window) {
         return *static_cast<ViewerWindow*>(glfwGetWindowUserPointer(window));

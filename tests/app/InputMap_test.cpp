@@ -39,6 +39,22 @@ ViewState startView() {
     return v;
 }
 
+// startView() in the 3D view, where the mouse moves the camera as Table 1 says.
+ViewState start3D() {
+    ViewState v = startView();
+    v.mode = ViewMode::View3D;
+    return v;
+}
+
+// A 400 x 300 image fitted at (100, 50) in the view: what the mouse pans and zooms in 2D.
+const ImageRect kFitted{100.0f, 50.0f, 400.0f, 300.0f};
+
+void expectSameImageView(const ImageView& a, const ImageView& b) {
+    EXPECT_FLOAT_EQ(a.zoom, b.zoom);
+    EXPECT_FLOAT_EQ(a.pan_x, b.pan_x);
+    EXPECT_FLOAT_EQ(a.pan_y, b.pan_y);
+}
+
 struct Pressed {
     ViewState view;
     AppCommand command;
@@ -267,25 +283,71 @@ TEST(InputMap, AHeldKeyMovesAtItsRate) {
 }
 
 TEST(InputMap, LeftDragTurnsPitchAndYaw) {
-    ViewState v = startView();
-    applyDrag(v, MouseButton::Left, false, 10, 4, testSteps());
+    ViewState v = start3D();
+    applyDrag(v, MouseButton::Left, false, 10, 4, testSteps(), kFitted);
     EXPECT_FLOAT_EQ(v.camera.pitch, 20.0f + 2.0f);  // the thesis: pitch -= (last.y - y) / 2
     EXPECT_FLOAT_EQ(v.camera.yaw, 30.0f - 5.0f);    // yaw += (last.x - x) / 2
     EXPECT_FLOAT_EQ(v.camera.roll, 10.0f);
     EXPECT_FLOAT_EQ(v.camera.x, 1.0f);
+    expectSameImageView(v.image, ImageView{});  // the 2D view's zoom is not the 3D wheel's
+}
+
+// In 2D the wheel zooms the image about the cursor and leaves the 3D camera where it was.
+TEST(InputMap, TheWheelIn2DZoomsTheImageAboutTheCursorNotTheCamera) {
+    ViewState v = startView();
+    ASSERT_EQ(v.mode, ViewMode::View2D);
+    // The cursor over image point (0.25, 0.5) of the fitted image: window (200, 200).
+    applyWheel(v, 2.0, testSteps(), ImagePointer{200.0f, 200.0f, kFitted});
+    EXPECT_FLOAT_EQ(v.image.zoom, kImageZoomPerNotch * kImageZoomPerNotch);
+    const ImageRect shown = viewedImageRect(kFitted, v.image);
+    EXPECT_NEAR(shown.x + 0.25f * shown.width, 200.0f, 1e-3);
+    EXPECT_NEAR(shown.y + 0.5f * shown.height, 200.0f, 1e-3);
+    expectSameCamera(v.camera, startView().camera);
+    applyWheel(v, -2.0, testSteps(), ImagePointer{200.0f, 200.0f, kFitted});  // back out again
+    EXPECT_NEAR(v.image.zoom, 1.0f, 1e-6);
+    EXPECT_NEAR(v.image.pan_x, 0.0f, 1e-6);
+}
+
+// In 2D a left or right drag pans the image with the cursor, the camera staying; shift changes
+// nothing, there being no third axis to pan along.
+TEST(InputMap, ADragIn2DPansTheImageNotTheCamera) {
+    for (const MouseButton button : {MouseButton::Left, MouseButton::Right})
+        for (const bool shift : {false, true}) {
+            ViewState v = startView();
+            v.image.zoom = 2.0f;
+            applyDrag(v, button, shift, 40, -30, testSteps(), kFitted);
+            EXPECT_FLOAT_EQ(v.image.pan_x, 40.0f / 400.0f);
+            EXPECT_FLOAT_EQ(v.image.pan_y, -30.0f / 300.0f);
+            EXPECT_FLOAT_EQ(v.image.zoom, 2.0f);
+            const ImageRect before = viewedImageRect(kFitted, ImageView{2.0f, 0.0f, 0.0f});
+            const ImageRect after = viewedImageRect(kFitted, v.image);
+            EXPECT_NEAR(after.x - before.x, 40.0f, 1e-3);  // the image moved with the cursor
+            EXPECT_NEAR(after.y - before.y, -30.0f, 1e-3);
+            expectSameCamera(v.camera, startView().camera);
+        }
+}
+
+// 0 resets both views: the camera to its home pose and the image to fitted.
+TEST(InputMap, ZeroResetsTheCameraAndTheImage) {
+    ViewState v = startView();
+    v.image = {6.0f, 0.5f, -1.0f};
+    const ViewState reset = press(GLFW_KEY_0, v).view;
+    expectSameCamera(reset.camera, v.home);
+    expectSameImageView(reset.image, ImageView{});
+    EXPECT_EQ(reset.mode, ViewMode::View2D);
 }
 
 TEST(InputMap, ShiftLeftDragTurnsPitchAndRoll) {
-    ViewState v = startView();
-    applyDrag(v, MouseButton::Left, true, 10, 4, testSteps());
+    ViewState v = start3D();
+    applyDrag(v, MouseButton::Left, true, 10, 4, testSteps(), kFitted);
     EXPECT_FLOAT_EQ(v.camera.pitch, 22.0f);
     EXPECT_FLOAT_EQ(v.camera.roll, 15.0f);  // roll -= (last.x - x) / 2
     EXPECT_FLOAT_EQ(v.camera.yaw, 30.0f);
 }
 
 TEST(InputMap, RightDragTranslatesXAndY) {
-    ViewState v = startView();
-    applyDrag(v, MouseButton::Right, false, 10, -20, testSteps());
+    ViewState v = start3D();
+    applyDrag(v, MouseButton::Right, false, 10, -20, testSteps(), kFitted);
     EXPECT_FLOAT_EQ(v.camera.x, 1.0f + 0.1f);
     EXPECT_FLOAT_EQ(v.camera.y, 2.0f - 0.2f);
     EXPECT_FLOAT_EQ(v.camera.z, 7.0f);
@@ -293,24 +355,27 @@ TEST(InputMap, RightDragTranslatesXAndY) {
 }
 
 TEST(InputMap, ShiftRightDragTranslatesXAndZ) {
-    ViewState v = startView();
-    applyDrag(v, MouseButton::Right, true, 10, -20, testSteps());
+    ViewState v = start3D();
+    applyDrag(v, MouseButton::Right, true, 10, -20, testSteps(), kFitted);
     EXPECT_FLOAT_EQ(v.camera.x, 1.1f);
     EXPECT_FLOAT_EQ(v.camera.z, 7.0f - 0.2f);
     EXPECT_FLOAT_EQ(v.camera.y, 2.0f);
 }
 
 TEST(InputMap, MiddleDragDoesNothing) {
-    ViewState v = startView();
-    applyDrag(v, MouseButton::Middle, false, 30, 30, testSteps());
+    ViewState v = start3D();
+    applyDrag(v, MouseButton::Middle, false, 30, 30, testSteps(), kFitted);
     expectSameCamera(v.camera, startView().camera);
+    v.mode = ViewMode::View2D;
+    applyDrag(v, MouseButton::Middle, false, 30, 30, testSteps(), kFitted);
+    expectSameImageView(v.image, ImageView{});
 }
 
 TEST(InputMap, TheWheelTranslatesZ) {
-    ViewState v = startView();
-    applyWheel(v, 2.0, testSteps());  // two notches away from the user: nearer
+    ViewState v = start3D();
+    applyWheel(v, 2.0, testSteps(), ImagePointer{300, 200, kFitted});  // two notches away from the user: nearer
     EXPECT_FLOAT_EQ(v.camera.z, 7.0f - 1.5f);
-    applyWheel(v, -1.0, testSteps());
+    applyWheel(v, -1.0, testSteps(), ImagePointer{300, 200, kFitted});
     EXPECT_FLOAT_EQ(v.camera.z, 7.0f - 0.75f);
     EXPECT_FLOAT_EQ(v.camera.x, 1.0f);
 }

@@ -5,6 +5,7 @@
 // key and modifier numbers are GLFW's (GLFW_KEY_*, GLFW_MOD_*), which are plain constants.
 #include <span>
 
+#include "landsite/render/ImageView.h"
 #include "landsite/render/ViewState.h"
 
 namespace landsite {
@@ -95,16 +96,27 @@ void applyHeld(ViewState& view, ViewAction action, const NavigationSteps& steps,
 
 enum class MouseButton { Left, Right, Middle };
 
-// A drag of (dx, dy) pixels (x right, y down) with `button` held, as the thesis's WM_MOUSEMOVE:
-//   left: pitch and yaw; shift + left: pitch and roll;
-//   right: x and y translation; shift + right: x and z translation.
-// The middle button does nothing (its wheel is applyWheel).
+// A drag of (dx, dy) pixels (x right, y down) with `button` held.
+//   2D: the left or right button pans the image (ViewState::image), in the units of `image_fitted`,
+//       the image's rectangle at zoom 1 (Renderer::imageRect); the camera stays.
+//   3D, as the thesis's WM_MOUSEMOVE: left: pitch and yaw; shift + left: pitch and roll;
+//       right: x and y translation; shift + right: x and z translation.
+// The middle button does nothing in either (its wheel is applyWheel).
 void applyDrag(ViewState& view, MouseButton button, bool shift, double dx_px, double dy_px,
-               const NavigationSteps& steps);
+               const NavigationSteps& steps, const ImageRect& image_fitted);
 
-// The wheel: `notches` up (away from the user) brings the points nearer (-z), as the thesis's
-// Camera.z -= delta / 150.
-void applyWheel(ViewState& view, double notches, const NavigationSteps& steps);
+// Where the pointer is over the 2D view: the cursor and the image's rectangle at zoom 1
+// (Renderer::imageRect), in the same units and origin.
+struct ImagePointer {
+    float x = 0, y = 0;
+    ImageRect fitted;
+};
+
+// The wheel, `notches` up (away from the user):
+//   2D: zooms in by kImageZoomPerNotch a notch about the pointer, so that the image point under the
+//       cursor stays under it; the camera stays.
+//   3D: brings the points nearer (-z), as the thesis's Camera.z -= delta / 150.
+void applyWheel(ViewState& view, double notches, const NavigationSteps& steps, const ImagePointer& pointer);
 
 // The reference the panel, the help overlay (H) and docs/viewer.md show: Table 1's rows in its
 // order, then the viewer's own keys and mouse.
