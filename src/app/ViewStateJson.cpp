@@ -14,6 +14,10 @@ nlohmann::json cameraPoseToJson(const CameraPose& pose) {
             {"pivot", {pose.pivot_x, pose.pivot_y, pose.pivot_z}}};
 }
 
+nlohmann::json imageViewToJson(const ImageView& image) {
+    return {{"zoom", image.zoom}, {"pan_x", image.pan_x}, {"pan_y", image.pan_y}};
+}
+
 nlohmann::json viewStateToJson(const ViewState& view) {
     nlohmann::json selection = nlohmann::json::array();
     for (const auto& [row, col] : view.selection) selection.push_back({row, col});
@@ -28,6 +32,7 @@ nlohmann::json viewStateToJson(const ViewState& view) {
             {"show_color_bar", view.show_color_bar},
             {"camera", cameraPoseToJson(view.camera)},
             {"home", cameraPoseToJson(view.home)},
+            {"image", imageViewToJson(view.image)},
             {"selection", selection},
             {"last_selected", view.has_last_selected
                                   ? nlohmann::json{view.last_selected.first, view.last_selected.second}

@@ -14,6 +14,7 @@ TEST(ViewStateJson, CarriesEveryFieldATestChecks) {
     v.camera.perspective = false;
     v.home.z = 6.0f;
     v.home.pivot_z = 5.0f;
+    v.image = {4.0f, 0.25f, -0.5f};
     v.selection = {{2, 2}, {0, 3}};
     v.has_last_selected = true;
     v.last_selected = {2, 2};
@@ -26,6 +27,9 @@ TEST(ViewStateJson, CarriesEveryFieldATestChecks) {
     EXPECT_EQ(j["camera"]["perspective"], false);
     EXPECT_FLOAT_EQ(j["home"]["z"].get<float>(), 6.0f);
     EXPECT_FLOAT_EQ(j["home"]["pivot"][2].get<float>(), 5.0f);
+    EXPECT_FLOAT_EQ(j["image"]["zoom"].get<float>(), 4.0f);
+    EXPECT_FLOAT_EQ(j["image"]["pan_x"].get<float>(), 0.25f);
+    EXPECT_FLOAT_EQ(j["image"]["pan_y"].get<float>(), -0.5f);
     EXPECT_EQ(j["selection"], nlohmann::json::parse("[[0, 3], [2, 2]]"));
     EXPECT_EQ(j["last_selected"], nlohmann::json::parse("[2, 2]"));
     v.has_last_selected = false;

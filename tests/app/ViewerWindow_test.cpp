@@ -231,6 +231,42 @@ xdotool key --delay 150 b h; sleep 0.3
     EXPECT_TRUE(std::filesystem::exists(saved));
 }
 
+// In 2D (the start) the wheel zooms the image about the cursor and a left drag pans it; the 3D
+// camera stays at home, and the drag is no click.
+TEST_F(ViewerWindowTest, TheWheelAndADragIn2DZoomAndPanTheImageNotTheCamera) {
+    if (!onPath("xvfb-run") || !onPath("xdotool") || !onPath("Xvfb"))
+        LANDSITE_SKIP_OR_FAIL("xvfb-run, Xvfb or xdotool is not installed: the real-window test cannot run");
+    ASSERT_TRUE(std::filesystem::exists(kLandsite)) << kLandsite;
+    const auto state = folder / "zoom.json";
+    const auto script = folder / "zoom.sh";
+    // The view is the window right of the 360-wide panel, 640 x 700: the 200 x 150 image fits it
+    // at 640 x 480 from (360, 110), its centre at (680, 350). The wheel goes at (520, 230).
+    std::ofstream(script) << R"SH(set -u
+)SH" << kOpenTheRampWindow << R"SH(xdotool mousemove --window "$wid" 520 230; sleep 0.3
+xdotool click 4; sleep 0.3
+xdotool click 4; sleep 0.3
+xdotool mousedown 1; sleep 0.1
+for i in 1 2 3 4; do xdotool mousemove_relative -- 25 0; sleep 0.05; done
+sleep 0.1; xdotool mouseup 1; sleep 0.2
+)SH" << kQuitAndWait;
+    const int status = runDriveScript(script, state);
+    const std::string log = readText(folder / "log.txt");
+    ASSERT_EQ(status, 0) << log;
+    const nlohmann::json report = nlohmann::json::parse(readText(state));
+    const nlohmann::json& view = report["view"];
+    EXPECT_EQ(view["mode"], "2d");
+    // Two notches of 1.25. Kept under the cursor, the image's centre moved from (680, 350) away
+    // from (520, 230) by 0.5625 of the offset: (+90, +67.5), 0.140625 of the fitted 640 x 480; the
+    // drag of 100 pixels right added 100 / 640.
+    EXPECT_NEAR(view["image"]["zoom"].get<double>(), 1.5625, 1e-4);
+    EXPECT_NEAR(view["image"]["pan_x"].get<double>(), 0.140625 + 100.0 / 640, 2e-3);
+    EXPECT_NEAR(view["image"]["pan_y"].get<double>(), 0.140625, 2e-3);
+    // The 3D camera did not move, and nothing was selected.
+    for (const char* axis : {"x", "y", "z", "roll", "pitch", "yaw"})
+        EXPECT_DOUBLE_EQ(view["camera"][axis].get<double>(), view["home"][axis].get<double>()) << axis;
+    EXPECT_TRUE(view["selection"].empty()) << view["selection"];
+}
+
 // Files dropped on an empty window: the first opens (its name in the title), and the window says
 // the others were left.
 TEST_F(ViewerWindowTest, AFileDroppedOnTheWindowOpens) {

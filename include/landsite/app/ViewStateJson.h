@@ -8,8 +8,10 @@
 namespace landsite::app {
 
 // {"mode": "3d", "color": "threshold", "overlay3d": ..., "camera": {...}, "home": {...},
-//  "selection": [[row, col], ...], "last_selected": [row, col] or null, ...}
+//  "image": {"zoom": 1, "pan_x": 0, "pan_y": 0}, "selection": [[row, col], ...],
+//  "last_selected": [row, col] or null, ...}
 nlohmann::json viewStateToJson(const ViewState& view);
 nlohmann::json cameraPoseToJson(const CameraPose& pose);
+nlohmann::json imageViewToJson(const ImageView& image);
 
 }  // namespace landsite::app
