@@ -229,7 +229,7 @@ std::span<const KeyBinding> keyBindings() {
         {"0", "Reset the view to the home pose (fitted to the cloud)", true},
         {"F1", "Colour cells by slope", true},
         {"F2", "Colour cells by mean angle to the neighbouring planes", true},
-        {"F3", "Colour cells by verdict: safe green, unsafe red, unknown grey", true},
+        {"F3", "Colour cells by verdict: safe blue, unsafe vermilion, unknown grey", true},
         {"F4", "Colour cells by kurtosis of the residuals", true},
         {"Left drag", "Pitch and yaw", true},
         {"Shift + left drag", "Pitch and roll", true},

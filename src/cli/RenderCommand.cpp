@@ -174,7 +174,7 @@ void addRenderCommand(CLI::App& app) {
                     "3D camera as x,y,z,roll,pitch,yaw (metres, degrees) about the cloud's centre; "
                     "default: the fitted home pose, printed after rendering");
     cmd->add_flag("--ortho", args->ortho, "orthographic instead of perspective projection");
-    cmd->add_option("--select", args->select, "select cell ROW,COL (blue; repeat for more)");
+    cmd->add_option("--select", args->select, "select cell ROW,COL (drawn white; repeat for more)");
     cmd->add_option("--point-size", args->point_size, "point size in pixels")->capture_default_str();
     cmd->add_option("--tint", args->tint, "2D: how strongly the colour mode tints the image, 0..1")
         ->capture_default_str();

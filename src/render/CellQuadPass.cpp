@@ -22,7 +22,15 @@ CellQuadPass::CellQuadPass(const std::optional<std::filesystem::path>& shader_di
 void CellQuadPass::drawImage(const ViewModel& model, const ViewState& view, const ImagePlacement& image,
                              const SceneBuffers& scene, const glm::mat4& mvp, PassOutput output) {
     buildImageQuads(quads_, model, view, image);
-    drawQuads(output == PassOutput::CellIds ? id_program_ : image_program_, mvp, scene);
+    if (output == PassOutput::CellIds) {
+        drawQuads(id_program_, mvp, scene);
+        return;
+    }
+    image_program_.use();
+    glUniform1f(image_program_.uniform("u_full_tint"), kFullTint);
+    glUniform1f(image_program_.uniform("u_shade_contrast"), kShadeContrast);
+    glUniform1f(image_program_.uniform("u_shade_lod"), kShadeLod);
+    drawQuads(image_program_, mvp, scene);
 }
 
 // Planes are pulled a hair towards the eye so that they cover the points they were fitted to

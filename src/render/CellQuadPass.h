@@ -18,6 +18,15 @@
 
 namespace landsite {
 
+// How shaders/cell2d.frag tints the image (its comment says why): from kFullTint (the default
+// ViewState::tint_opacity) up a cell shows its swatch's colour lit by the photo's shading, the
+// photo's luminance relative to its mip level kShadeLod (8 x 8 texel means, finer than any cell of
+// the usual grids) raised to kShadeContrast, which keeps the ground's texture readable while its
+// darkest and lightest texels stay near the swatch.
+inline constexpr float kFullTint = 0.45f;
+inline constexpr float kShadeContrast = 0.5f;
+inline constexpr float kShadeLod = 3.0f;
+
 class CellQuadPass {
 public:
     // Compiles shaders/cell.vert with cell2d.frag, plane.frag and id.frag.

@@ -36,7 +36,7 @@ void buildImageQuads(std::vector<QuadVertex>& out, const ViewModel& model, const
                      const ImagePlacement& image);
 
 // Planes of the cells `which` (indices into model.cells and `cells`) in metres, into `out`
-// (cleared first); selected ones blue when `show_selection`. Each plane is drawn 3 RMS residuals
+// (cleared first); selected ones in kSelectedColor when `show_selection`. Each plane is drawn 3 RMS residuals
 // towards the eye of `pose`, so that it covers the noise of the points it was fitted to (Figure
 // 39 draws the planes over the cloud) instead of being speckled by them, while points that stand
 // off it (an obstacle the fit did not explain) still show through.

@@ -110,7 +110,7 @@ struct Renderer::Impl {
         return rings.draw2D(model, image, width, height);
     }
 
-    // The 3D view's cloud and planes, in colour (the selected planes blue) or as cell ids, with
+    // The 3D view's cloud and planes, in colour (the selected planes white) or as cell ids, with
     // the depth test on. Returns the camera's matrix.
     glm::mat4 drawCloudAndPlanes(const ViewModel& model, const ViewState& view, int width, int height,
                                  PassOutput output) {

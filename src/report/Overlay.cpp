@@ -23,7 +23,9 @@ Rgb8Image makeOverlay(const Scene& scene, const GridAnalysis& analysis, const Ov
     // through OpenCV's BGR files), then encoded as it is.
     Rgb8Image out{scene.image.width, scene.image.height, scene.image.toRgb8()};
     cv::Mat canvas(out.height, out.width, CV_8UC3, out.rgb.data());
-    const cv::Scalar blue(0, 0, 255);
+    // The viewer's safe colour (Okabe and Ito's blue, kSafeColor in render/ColorMap.h), so that the
+    // report's boxes and the viewer's legend say safe in one colour.
+    const cv::Scalar blue(0, 114, 178);
     if (style.box_safe) {
         for (const CellResult& cell : analysis.cells) {
             if (cell.verdict != Verdict::Safe) continue;

@@ -157,7 +157,7 @@ xdotool click 4; sleep 0.3
     EXPECT_NEAR(view["camera"]["z"].get<double>(), 0.9 * view["home"]["z"].get<double>(), 0.02);
 
     // The screenshots: F1 colours the flat middle cell by slope (viridis' dark purple end), F3
-    // by verdict (safe: green), and once clicked it is drawn blue.
+    // by verdict (safe: blue), and once clicked it is drawn white.
     const auto shots = report["screenshots"];
     ASSERT_EQ(shots.size(), 3u) << log;
     for (const auto& shot : shots) EXPECT_EQ(std::filesystem::path(shot.get<std::string>()).parent_path(), out);

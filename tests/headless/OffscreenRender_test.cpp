@@ -32,14 +32,6 @@ using test::Picture;
 using test::Rgb8;
 using test::toRgb8;
 
-// What the 2D shader gives for an image colour tinted by `tint` at `strength` (8-bit).
-Rgb8 blend(Rgb8 image, const Rgba& tint, float strength) {
-    auto mix = [&](int v, float t) {
-        return static_cast<int>(std::lround((v / 255.0f * (1 - strength) + t * strength) * 255.0f));
-    };
-    return {mix(image.r, tint.r), mix(image.g, tint.g), mix(image.b, tint.b)};
-}
-
 // The scene of the pixel tests: a 160 x 120 pinhole view (f = 160 px) of ground 3 m away, flat in
 // the left half of the image and rising at 40 degrees in the right half, one point per pixel,
 // the fold on the boundary between grid columns 3 and 4 of a 6 x 8 grid (20 x 20 px cells).
@@ -108,7 +100,7 @@ protected:
 int cellCentreX(int col) { return col * (kW / kCols) + kW / kCols / 2; }
 int cellCentreY(int row) { return row * (kH / kRows) + kH / kRows / 2; }
 
-TEST_F(OffscreenRender, ThresholdModeTintsSafeCellsGreenAndUnsafeCellsRed) {
+TEST_F(OffscreenRender, ThresholdModeTintsCellsInTheLegendsSafeAndUnsafeColours) {
     const Scene scene = foldScene(false);
     const GridAnalysis analysis = analyzeScene(scene, foldOptions());
     ASSERT_EQ(analysis.cell(2, 1).verdict, Verdict::Safe);
@@ -122,12 +114,11 @@ TEST_F(OffscreenRender, ThresholdModeTintsSafeCellsGreenAndUnsafeCellsRed) {
 
     const Rgb8 safe = pic.at(cellCentreX(1), cellCentreY(2));
     const Rgb8 unsafe = pic.at(cellCentreX(6), cellCentreY(2));
-    EXPECT_GT(safe.g, safe.r + 30);
-    EXPECT_GT(safe.g, safe.b + 30);
-    EXPECT_GT(unsafe.r, unsafe.g + 30);
+    EXPECT_GT(safe.b, safe.r + 30);
     EXPECT_GT(unsafe.r, unsafe.b + 30);
-    EXPECT_TRUE(near(safe, blend({128, 128, 128}, kSafeColor, view.tint_opacity), 2));
-    EXPECT_TRUE(near(unsafe, blend({128, 128, 128}, kUnsafeColor, view.tint_opacity), 2));
+    // Over the uniform grey image the photo's shading is 1: the legend's swatches themselves.
+    EXPECT_TRUE(near(safe, toRgb8(kSafeColor), 2));
+    EXPECT_TRUE(near(unsafe, toRgb8(kUnsafeColor), 2));
 }
 
 TEST_F(OffscreenRender, SetAnalysisRecoloursWithoutANewUploadOnTheSameGrid) {
@@ -141,12 +132,12 @@ TEST_F(OffscreenRender, SetAnalysisRecoloursWithoutANewUploadOnTheSameGrid) {
     ViewState view;
     view.show_color_bar = false;
     const Rgb8 c = render(view).at(cellCentreX(6), cellCentreY(2));
-    EXPECT_TRUE(near(c, blend({128, 128, 128}, kSafeColor, view.tint_opacity), 2));
+    EXPECT_TRUE(near(c, toRgb8(kSafeColor), 2));
     options.rows = 3;  // another grid: the points would need sorting again
     EXPECT_FALSE(renderer_->setAnalysis(analyzeScene(scene, options)));
 }
 
-TEST_F(OffscreenRender, SelectedCellIsBlueIn2D) {
+TEST_F(OffscreenRender, SelectedCellIsWhiteIn2D) {
     const Scene scene = foldScene(false);
     const GridAnalysis analysis = analyzeScene(scene, foldOptions());
     renderer_->setScene(scene, analysis);
@@ -157,13 +148,11 @@ TEST_F(OffscreenRender, SelectedCellIsBlueIn2D) {
     const Picture pic = render(view);
     for (const CellId& id : view.selection) {
         const Rgb8 c = pic.at(cellCentreX(id.second), cellCentreY(id.first));
-        EXPECT_GT(c.b, c.r + 60) << "cell " << id.first << "," << id.second;
-        EXPECT_GT(c.b, c.g + 40) << "cell " << id.first << "," << id.second;
-        EXPECT_TRUE(near(c, blend({128, 128, 128}, kSelectedColor, 0.6f), 2));
+        EXPECT_TRUE(near(c, toRgb8(kSelectedColor), 2)) << "cell " << id.first << "," << id.second;
     }
     // A cell not selected keeps its verdict colour.
     const Rgb8 other = pic.at(cellCentreX(0), cellCentreY(2));
-    EXPECT_GT(other.g, other.b);
+    EXPECT_TRUE(near(other, toRgb8(kSafeColor), 2));
 }
 
 TEST_F(OffscreenRender, TwoDAtImageSizeIsTheImagePixelForPixel) {
@@ -236,14 +225,13 @@ TEST_F(OffscreenRender, TopPicksShowAndTheColourBarKeepsOffThem) {
     view.color = ColorMode::TopPicks;
     const int w = 3 * kW, h = 3 * kH;  // every cell 60 x 60 pixels
     const Picture pic = render(view, w, h);
-    const float strength = std::min(1.0f, 1.5f * view.tint_opacity);
-    EXPECT_TRUE(near(pic.at(w - 30, 30), blend({128, 128, 128}, kPickColors[0], strength), 2));
+    EXPECT_TRUE(near(pic.at(w - 30, 30), toRgb8(kPickColors[0]), 2));
     // Another cell is dimmed.
-    EXPECT_TRUE(near(pic.at(30, 30 + 60), blend({128, 128, 128}, kDimmedColor, view.tint_opacity), 2));
+    EXPECT_TRUE(near(pic.at(30, 30 + 60), toRgb8(kDimmedColor), 2));
     // The bar went to the bottom-right corner instead: its panel darkens what is there.
     const ColorBarImage bar = drawColorBar(buildViewModel(analysis, view).bar, colorBarScale(w, h));
     const Rgb8 corner = pic.at(w - kColorBarMargin - 2, h - kColorBarMargin - 2);
-    const Rgb8 dimmed = blend({128, 128, 128}, kDimmedColor, view.tint_opacity);
+    const Rgb8 dimmed = toRgb8(kDimmedColor);
     EXPECT_LT(corner.g, dimmed.g - 20) << "no panel in the bottom-right corner";
     EXPECT_LT(bar.image.height + 2 * kColorBarMargin, h);
 }
@@ -302,9 +290,9 @@ TEST_F(OffscreenRender, TopPicksDrawTheVehicleDiscAsARingIn2D) {
     EXPECT_TRUE(ringCrossing(pic, 120, 180, -1, 0, radius, medal));
     EXPECT_TRUE(ringCrossing(pic, 120, 180, 0, 1, radius, medal));
     EXPECT_TRUE(ringCrossing(pic, 120, 180, 0, -1, radius, medal));
-    // Inside, the safe cells under the disc are tinted in the medal colour, not painted with it.
-    const float strength = std::min(1.0f, 1.5f * view.tint_opacity);
-    EXPECT_TRUE(near(pic.at(120 + 10, 180 + 10), blend({128, 128, 128}, kPickColors[0], strength), 2));
+    // Inside, the safe cells under the disc are tinted in the medal colour (over the uniform grey
+    // image, the colour itself); the ring's dark edges keep it apart from them.
+    EXPECT_TRUE(near(pic.at(120 + 10, 180 + 10), medal, 2));
     // The rank beside it, up and right: a dark panel holding the digit in the medal colour.
     std::vector<WindowPoint> ring;
     for (int k = 0; k < 48; ++k)

@@ -63,12 +63,12 @@ TEST(ColorBarImage, DiscreteBarShowsItsSwatches) {
     const ColorBarImage img = drawColorBar(bar, 1);
     EXPECT_EQ(img.threshold_y, -1);
     EXPECT_EQ(img.bar_y1, img.bar_y0);
-    // Count pixels of the unsafe colour: a swatch's inside is 8 x 5 of them.
+    // Count pixels of the unsafe colour, Okabe and Ito's vermilion: a swatch's inside is 8 x 5 of them.
     int unsafe = 0;
     for (int y = 0; y < img.image.height; ++y)
         for (int x = 0; x < img.image.width; ++x) {
             const std::uint8_t* p = img.image.at(x, y);
-            unsafe += p[0] == 224 && p[1] == 43 && p[2] == 33;
+            unsafe += p[0] == 213 && p[1] == 94 && p[2] == 0;
         }
     EXPECT_EQ(unsafe, 8 * 5);
 }

@@ -1,8 +1,12 @@
 #include "landsite/render/ColorMap.h"
 
 #include <cmath>
+#include <iterator>
+#include <utility>
 
 #include <gtest/gtest.h>
+
+#include "common/ColorDistance.h"
 
 namespace landsite {
 namespace {
@@ -48,12 +52,48 @@ TEST(ColorMap, ViridisInterpolatesBetweenEntries) {
     EXPECT_NEAR(half.g, (a.g + b.g) / 2.0, 1e-6);
 }
 
-TEST(ColorMap, VerdictColoursAreDistinctInLightnessAndHue) {
-    EXPECT_GT(kSafeColor.g, kSafeColor.r);
-    EXPECT_GT(kUnsafeColor.r, kUnsafeColor.g);
-    EXPECT_GT(kSelectedColor.b, std::max(kSelectedColor.r, kSelectedColor.g));
-    // Green and red differ in lightness as well as hue, for red-green colour blindness.
-    EXPECT_GT(std::fabs(luminance(kSafeColor) - luminance(kUnsafeColor)), 0.15f);
+// What the operator tells apart in one view must stay apart with each full dichromacy as well as
+// with normal vision: at least 25 Delta E (CIE76; ten just-noticeable differences) between any two
+// colours of the threshold view, the selection included. The thesis's green and red were 19 apart
+// to a deuteranope; Okabe and Ito's blue and vermilion are 90 or more apart to every eye.
+TEST(ColorMap, VerdictColoursStayApartWithEveryColourVision) {
+    const std::pair<const char*, Rgba> shown[] = {
+        {"safe", kSafeColor}, {"unsafe", kUnsafeColor}, {"unknown", kUnknownColor}, {"selected", kSelectedColor}};
+    for (test::Vision v : test::kVisions)
+        for (std::size_t a = 0; a < std::size(shown); ++a)
+            for (std::size_t b = a + 1; b < std::size(shown); ++b)
+                EXPECT_GE(test::deltaE76(test::seenWith(v, test::srgbOf(shown[a].second)),
+                                         test::seenWith(v, test::srgbOf(shown[b].second))),
+                          25.0)
+                    << shown[a].first << " and " << shown[b].first << " with " << test::toString(v);
+    // Safe and unsafe most of all: 80 apart for every eye.
+    for (test::Vision v : test::kVisions)
+        EXPECT_GE(test::deltaE76(test::seenWith(v, test::srgbOf(kSafeColor)),
+                                 test::seenWith(v, test::srgbOf(kUnsafeColor))),
+                  80.0)
+            << test::toString(v);
+}
+
+// The same for the top-picks view (the three picks, the rest dimmed, the selection), at 20 Delta E:
+// the sky blue and reddish purple are Okabe and Ito's closest pair for a protanope (about 21).
+TEST(ColorMap, TopPickColoursStayApartWithEveryColourVision) {
+    const std::pair<const char*, Rgba> shown[] = {{"1st", kPickColors[0]},
+                                                  {"2nd", kPickColors[1]},
+                                                  {"3rd", kPickColors[2]},
+                                                  {"other", kDimmedColor},
+                                                  {"selected", kSelectedColor}};
+    for (test::Vision v : test::kVisions)
+        for (std::size_t a = 0; a < std::size(shown); ++a)
+            for (std::size_t b = a + 1; b < std::size(shown); ++b)
+                EXPECT_GE(test::deltaE76(test::seenWith(v, test::srgbOf(shown[a].second)),
+                                         test::seenWith(v, test::srgbOf(shown[b].second))),
+                          20.0)
+                    << shown[a].first << " and " << shown[b].first << " with " << test::toString(v);
+}
+
+TEST(ColorMap, DeltaE76OfBlackAndWhiteIsTheirLightnessApart) {
+    EXPECT_NEAR(test::deltaE76({0, 0, 0}, {1, 1, 1}), 100.0, 0.01);
+    EXPECT_NEAR(test::deltaE76({0.5, 0.5, 0.5}, {0.5, 0.5, 0.5}), 0.0, 1e-12);
 }
 
 }  // namespace

@@ -73,7 +73,7 @@ TEST(QuadGeometry, TheWholeImageGoesUnderCellsThatLeaveSomeOfItBare) {
     EXPECT_EQ(out[6].id, 1u);
 }
 
-TEST(QuadGeometry, SelectedCellsAreBlueAtLeastAtTheSelectionsStrength) {
+TEST(QuadGeometry, SelectedCellsTakeTheSelectionColourAtLeastAtItsStrength) {
     ViewModel model = twoCells();
     model.cells[1].selected = true;
     ViewState view;
@@ -84,6 +84,7 @@ TEST(QuadGeometry, SelectedCellsAreBlueAtLeastAtTheSelectionsStrength) {
     EXPECT_FLOAT_EQ(out[0].strength, 0.0f);
     EXPECT_FLOAT_EQ(out[6].strength, kSelectedStrength);
     EXPECT_FLOAT_EQ(out[6].color[0], kSelectedColor.r);
+    EXPECT_FLOAT_EQ(out[6].color[1], kSelectedColor.g);
     EXPECT_FLOAT_EQ(out[6].color[2], kSelectedColor.b);
 }
 
@@ -137,7 +138,7 @@ TEST(QuadGeometry, PlanesAreLiftedThreeRmsTowardsTheEye) {
     EXPECT_NEAR(out[0].position[2], 2.0 - 0.03, 1e-6);
 }
 
-TEST(QuadGeometry, PlanesOfSelectedCellsAreBlueOnlyWhenTheSelectionShows) {
+TEST(QuadGeometry, PlanesOfSelectedCellsTakeTheSelectionColourOnlyWhenTheSelectionShows) {
     ViewModel model = twoCells();
     model.cells[0].selected = true;
     const std::vector<CellResult> cells = planeAhead(0.0);
@@ -145,6 +146,7 @@ TEST(QuadGeometry, PlanesOfSelectedCellsAreBlueOnlyWhenTheSelectionShows) {
     std::vector<QuadVertex> out;
     buildPlaneQuads(out, model, cells, which, true, CameraPose{});
     ASSERT_EQ(out.size(), 6u);
+    EXPECT_FLOAT_EQ(out[0].color[1], kSelectedColor.g);
     EXPECT_FLOAT_EQ(out[0].color[2], kSelectedColor.b);
     EXPECT_FLOAT_EQ(out[0].position[2], 2.0f);  // no RMS, no lift
     buildPlaneQuads(out, model, cells, which, false, CameraPose{});

@@ -45,8 +45,8 @@ TEST(Overlay, BoxesSafeCellsInBlueAndLeavesUnsafeOnesAlone) {
     const Rgb8Image out = makeOverlay(f.scene, f.analysis, {.top_sites = 0});
     ASSERT_EQ(out.width, 30);
     // The box of safe cell (0, 0) runs along row 1 from column 1 to 8.
-    EXPECT_EQ(rgbAt(out, 1, 4), (std::array<int, 3>{0, 0, 255}));
-    EXPECT_EQ(rgbAt(out, 5, 1), (std::array<int, 3>{0, 0, 255}));
+    EXPECT_EQ(rgbAt(out, 1, 4), (std::array<int, 3>{0, 114, 178}));
+    EXPECT_EQ(rgbAt(out, 5, 1), (std::array<int, 3>{0, 114, 178}));
     // Inside the box the image is untouched.
     EXPECT_EQ(rgbAt(out, 5, 5), (std::array<int, 3>{128, 128, 128}));
     // Unsafe cell (0, 2): no box.
@@ -104,7 +104,8 @@ TEST(Overlay, PngAndPpmHoldTheDrawnPixels) {
     const cv::Mat back = cv::imread(png.string(), cv::IMREAD_COLOR);
     ASSERT_EQ(back.cols, 30);
     const cv::Vec3b bgr = back.at<cv::Vec3b>(1, 4);
-    EXPECT_EQ(bgr[0], 255);  // blue
+    EXPECT_EQ(bgr[0], 178);  // blue
+    EXPECT_EQ(bgr[1], 114);
     EXPECT_EQ(bgr[2], 0);
     EXPECT_THROW(writeFileAtomically(png, overlayPng(out, png.string()), false), InputError);
     EXPECT_NO_THROW(writeFileAtomically(png, overlayPng(out, png.string()), true));

@@ -110,7 +110,7 @@ void applyWheel(ViewState& view, double notches, const NavigationSteps& steps);
 // order, then the viewer's own keys and mouse.
 struct KeyBinding {
     const char* input;   // "F3", "Shift + right drag"
-    const char* effect;  // "Colour cells by verdict (safe green, unsafe red)"
+    const char* effect;  // "Colour cells by verdict (safe blue, unsafe vermilion)"
     bool from_table1;    // a row of the thesis's Table 1
 };
 std::span<const KeyBinding> keyBindings();

@@ -1,5 +1,5 @@
 #pragma once
-// The thesis's hit list: which cells are selected (drawn blue) and which was clicked last (its
+// The thesis's hit list: which cells are selected (drawn white) and which was clicked last (its
 // figures go in the title bar). Pure functions over ViewState.
 #include <optional>
 

@@ -14,12 +14,15 @@ struct Rgba {
 // (t = k / 255 is entry k exactly).
 Rgba viridis(double t);
 
-// Threshold mode (F3), as the thesis's green and red, with grey for cells it could not judge.
-inline constexpr Rgba kSafeColor{0.16f, 0.74f, 0.30f, 1.0f};
-inline constexpr Rgba kUnsafeColor{0.88f, 0.17f, 0.13f, 1.0f};
+// Threshold mode (F3): Okabe and Ito's blue and vermilion, which every common colour-vision
+// deficiency still tells apart (the thesis's green and red are one colour to a deuteranope), with a
+// neutral grey for cells it could not judge. Blue for safe, the warm colour for the warning.
+inline constexpr Rgba kSafeColor{0.0f / 255, 114.0f / 255, 178.0f / 255, 1.0f};
+inline constexpr Rgba kUnsafeColor{213.0f / 255, 94.0f / 255, 0.0f / 255, 1.0f};
 inline constexpr Rgba kUnknownColor{0.55f, 0.55f, 0.55f, 1.0f};
-// A selected cell, in every mode (the thesis's glColor3f(0, 0, 1), a little lighter to read).
-inline constexpr Rgba kSelectedColor{0.10f, 0.30f, 1.0f, 1.0f};
+// A selected cell, in every mode. White: the thesis's blue is now the safe colour, and white is
+// no verdict's, no pick's and no end of viridis, and far lighter than the grey of unknown.
+inline constexpr Rgba kSelectedColor{1.0f, 1.0f, 1.0f, 1.0f};
 // Top-picks mode: the best three sites in Okabe and Ito's yellow, sky blue and reddish purple
 // (told apart with every common colour-vision deficiency, and none of them a ground's colour, as
 // a silver would be on concrete); the rest dimmed.

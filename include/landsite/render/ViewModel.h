@@ -40,7 +40,7 @@ struct CellView {
     CellId id{0, 0};
     GridBinning::PixelBounds pixels{};
     Rgba fill;              // the colour mode's colour (what cellColor gives)
-    bool selected = false;  // drawn blue instead
+    bool selected = false;  // drawn in kSelectedColor instead
     bool has_plane = false;
     int pick_rank = 0;  // 1..3 when under a top pick's disc (every mode knows it)
 };

@@ -39,10 +39,12 @@ struct ViewState {
     float point_size = 2.0f;     // +/- keys
     CameraPose camera;           // the current pose
     CameraPose home;             // what key 0 returns to (fitted to the cloud on load)
-    std::set<CellId> selection;  // drawn blue
+    std::set<CellId> selection;  // drawn in kSelectedColor
     bool has_last_selected = false;
     CellId last_selected{0, 0};  // its figures go in the title bar
-    // How strongly the colour mode tints the image in the 2D view (0: the bare image, no grid).
+    // How strongly the colour mode tints the image in the 2D view (0: the bare image, no grid). From
+    // 0.45 up each cell shows its legend swatch's colour over the photo's texture, which fades out
+    // towards 1 (the flat swatch); below it the photo shows through (shaders/cell2d.frag).
     float tint_opacity = 0.45f;
     bool show_color_bar = true;  // the legend in the top-right corner
     // 3D: draw at most this many points of the cloud (an even subsample: every k-th point of each
