@@ -33,6 +33,7 @@ add_library(landsite_render STATIC
   ColorBarPass.cpp
   ColorMap.cpp
   PickTarget.cpp
+  PlanePatch.cpp
   PointPass.cpp
   QuadGeometry.cpp
   RankLabel.cpp

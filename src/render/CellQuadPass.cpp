@@ -35,10 +35,11 @@ void CellQuadPass::drawImage(const ViewModel& model, const ViewState& view, cons
 
 // Planes are pulled a hair towards the eye so that they cover the points they were fitted to
 // (Figure 39 overlays the planes on the cloud); points standing off a plane still show.
-void CellQuadPass::drawPlanes(const ViewModel& model, std::span<const CellResult> cells, std::span<const int> which,
-                              bool show_selection, const CameraPose& pose, const SceneBuffers& scene,
-                              const glm::mat4& mvp, PassOutput output) {
-    buildPlaneQuads(quads_, model, cells, which, show_selection, pose);
+void CellQuadPass::drawPlanes(const ViewModel& model, std::span<const CellResult> cells,
+                              std::span<const PlanePatch> patches, std::span<const int> which, bool show_selection,
+                              const CameraPose& pose, const SceneBuffers& scene, const glm::mat4& mvp,
+                              PassOutput output) {
+    buildPlaneQuads(quads_, model, cells, patches, which, show_selection, pose);
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(-1.0f, -1.0f);
     drawQuads(output == PassOutput::CellIds ? id_program_ : plane_program_, mvp, scene);

@@ -35,10 +35,11 @@ public:
     // The 2D view's image and tinted cells (buildImageQuads); `mvp` maps window pixels to clip space.
     void drawImage(const ViewModel& model, const ViewState& view, const ImagePlacement& image,
                    const SceneBuffers& scene, const glm::mat4& mvp, PassOutput output);
-    // The planes of the cells `which` (buildPlaneQuads), seen from `pose` through `mvp`.
-    void drawPlanes(const ViewModel& model, std::span<const CellResult> cells, std::span<const int> which,
-                    bool show_selection, const CameraPose& pose, const SceneBuffers& scene, const glm::mat4& mvp,
-                    PassOutput output);
+    // The planes of the cells `which` over their patches (buildPlaneQuads), seen from `pose`
+    // through `mvp`.
+    void drawPlanes(const ViewModel& model, std::span<const CellResult> cells, std::span<const PlanePatch> patches,
+                    std::span<const int> which, bool show_selection, const CameraPose& pose,
+                    const SceneBuffers& scene, const glm::mat4& mvp, PassOutput output);
 
 private:
     void drawQuads(const ShaderProgram& program, const glm::mat4& mvp, const SceneBuffers& scene);

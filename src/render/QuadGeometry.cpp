@@ -65,7 +65,8 @@ void buildImageQuads(std::vector<QuadVertex>& out, const ViewModel& model, const
 }
 
 void buildPlaneQuads(std::vector<QuadVertex>& out, const ViewModel& model, std::span<const CellResult> cells,
-                     std::span<const int> which, bool show_selection, const CameraPose& pose) {
+                     std::span<const PlanePatch> patches, std::span<const int> which, bool show_selection,
+                     const CameraPose& pose) {
     out.clear();
     const glm::mat4 to_world = glm::inverse(viewMatrix(pose));
     const glm::vec3 eye = glm::vec3(to_world * glm::vec4(0, 0, 0, 1));
@@ -73,18 +74,20 @@ void buildPlaneQuads(std::vector<QuadVertex>& out, const ViewModel& model, std::
     for (int k : which) {
         const CellView& cell = model.cells[static_cast<std::size_t>(k)];
         const CellResult& result = cells[static_cast<std::size_t>(k)];
-        if (!result.has_plane) continue;
-        std::array<glm::vec3, 4> corner = {toGlm(result.corners[0]), toGlm(result.corners[1]),
-                                           toGlm(result.corners[2]), toGlm(result.corners[3])};
+        if (!result.has_plane || static_cast<std::size_t>(k) >= patches.size()) continue;
+        glm::vec3 shift(0.0f);
         const glm::vec3 n = toGlm(result.normal);
         const float lift = static_cast<float>(planeLiftM(result));
         if (lift > 0.0f && glm::dot(n, n) > 0.5f) {
             const glm::vec3 to_eye = pose.perspective ? eye - toGlm(result.centroid) : backwards;
-            const glm::vec3 shift = (glm::dot(n, to_eye) >= 0.0f ? lift : -lift) * n;
-            for (glm::vec3& c : corner) c += shift;
+            shift = (glm::dot(n, to_eye) >= 0.0f ? lift : -lift) * n;
         }
         const Rgba color = show_selection && cell.selected ? kSelectedColor : cell.fill;
-        appendQuad(out, corner, {}, color, 1.0f, static_cast<std::uint32_t>(k + 1));
+        for (const PatchQuad& quad : patches[static_cast<std::size_t>(k)]) {
+            const std::array<glm::vec3, 4> corner = {toGlm(quad[0]) + shift, toGlm(quad[1]) + shift,
+                                                     toGlm(quad[2]) + shift, toGlm(quad[3]) + shift};
+            appendQuad(out, corner, {}, color, 1.0f, static_cast<std::uint32_t>(k + 1));
+        }
     }
 }
 

@@ -8,6 +8,7 @@
 
 #include <glm/glm.hpp>
 
+#include "PlanePatch.h"
 #include "ViewTransforms.h"
 #include "landsite/analysis/GridAnalysis.h"
 #include "landsite/render/ViewModel.h"
@@ -35,12 +36,14 @@ void appendQuad(std::vector<QuadVertex>& out, const std::array<glm::vec3, 4>& co
 void buildImageQuads(std::vector<QuadVertex>& out, const ViewModel& model, const ViewState& view,
                      const ImagePlacement& image);
 
-// Planes of the cells `which` (indices into model.cells and `cells`) in metres, into `out`
-// (cleared first); selected ones in kSelectedColor when `show_selection`. Each plane is drawn 3 RMS residuals
-// towards the eye of `pose`, so that it covers the noise of the points it was fitted to (Figure
-// 39 draws the planes over the cloud) instead of being speckled by them, while points that stand
-// off it (an obstacle the fit did not explain) still show through.
+// Planes of the cells `which` (indices into model.cells, `cells` and `patches`) in metres, into
+// `out` (cleared first), each over its patch (planePatches); selected ones in kSelectedColor when
+// `show_selection`. Each plane is drawn 3 RMS residuals towards the eye of `pose`, so that it
+// covers the noise of the points it was fitted to (Figure 39 draws the planes over the cloud)
+// instead of being speckled by them, while points that stand off it (an obstacle the fit did not
+// explain) still show through.
 void buildPlaneQuads(std::vector<QuadVertex>& out, const ViewModel& model, std::span<const CellResult> cells,
-                     std::span<const int> which, bool show_selection, const CameraPose& pose);
+                     std::span<const PlanePatch> patches, std::span<const int> which, bool show_selection,
+                     const CameraPose& pose);
 
 }  // namespace landsite

@@ -10,6 +10,7 @@
 #include "CellQuadPass.h"
 #include "ColorBarPass.h"
 #include "PickTarget.h"
+#include "PlanePatch.h"
 #include "PointPass.h"
 #include "RankLabelPass.h"
 #include "RingPass.h"
@@ -86,6 +87,10 @@ struct Renderer::Impl {
     // model, and of the ground map its geometry, states and cells (what the picks' discs cover);
     // not the binning nor the map's other layers.
     GridAnalysis analysis;
+    // The scene's point positions, indexed as scene.points, kept so that a new analysis of the same
+    // scene (setAnalysis) can find its planes' patches from its binning; and those patches.
+    std::vector<Eigen::Vector3f> positions;
+    std::vector<PlanePatch> patches;
 
     explicit Impl(const std::optional<std::filesystem::path>& shader_dir)
         : cells(shader_dir), points(shader_dir), window(shader_dir), rings(shader_dir) {}
@@ -104,7 +109,7 @@ struct Renderer::Impl {
             depthTestNearest();
             const glm::mat4 mvp = cameraMatrix(view.camera, width, height);
             points.drawCells(*scene, mvp, view.point_size, model.overlay_cells);
-            cells.drawPlanes(model, analysis.cells, model.overlay_cells, false, view.camera, *scene, mvp,
+            cells.drawPlanes(model, analysis.cells, patches, model.overlay_cells, false, view.camera, *scene, mvp,
                              PassOutput::Colours);
         }
         return rings.draw2D(model, image, width, height);
@@ -118,8 +123,8 @@ struct Renderer::Impl {
         const glm::mat4 mvp = cameraMatrix(view.camera, width, height);
         points.drawCloud(*scene, mvp, view.point_size, view.max_points, output);
         if (!model.plane_cells.empty())
-            cells.drawPlanes(model, analysis.cells, model.plane_cells, output == PassOutput::Colours, view.camera,
-                             *scene, mvp, output);
+            cells.drawPlanes(model, analysis.cells, patches, model.plane_cells, output == PassOutput::Colours,
+                             view.camera, *scene, mvp, output);
         return mvp;
     }
 
@@ -182,6 +187,10 @@ Renderer::~Renderer() = default;
 void Renderer::setScene(const Scene& scene, const GridAnalysis& analysis) {
     auto buffers = std::make_unique<SceneBuffers>(scene, analysis.rows(), analysis.cols());
     impl_->scene = std::move(buffers);
+    impl_->positions.resize(scene.points.size());
+    for (std::size_t k = 0; k < scene.points.size(); ++k)
+        impl_->positions[k] = Eigen::Vector3f(scene.points[k].x, scene.points[k].y, scene.points[k].z);
+    impl_->patches = planePatches(impl_->positions, analysis);
     keepForView(analysis, impl_->analysis);
 }
 
@@ -190,6 +199,7 @@ bool Renderer::hasScene() const { return impl_->scene != nullptr; }
 bool Renderer::setAnalysis(const GridAnalysis& analysis) {
     if (!impl_->scene || analysis.rows() != impl_->analysis.rows() || analysis.cols() != impl_->analysis.cols())
         return false;
+    impl_->patches = planePatches(impl_->positions, analysis);
     keepForView(analysis, impl_->analysis);
     return true;
 }

@@ -175,7 +175,8 @@ TEST_F(CellQuadPassTest, APlaneIsDrawnInItsColourWhereTheCameraSeesIt) {
     const std::vector<int> which = {0, 1};
     clear(160, 120, kBlack);
     const CameraPose pose;  // at the origin, looking along +z
-    pass.drawPlanes(twoCells(), cells, which, false, pose, buffers, cameraMatrix(pose, 160, 120),
+    const std::vector<PlanePatch> patches = {{cells[0].corners}, {cells[1].corners}};
+    pass.drawPlanes(twoCells(), cells, patches, which, false, pose, buffers, cameraMatrix(pose, 160, 120),
                     PassOutput::Colours);
     const test::Picture pic = readBack();
     EXPECT_TRUE(near(pic.at(80, 60), {255, 0, 0}, 1));

@@ -8,6 +8,7 @@ landsite_add_test(landsite_render_tests
     CellPicking_test.cpp
     ColorBarImage_test.cpp
     ColorMap_test.cpp
+    PlanePatch_test.cpp
     QuadGeometry_test.cpp
     RankLabel_test.cpp
     RingGeometry_test.cpp

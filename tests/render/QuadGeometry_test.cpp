@@ -116,12 +116,19 @@ std::vector<CellResult> planeAhead(double rms_m) {
     return cells;
 }
 
+// The cells' own corners as their patches.
+std::vector<PlanePatch> cornersOf(const std::vector<CellResult>& cells) {
+    std::vector<PlanePatch> patches;
+    for (const CellResult& c : cells) patches.push_back({c.corners});
+    return patches;
+}
+
 TEST(QuadGeometry, PlanesAreLiftedThreeRmsTowardsTheEye) {
     const ViewModel model = twoCells();
     const std::vector<CellResult> cells = planeAhead(0.01);
     const std::vector<int> which = {0, 1};
     std::vector<QuadVertex> out;
-    buildPlaneQuads(out, model, cells, which, true, CameraPose{});
+    buildPlaneQuads(out, model, cells, cornersOf(cells), which, true, CameraPose{});
     ASSERT_EQ(out.size(), 6u);  // cell 1 has no plane
     for (const QuadVertex& v : out) {
         EXPECT_NEAR(v.position[2], 2.0 - 0.03, 1e-6);
@@ -134,7 +141,7 @@ TEST(QuadGeometry, PlanesAreLiftedThreeRmsTowardsTheEye) {
     // Seen from behind (the normal flipped) it still moves towards the eye.
     std::vector<CellResult> flipped = planeAhead(0.01);
     flipped[0].normal = {0, 0, 1};
-    buildPlaneQuads(out, model, flipped, which, true, CameraPose{});
+    buildPlaneQuads(out, model, flipped, cornersOf(flipped), which, true, CameraPose{});
     EXPECT_NEAR(out[0].position[2], 2.0 - 0.03, 1e-6);
 }
 
@@ -144,14 +151,37 @@ TEST(QuadGeometry, PlanesOfSelectedCellsTakeTheSelectionColourOnlyWhenTheSelecti
     const std::vector<CellResult> cells = planeAhead(0.0);
     const std::vector<int> which = {0};
     std::vector<QuadVertex> out;
-    buildPlaneQuads(out, model, cells, which, true, CameraPose{});
+    buildPlaneQuads(out, model, cells, cornersOf(cells), which, true, CameraPose{});
     ASSERT_EQ(out.size(), 6u);
     EXPECT_FLOAT_EQ(out[0].color[1], kSelectedColor.g);
     EXPECT_FLOAT_EQ(out[0].color[2], kSelectedColor.b);
     EXPECT_FLOAT_EQ(out[0].position[2], 2.0f);  // no RMS, no lift
-    buildPlaneQuads(out, model, cells, which, false, CameraPose{});
+    buildPlaneQuads(out, model, cells, cornersOf(cells), which, false, CameraPose{});
     EXPECT_FLOAT_EQ(out[0].color[0], kRed.r);
     EXPECT_FLOAT_EQ(out[0].color[2], kRed.b);
+}
+
+TEST(QuadGeometry, APlaneIsDrawnOverItsPatchNotItsCellsCorners) {
+    const ViewModel model = twoCells();
+    const std::vector<CellResult> cells = planeAhead(0.0);
+    std::vector<PlanePatch> patches = cornersOf(cells);
+    // Two runs of points: two quads, both of the cell.
+    patches[0] = {{Eigen::Vector3d(0, 0, 2), Eigen::Vector3d(0.5, 0, 2), Eigen::Vector3d(0.5, 0.25, 2),
+                   Eigen::Vector3d(0, 0.25, 2)},
+                  {Eigen::Vector3d(0, 1, 2), Eigen::Vector3d(0.5, 1, 2), Eigen::Vector3d(0.5, 1.25, 2),
+                   Eigen::Vector3d(0, 1.25, 2)}};
+    const std::vector<int> which = {0};
+    std::vector<QuadVertex> out;
+    buildPlaneQuads(out, model, cells, patches, which, false, CameraPose{});
+    ASSERT_EQ(out.size(), 12u);
+    EXPECT_FLOAT_EQ(out[0].position[0], 0.0f);  // the order 0, 1, 2, 0, 2, 3 of appendQuad
+    EXPECT_FLOAT_EQ(out[2].position[0], 0.5f);
+    EXPECT_FLOAT_EQ(out[2].position[1], 0.25f);
+    EXPECT_FLOAT_EQ(out[5].position[0], 0.0f);
+    EXPECT_FLOAT_EQ(out[5].position[1], 0.25f);
+    EXPECT_FLOAT_EQ(out[6].position[1], 1.0f);
+    EXPECT_FLOAT_EQ(out[8].position[1], 1.25f);
+    EXPECT_EQ(out[11].id, 1u);
 }
 
 }  // namespace
