@@ -23,8 +23,9 @@ using PlanePatch = std::vector<PatchQuad>;
 // directions is smaller. A cell across a depth jump (a table's edge over the floor) has its points
 // in two runs along the rays with nothing between, and its plane, fitted through both, nearly
 // holds the rays: the rectangle of both would be a spike across the empty gap, metres long. So
-// the rectangle is cut where the points leave a gap along its length wider than the strip is
-// across, and each run (of 5 % of the points or more; the largest always) is drawn on its own.
+// the rectangle is cut where the points leave a gap along its length about as wide as the strip
+// is across (3/4 to 3/2 of it), and each run (of 5 % of the points or more; the largest always)
+// is drawn on its own.
 // The cell's corners when it has no plane or `points` is empty.
 PlanePatch planePatch(std::span<const Eigen::Vector3d> points, const CellResult& cell);
 
