@@ -36,6 +36,7 @@ add_library(landsite_render STATIC
   MarkGeometry.cpp
   MarkPass.cpp
   PickTarget.cpp
+  PlanePatch.cpp
   PointPass.cpp
   QuadGeometry.cpp
   RankLabel.cpp

@@ -18,6 +18,15 @@
 
 namespace landsite {
 
+// How shaders/cell2d.frag tints the image (its comment says why): from kFullTint (the default
+// ViewState::tint_opacity) up a cell shows its swatch's colour lit by the photo's shading, the
+// photo's luminance relative to its mip level kShadeLod (8 x 8 texel means, finer than any cell of
+// the usual grids) raised to kShadeContrast, which keeps the ground's texture readable while its
+// darkest and lightest texels stay near the swatch.
+inline constexpr float kFullTint = 0.45f;
+inline constexpr float kShadeContrast = 0.5f;
+inline constexpr float kShadeLod = 3.0f;
+
 class CellQuadPass {
 public:
     // Compiles shaders/cell.vert with cell2d.frag, plane.frag and id.frag.
@@ -26,10 +35,11 @@ public:
     // The 2D view's image and tinted cells (buildImageQuads); `mvp` maps window pixels to clip space.
     void drawImage(const ViewModel& model, const ViewState& view, const ImagePlacement& image,
                    const SceneBuffers& scene, const glm::mat4& mvp, PassOutput output);
-    // The planes of the cells `which` (buildPlaneQuads), seen from `pose` through `mvp`.
-    void drawPlanes(const ViewModel& model, std::span<const CellResult> cells, std::span<const int> which,
-                    bool show_selection, const CameraPose& pose, const SceneBuffers& scene, const glm::mat4& mvp,
-                    PassOutput output);
+    // The planes of the cells `which` over their patches (buildPlaneQuads), seen from `pose`
+    // through `mvp`.
+    void drawPlanes(const ViewModel& model, std::span<const CellResult> cells, std::span<const PlanePatch> patches,
+                    std::span<const int> which, bool show_selection, const CameraPose& pose,
+                    const SceneBuffers& scene, const glm::mat4& mvp, PassOutput output);
 
 private:
     void drawQuads(const ShaderProgram& program, const glm::mat4& mvp, const SceneBuffers& scene);

@@ -11,6 +11,7 @@
 #include "ColorBarPass.h"
 #include "MarkPass.h"
 #include "PickTarget.h"
+#include "PlanePatch.h"
 #include "PointPass.h"
 #include "RankLabelPass.h"
 #include "RingPass.h"
@@ -113,6 +114,10 @@ struct Renderer::Impl {
     // picks' discs cover); not the binning nor the maps' other layers.
     GridAnalysis analysis;
     DepthRange overlay_depth;  // the 2D overlay's near and far, from the scene's points
+    // The scene's point positions, indexed as scene.points, kept so that a new analysis of the same
+    // scene (setAnalysis) can find its planes' patches from its binning; and those patches.
+    std::vector<Eigen::Vector3f> positions;
+    std::vector<PlanePatch> patches;
 
     explicit Impl(const std::optional<std::filesystem::path>& shader_dir)
         : cells(shader_dir), points(shader_dir), window(shader_dir), rings(shader_dir), marks(shader_dir) {}
@@ -133,14 +138,14 @@ struct Renderer::Impl {
             depthTestNearest();
             const glm::mat4 mvp = pinholeMatrix(analysis.camera, image, width, height, overlay_depth);
             points.drawCells(*scene, mvp, view.point_size, model.overlay_cells);
-            cells.drawPlanes(model, analysis.cells, model.overlay_cells, false, kReferenceCamera, *scene, mvp,
-                             PassOutput::Colours);
+            cells.drawPlanes(model, analysis.cells, patches, model.overlay_cells, false, kReferenceCamera, *scene,
+                             mvp, PassOutput::Colours);
         }
         marks.draw2D(model, image, width, height);
         return rings.draw2D(model, image, width, height);
     }
 
-    // The 3D view's cloud and planes, in colour (the selected planes blue) or as cell ids, with
+    // The 3D view's cloud and planes, in colour (the selected planes white) or as cell ids, with
     // the depth test on. Returns the camera's matrix.
     glm::mat4 drawCloudAndPlanes(const ViewModel& model, const ViewState& view, int width, int height,
                                  PassOutput output) {
@@ -148,8 +153,8 @@ struct Renderer::Impl {
         const glm::mat4 mvp = cameraMatrix(view.camera, width, height);
         points.drawCloud(*scene, mvp, view.point_size, view.max_points, output);
         if (!model.plane_cells.empty())
-            cells.drawPlanes(model, analysis.cells, model.plane_cells, output == PassOutput::Colours, view.camera,
-                             *scene, mvp, output);
+            cells.drawPlanes(model, analysis.cells, patches, model.plane_cells, output == PassOutput::Colours,
+                             view.camera, *scene, mvp, output);
         return mvp;
     }
 
@@ -214,6 +219,10 @@ void Renderer::setScene(const Scene& scene, const GridAnalysis& analysis) {
     auto buffers = std::make_unique<SceneBuffers>(scene, analysis.rows(), analysis.cols());
     impl_->scene = std::move(buffers);
     impl_->overlay_depth = depthRangeOf(scene.points);
+    impl_->positions.resize(scene.points.size());
+    for (std::size_t k = 0; k < scene.points.size(); ++k)
+        impl_->positions[k] = Eigen::Vector3f(scene.points[k].x, scene.points[k].y, scene.points[k].z);
+    impl_->patches = planePatches(impl_->positions, analysis);
     keepForView(analysis, impl_->analysis);
 }
 
@@ -222,6 +231,7 @@ bool Renderer::hasScene() const { return impl_->scene != nullptr; }
 bool Renderer::setAnalysis(const GridAnalysis& analysis) {
     if (!impl_->scene || analysis.rows() != impl_->analysis.rows() || analysis.cols() != impl_->analysis.cols())
         return false;
+    impl_->patches = planePatches(impl_->positions, analysis);
     keepForView(analysis, impl_->analysis);
     return true;
 }

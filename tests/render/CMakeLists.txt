@@ -9,6 +9,7 @@ landsite_add_test(landsite_render_tests
     ColorBarImage_test.cpp
     ColorMap_test.cpp
     ImageView_test.cpp
+    PlanePatch_test.cpp
     QuadGeometry_test.cpp
     RankLabel_test.cpp
     MarkGeometry_test.cpp
