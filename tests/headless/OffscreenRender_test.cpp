@@ -737,13 +737,14 @@ TEST_F(OffscreenRender, AZoomedTwoDViewShowsACellLargerAndPicksWhereItIsDrawn) {
     view.show_color_bar = false;
     view.overlay3d = false;
     view.selection = {{2, 3}};
-    const Rgb8 blue = blend({128, 128, 128}, kSelectedColor, 0.6f);
-    // The cell's blue inside its one-pixel outline (shaders/cell2d.frag): 18 x 18 at zoom 1.
-    const ColourRegion fitted = regionOf(render(view), kW, kH, blue);
+    // Over the uniform grey image a selected cell is its swatch (shaders/cell2d.frag).
+    const Rgb8 selected = toRgb8(kSelectedColor);
+    // The cell's colour inside its one-pixel outline: 18 x 18 at zoom 1.
+    const ColourRegion fitted = regionOf(render(view), kW, kH, selected);
     EXPECT_EQ(fitted.count, 18 * 18);
     // Three notches about the cell's centre (70, 50): zoom 1.25^3 = 1.95, the cell 39 pixels wide.
     view.image = zoomImageAbout(ImageView{}, renderer_->imageRect(kW, kH), 1.953125f, 70.0f, 50.0f);
-    const ColourRegion zoomed = regionOf(render(view), kW, kH, blue);
+    const ColourRegion zoomed = regionOf(render(view), kW, kH, selected);
     const PixelBox box = cellBox(renderer_->imageRect(kW, kH, view.image), 2, 3);
     const double inner = 20 * 1.953125 - 2;  // less the outline either side
     EXPECT_NEAR(zoomed.count, inner * inner, 2 * inner);
