@@ -179,7 +179,10 @@ void ViewerWindow::drawFrame() {
     Layout l = layout();
     session_.setAspect(static_cast<float>(l.view_px_w) / l.view_px_h);
     const ViewerSession::Changes changes = session_.poll();
-    if (changes.analysis && session_.scene() && session_.analysis())
+    // A new analysis of the scene on show (a slider moved) keeps the uploaded image and points
+    // when the grid is the same; a new scene or grid uploads everything.
+    if (changes.analysis && session_.scene() && session_.analysis() &&
+        (changes.scene || !renderer_->setAnalysis(*session_.analysis())))
         renderer_->setScene(*session_.scene(), *session_.analysis());
     if (changes.scene) panel_.editing = session_.options();
     applyHeldKeys(std::min(since_last, 0.1));

@@ -119,6 +119,21 @@ struct Renderer::Impl {
     std::vector<Eigen::Vector3f> positions;
     std::vector<PlanePatch> patches;
 
+    // The view model of the last frame, rebuilt only when the analysis or what it reads of the
+    // view changes (a drag or a zoom does not): a map layer's squares are thousands.
+    ViewModel model;
+    ViewState model_view;
+    bool model_valid = false;
+
+    const ViewModel& viewModel(const ViewState& view) {
+        if (!model_valid || !sameViewModel(view, model_view)) {
+            model = buildViewModel(analysis, view);
+            model_view = view;
+            model_valid = true;
+        }
+        return model;
+    }
+
     explicit Impl(const std::optional<std::filesystem::path>& shader_dir)
         : cells(shader_dir), points(shader_dir), window(shader_dir), rings(shader_dir), marks(shader_dir) {}
 
@@ -171,7 +186,7 @@ struct Renderer::Impl {
         glClearDepth(1.0);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         if (!scene || width <= 0 || height <= 0) return;
-        const ViewModel model = buildViewModel(analysis, view);
+        const ViewModel& model = viewModel(view);
         const bool flat = view.mode == ViewMode::View2D;
         const std::vector<std::vector<WindowPoint>> ring_windows =
             flat ? draw2D(model, view, width, height) : draw3D(model, view, width, height);
@@ -204,7 +219,7 @@ struct Renderer::Impl {
         const int radius = view.mode == ViewMode::View3D ? kPickRadius3D : 0;
         const PickWindow around = pickWindowAround(x, y, radius, width, height);
         pick_target.bind(width, height, around);
-        drawCellIds(buildViewModel(analysis, view), view, width, height);
+        drawCellIds(viewModel(view), view, width, height);
         return cellOfPickId(nearestPickId(pick_target.read(around), around), analysis.cells.size(), analysis.cols());
     }
 };
@@ -224,6 +239,7 @@ void Renderer::setScene(const Scene& scene, const GridAnalysis& analysis) {
         impl_->positions[k] = Eigen::Vector3f(scene.points[k].x, scene.points[k].y, scene.points[k].z);
     impl_->patches = planePatches(impl_->positions, analysis);
     keepForView(analysis, impl_->analysis);
+    impl_->model_valid = false;
 }
 
 bool Renderer::hasScene() const { return impl_->scene != nullptr; }
@@ -233,6 +249,7 @@ bool Renderer::setAnalysis(const GridAnalysis& analysis) {
         return false;
     impl_->patches = planePatches(impl_->positions, analysis);
     keepForView(analysis, impl_->analysis);
+    impl_->model_valid = false;
     return true;
 }
 

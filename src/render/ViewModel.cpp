@@ -369,6 +369,11 @@ ColorBar colorBarFor(ColorMode mode, const AnalysisOptions& options) {
 
 }  // namespace
 
+bool sameViewModel(const ViewState& a, const ViewState& b) {
+    return a.mode == b.mode && a.color == b.color && a.overlay3d == b.overlay3d && a.show_planes == b.show_planes &&
+           a.selection == b.selection;
+}
+
 ViewModel buildViewModel(const GridAnalysis& analysis, const ViewState& view) {
     ViewModel model;
     model.rows = analysis.rows();

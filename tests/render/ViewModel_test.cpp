@@ -511,6 +511,27 @@ TEST(ViewModel, TopPicksHighlightTheCellsUnderTheDiscsTheBetterPickWinning) {
     EXPECT_EQ(ranks[5], 0);  // unsafe ground is never highlighted
 }
 
+// The renderer keeps its view model across frames while these say it would come out the same.
+TEST(ViewModel, OnlyWhatTheModelReadsOfTheViewAsksForANewOne) {
+    const ViewState start;
+    ViewState moved = start;
+    moved.camera.yaw = 30;
+    moved.image.zoom = 4;
+    moved.point_size = 7;
+    moved.tint_opacity = 0.2f;
+    EXPECT_TRUE(sameViewModel(start, moved)) << "a drag, a zoom, the point size: the same cells and colours";
+    const auto differs = [&](auto change) {
+        ViewState other = start;
+        change(other);
+        return !sameViewModel(start, other);
+    };
+    EXPECT_TRUE(differs([](ViewState& v) { v.mode = ViewMode::View3D; }));
+    EXPECT_TRUE(differs([](ViewState& v) { v.color = ColorMode::Elevation; }));
+    EXPECT_TRUE(differs([](ViewState& v) { v.overlay3d = false; }));
+    EXPECT_TRUE(differs([](ViewState& v) { v.show_planes = false; }));
+    EXPECT_TRUE(differs([](ViewState& v) { v.selection = {{1, 2}}; }));
+}
+
 TEST(ViewModel, SelectionDrivesOverlayIn2DAndPlanesIn3D) {
     const GridAnalysis a = handMadeAnalysis();
     ViewState view;

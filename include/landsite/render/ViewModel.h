@@ -153,4 +153,9 @@ std::vector<GroundMark> mapLayerMarks(const GridAnalysis& analysis, ColorMode mo
 
 ViewModel buildViewModel(const GridAnalysis& analysis, const ViewState& view);
 
+// Whether two view states give the same view model of one analysis: they agree on everything
+// buildViewModel reads (the mode, the colour mode, the overlay and planes switches, the
+// selection), whatever the camera, zoom or point size. The renderer rebuilds its model only when not.
+bool sameViewModel(const ViewState& a, const ViewState& b);
+
 }  // namespace landsite
