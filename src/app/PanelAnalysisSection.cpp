@@ -9,6 +9,11 @@ namespace landsite::app {
 
 namespace {
 
+void recordItemRect(PanelState& panel, const char* name) {
+    const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+    panel.item_rects[name] = {lo.x, lo.y, hi.x, hi.y};
+}
+
 void drawVerdictCounts(const GridAnalysis& analysis) {
     const int safe = analysis.count(Verdict::Safe);
     const int unsafe = analysis.count(Verdict::Unsafe);
@@ -103,10 +108,12 @@ void drawAnalysisSection(ViewerSession& session, PanelState& panel) {
     changed |= ImGui::SliderScalar("##radius", ImGuiDataType_Double, &o.vehicle_radius_m, &kVehicleRadiusSpan.lo,
                                    &kVehicleRadiusSpan.hi, "%.2f m",
                                    ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
+    recordItemRect(panel, "vehicle_radius");
     helpMarker("A landing site is a disc of this radius on clear, level ground (--vehicle-radius).");
     rowLabel("Margin");
     changed |= ImGui::SliderScalar("##margin", ImGuiDataType_Double, &o.margin_m, &kMarginSpan.lo, &kMarginSpan.hi,
                                    "%.2f m", ImGuiSliderFlags_AlwaysClamp);
+    recordItemRect(panel, "margin");
     helpMarker("No obstruction may stand within the radius plus this margin of a site's centre (--margin).");
     rowLabel("Max obstacle");
     changed |= ImGui::SliderScalar("##obstacle", ImGuiDataType_Double, &o.max_obstacle_m, &kMaxObstacleSpan.lo,

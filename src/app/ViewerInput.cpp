@@ -92,10 +92,11 @@ void modifiersFromKeys(ImGuiIO& io) {
 }  // namespace
 
 void ViewerWindow::latchTappedKeys() {
-    if (tapped_keys_.empty()) return;
     ImGuiIO& io = ImGui::GetIO();
+    if (tapped_keys_.empty() && !modifiers_stale_) return;
     for (const int key : tapped_keys_) io.KeysDown[key] = true;
     modifiersFromKeys(io);
+    modifiers_stale_ = false;
 }
 
 void ViewerWindow::releaseTappedKeys() {
@@ -103,7 +104,10 @@ void ViewerWindow::releaseTappedKeys() {
     ImGuiIO& io = ImGui::GetIO();
     if (tapped_keys_.empty()) return;
     for (const int key : tapped_keys_) io.KeysDown[key] = glfwGetKey(window_.get(), key) == GLFW_PRESS;
-    modifiersFromKeys(io);
+    // The modifiers follow before the next NewFrame, not now: within a frame ImGui holds them
+    // equal to the KeyMods it took at NewFrame (a Ctrl tapped with a click on a slider, changed
+    // here, tripped its assertion and ended the viewer).
+    modifiers_stale_ = true;
     tapped_keys_.clear();
 }
 

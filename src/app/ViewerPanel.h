@@ -3,8 +3,10 @@
 // timings, keys), the help overlay (H), the progress and message lines over the view. Drawn
 // between ImGui::NewFrame and ImGui::Render; it changes the session directly and hands back what
 // only the window can do.
+#include <array>
 #include <chrono>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -29,6 +31,9 @@ struct PanelState {
     float width = 360.0f;               // screen coordinates; the view takes the rest
     bool visible = true;                // Tab
     std::string point_budget_reason;    // why the 3D view starts with a point budget ("software GL (llvmpipe)")
+    // Where the vehicle's sliders were drawn in the last frame (window coordinates x0, y0, x1,
+    // y1): --report-state gives them, so that a test driving the real window can find them.
+    std::map<std::string, std::array<float, 4>> item_rects;
 };
 
 struct FrameStats {

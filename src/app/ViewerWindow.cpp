@@ -281,7 +281,8 @@ void ViewerWindow::writeReport() const {
                               {"unsafe", a->count(Verdict::Unsafe)},
                               {"unknown", a->count(Verdict::Unknown)},
                               {"sites", a->sites.size()},
-                              {"max_slope_deg", a->options.max_slope_deg}};
+                              {"max_slope_deg", a->options.max_slope_deg},
+                              {"vehicle_radius_m", a->options.vehicle_radius_m}};
         const ViewState& v = session_.view();
         if (v.has_last_selected && v.last_selected.first < a->rows() && v.last_selected.second < a->cols())
             report["last_selected_summary"] = describeCell(a->cell(v.last_selected.first, v.last_selected.second));
@@ -291,6 +292,9 @@ void ViewerWindow::writeReport() const {
     report["window"] = {{"width", l.window_w}, {"height", l.window_h}};
     report["view_rect"] = {{"x", l.view_x}, {"y", 0}, {"width", l.view_w}, {"height", l.window_h}};
     report["panel_visible"] = panel_.visible;
+    nlohmann::json items = nlohmann::json::object();
+    for (const auto& [name, r] : panel_.item_rects) items[name] = {{"x0", r[0]}, {"y0", r[1]}, {"x1", r[2]}, {"y1", r[3]}};
+    report["panel_items"] = items;
     report["max_points"] = session_.view().max_points;
     report["capture_source"] = session_.hasCaptureSource();
     report["captured_frames"] = session_.capturedFrames();

@@ -114,6 +114,7 @@ private:
     // quick tap (down and up between two frames: Return in the path field) would never reach it;
     // each is shown to it as down for one frame (latchTappedKeys).
     std::vector<int> tapped_keys_;
+    bool modifiers_stale_ = false;  // a tapped key went back up: Ctrl, Shift... follow at the next frame
     std::vector<std::string> screenshots_;
     std::vector<std::string> saved_;
     std::string title_;

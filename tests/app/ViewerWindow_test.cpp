@@ -267,6 +267,49 @@ sleep 0.1; xdotool mouseup 1; sleep 0.2
     EXPECT_TRUE(view["selection"].empty()) << view["selection"];
 }
 
+// Issue 10: the panel's vehicle radius changes the sites. An obstacle field where the default
+// 0.5 m vehicle has no site but a 0.25 m one has: a first run finds the slider (--report-state's
+// panel_items), a second Ctrl+clicks it, types 0.25 and Enter, and the analysis follows.
+TEST_F(ViewerWindowTest, ThePanelsVehicleRadiusChangesTheSites) {
+    if (!onPath("xvfb-run") || !onPath("xdotool") || !onPath("Xvfb"))
+        LANDSITE_SKIP_OR_FAIL("xvfb-run, Xvfb or xdotool is not installed: the real-window test cannot run");
+    ASSERT_TRUE(std::filesystem::exists(kLandsite)) << kLandsite;
+    scene = folder / "field.ppm";
+    ASSERT_EQ(run(quoted(kLandsite) + " synth --scene obstacles --height 2.44 --seed 2 --out " + quoted(scene) +
+                  " > /dev/null 2>&1"),
+              0);
+    const char* const kOpenTheField = R"SH("$LANDSITE" view "$SCENE" --size 1000x900 --output-dir "$OUT" --report-state "$STATE" &
+pid=$!
+wid=$(timeout 60 xdotool search --sync --name 'field\.ppm$' | head -n 1)
+[ -n "$wid" ] || { echo "the window never showed the field" >&2; kill $pid; exit 3; }
+xdotool windowfocus "$wid"; sleep 1.5
+)SH";
+    const auto before = folder / "before.json";
+    const auto look = folder / "look.sh";
+    std::ofstream(look) << "set -u\n" << kOpenTheField << kQuitAndWait;
+    ASSERT_EQ(runDriveScript(look, before), 0) << readText(folder / "log.txt");
+    const nlohmann::json first = nlohmann::json::parse(readText(before));
+    ASSERT_EQ(first["analysis"]["sites"], 0) << "the default vehicle has no site here";
+    const nlohmann::json& slider = first["panel_items"]["vehicle_radius"];
+    ASSERT_TRUE(slider.is_object()) << first["panel_items"];
+    const int x = static_cast<int>(0.5 * (slider["x0"].get<double>() + slider["x1"].get<double>()));
+    const int y = static_cast<int>(0.5 * (slider["y0"].get<double>() + slider["y1"].get<double>()));
+
+    const auto after = folder / "after.json";
+    const auto drive = folder / "radius.sh";
+    std::ofstream(drive) << "set -u\n" << kOpenTheField << "xdotool mousemove --window \"$wid\" " << x << " " << y
+                         << R"SH(; sleep 0.3
+xdotool keydown ctrl; sleep 0.1; xdotool click 1; sleep 0.1; xdotool keyup ctrl; sleep 0.3
+xdotool key ctrl+a; sleep 0.1
+xdotool type --delay 80 0.25; sleep 0.1
+xdotool key Return; sleep 3
+)SH" << kQuitAndWait;
+    ASSERT_EQ(runDriveScript(drive, after), 0) << readText(folder / "log.txt");
+    const nlohmann::json second = nlohmann::json::parse(readText(after));
+    EXPECT_DOUBLE_EQ(second["analysis"]["vehicle_radius_m"].get<double>(), 0.25) << readText(folder / "log.txt");
+    EXPECT_GT(second["analysis"]["sites"].get<int>(), 0);
+}
+
 // Files dropped on an empty window: the first opens (its name in the title), and the window says
 // the others were left.
 TEST_F(ViewerWindowTest, AFileDroppedOnTheWindowOpens) {
