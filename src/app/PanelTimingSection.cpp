@@ -12,7 +12,12 @@ std::vector<std::string> timingLines(const ViewerSession& session, const FrameSt
         lines.push_back(printfText("%zu points, %d x %d image", scene->points.size(), scene->width(), scene->height()));
     lines.push_back(printfText("Read       %8.1f ms", session.loadMs()));
     lines.push_back(printfText("Analysis   %8.1f ms", session.analysisMs()));
-    lines.push_back(printfText("Frame      %8.2f ms  (%.0f fps)", stats.frame_ms, stats.fps));
+    // Two figures, each saying what it is: the CPU's work on a frame (input, panel, the draw
+    // calls, before the swap), and the time from one frame to the next, which the frame rate is
+    // the inverse of (it adds the swap, the driver's queue and any wait for the display).
+    lines.push_back(printfText("Frame work %8.2f ms  (CPU)", stats.frame_ms));
+    lines.push_back(stats.fps > 0 ? printfText("Frame      %8.2f ms  (%.0f fps)", 1000.0 / stats.fps, stats.fps)
+                                  : std::string("Frame           -     (no frame yet)"));
     if (session.capturedFrames() == 0) return lines;
     const CaptureTimes& t = session.captureTimes();
     lines.push_back(printfText("Last captured frame%s", session.live() ? "  (live)" : ""));

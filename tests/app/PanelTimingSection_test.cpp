@@ -15,9 +15,11 @@ TEST(PanelTimingSection, WithNothingOpenItShowsReadAnalysisAndFrame) {
     const std::vector<std::string> expected = {
         "Read            0.0 ms",
         "Analysis        0.0 ms",
-        "Frame         16.67 ms  (60 fps)",
+        "Frame work    12.50 ms  (CPU)",
+        "Frame         20.00 ms  (50 fps)",
     };
-    EXPECT_EQ(timingLines(session, FrameStats{16.666, 59.9}), expected);
+    // The work and the interval are apart (the swap, a wait for the display); ms and fps agree.
+    EXPECT_EQ(timingLines(session, FrameStats{12.5, 50.0}), expected);
 }
 
 TEST(PanelTimingSection, AnOpenSceneAddsItsSizeFirst) {
@@ -34,10 +36,11 @@ TEST(PanelTimingSection, AnOpenSceneAddsItsSizeFirst) {
     }
     ASSERT_NE(session.scene(), nullptr);
     const std::vector<std::string> lines = timingLines(session, FrameStats{});
-    ASSERT_EQ(lines.size(), 4u);
+    ASSERT_EQ(lines.size(), 5u);
     EXPECT_EQ(lines[0], std::to_string(session.scene()->points.size()) + " points, 200 x 150 image");
     EXPECT_EQ(lines[1].rfind("Read ", 0), 0u);
-    EXPECT_EQ(lines[3], "Frame          0.00 ms  (0 fps)");
+    EXPECT_EQ(lines[3], "Frame work     0.00 ms  (CPU)");
+    EXPECT_EQ(lines[4], "Frame           -     (no frame yet)");
     EXPECT_EQ(session.capturedFrames(), 0) << "no captured frame, so no capture lines";
 }
 
