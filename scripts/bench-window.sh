@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# The viewer's frame in a real window (Xvfb) against the offscreen frame of the same view
+# (`landsite render --bench`), measured one after the other in one run (issue 10, item 8; the
+# figures in docs/performance.md, "The window against offscreen"). Needs a build (build/landsite),
+# xvfb-run and xdotool.
+#   bash scripts/bench-window.sh [FRAMES]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+frames=${1:-40}
+landsite=$PWD/build/landsite
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+"$landsite" synth --scene pallet --out "$work/pallet.ppm" > /dev/null
+# The window is 1000 x 700 with the 360-wide panel: the view is 640 x 700. On a software GL the
+# viewer draws at most 150,000 points in 3D; the offscreen frame is given the same budget.
+budget=150000
+for view in 2 3; do
+  state="$work/state-$view.json"
+  cat > "$work/drive.sh" <<SH
+"$landsite" view "$work/pallet.ppm" --size 1000x700 --no-vsync --max-points $budget --report-state "$state" --exit-after-frames $frames &
+pid=\$!
+wid=\$(timeout 60 xdotool search --sync --name 'pallet\\.ppm\$' | head -n 1)
+xdotool windowfocus "\$wid"; sleep 0.3; xdotool key $view
+wait \$pid
+SH
+  timeout 300 xvfb-run -a -s '-screen 0 1280x1024x24' sh "$work/drive.sh"
+  window=$(sed -n 's/^ *"fps": \([0-9.eE+-]*\).*/\1/p' "$state" | head -n 1)
+  work_ms=$(sed -n 's/^ *"frame_ms": \([0-9.eE+-]*\).*/\1/p' "$state" | head -n 1)
+  offscreen=$("$landsite" render "$work/pallet.ppm" --view ${view}d --size 640x700 --max-points $budget \
+      --bench 10 -o "$work/frame-$view.png" | sed -n 's/.*mean \([0-9.]*\) ms.*/\1/p')
+  awk -v v="${view}D" -v fps="$window" -v work="$work_ms" -v off="$offscreen" 'BEGIN {
+    frame = 1000 / fps
+    printf "%s: window %.1f ms a frame (%.1f fps; CPU work %.1f ms), offscreen %.1f ms: %.2f times\n",
+           v, frame, fps, work, off, frame / off }'
+done
