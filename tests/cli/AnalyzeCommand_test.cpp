@@ -191,8 +191,9 @@ TEST_F(AnalyzeCommand, ParallelWritersIntoOneFolderEachKeepTheirFiles) {
         data_sets += name.size() > 4 && name.substr(name.size() - 4) == ".ppm";
         truths += name.find(".truth.json") != std::string::npos;
         labels += name.find(".labels.pgm") != std::string::npos;
-        if (name.size() > 4 && name.substr(name.size() - 4) == ".ppm")
+        if (name.size() > 4 && name.substr(name.size() - 4) == ".ppm") {
             EXPECT_NO_THROW((void)landsite::readDataSet(entry.path())) << name;
+        }
     }
     EXPECT_EQ(data_sets, 8);
     EXPECT_EQ(truths, 8);
