@@ -72,6 +72,7 @@ const char* toString(ViewAction action) {
         case ViewAction::PointSizeUp: return "point_size_up";
         case ViewAction::PointSizeDown: return "point_size_down";
         case ViewAction::ToggleHelp: return "toggle_help";
+        case ViewAction::ToggleColorBar: return "toggle_color_bar";
         case ViewAction::Screenshot: return "screenshot";
         case ViewAction::Open: return "open";
         case ViewAction::Save: return "save";
@@ -117,6 +118,7 @@ ViewAction actionForKey(int key, int mods) {
         case GLFW_KEY_EQUAL: case GLFW_KEY_KP_ADD: return ViewAction::PointSizeUp;
         case GLFW_KEY_MINUS: case GLFW_KEY_KP_SUBTRACT: return ViewAction::PointSizeDown;
         case GLFW_KEY_H: return ViewAction::ToggleHelp;
+        case GLFW_KEY_G: return ViewAction::ToggleColorBar;
         case GLFW_KEY_F12: case GLFW_KEY_K: return ViewAction::Screenshot;
         case GLFW_KEY_I: return ViewAction::Open;
         case GLFW_KEY_O: return ViewAction::Save;
@@ -185,6 +187,7 @@ AppCommand applyAction(ViewState& view, ViewAction action, const NavigationSteps
             view.point_size = std::max(kMinPointSize, view.point_size - 1.0f);
             break;
         case ViewAction::ToggleHelp: view.show_help = !view.show_help; break;
+        case ViewAction::ToggleColorBar: view.show_color_bar = !view.show_color_bar; break;
         case ViewAction::Screenshot: return AppCommand::Screenshot;
         case ViewAction::Open: return AppCommand::Open;
         case ViewAction::Save: return AppCommand::Save;
@@ -261,6 +264,7 @@ std::span<const KeyBinding> keyBindings() {
         {"P", "Perspective / orthographic projection", false},
         {"+ / -", "Larger / smaller points", false},
         {"H", "Show / hide this help", false},
+        {"G", "Show / hide the colour bar (the legend), to see the corner of the view it covers", false},
         {"F12 or K", "Screenshot as landsite-<time>.png (never overwrites)", false},
         {"Tab", "Hide / show the side panel", false},
         {"Drop a file", "Open it", false},

@@ -214,6 +214,15 @@ TEST(InputMap, HTogglesTheHelp) {
     EXPECT_FALSE(press(GLFW_KEY_H, once).view.show_help);
 }
 
+// Issue 10: the legend covers a corner of the view; G takes it away and brings it back.
+TEST(InputMap, GTogglesTheColourBar) {
+    ASSERT_TRUE(startView().show_color_bar);
+    const ViewState once = press(GLFW_KEY_G).view;
+    EXPECT_FALSE(once.show_color_bar);
+    EXPECT_TRUE(press(GLFW_KEY_G, once).view.show_color_bar);
+    EXPECT_STREQ(toString(ViewAction::ToggleColorBar), "toggle_color_bar");
+}
+
 TEST(InputMap, KeysForTheWindowComeBackAsCommands) {
     EXPECT_EQ(press(GLFW_KEY_F12).command, AppCommand::Screenshot);
     EXPECT_EQ(press(GLFW_KEY_K).command, AppCommand::Screenshot);

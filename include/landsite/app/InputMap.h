@@ -49,6 +49,7 @@ enum class ViewAction {
     PointSizeUp,     // + (= or keypad +)
     PointSizeDown,   // - (or keypad -)
     ToggleHelp,      // H
+    ToggleColorBar,  // G: the legend over the view
     Screenshot,      // F12 or K
     Open,            // I
     Save,            // O
