@@ -236,6 +236,25 @@ bool startsWithXmlSignature(const std::string& text) {
 // OpenCV 4.6's XML parser dereferences a null pointer when the text ends inside a tag
 // (`<P1 type_id=`), and it reads only up to a NUL byte, which can end the text there: such text is
 // refused before OpenCV sees it. A calibration is text, and a whole XML one ends with its closing tag.
+// Whether a YAML text has a line indented less than its first key. OpenCV 4.6's YAML parser loops
+// for ever on some such texts (" a: d\nb: -\nR", found by the calibration fuzzer), and no file
+// it writes has one: its top-level keys start in the first column.
+bool indentedLessThanItsFirstKey(const std::string& text) {
+    std::istringstream lines(text);
+    std::string line;
+    std::optional<std::size_t> first;
+    while (std::getline(lines, line)) {
+        const std::size_t indent = line.find_first_not_of(" \t\r");
+        if (indent == std::string::npos || line[indent] == '#') continue;  // blank, or a comment
+        if (!first && (line.compare(indent, 1, "%") == 0 || line.compare(indent, 3, "---") == 0)) continue;
+        if (!first)
+            first = indent;
+        else if (indent < *first)
+            return true;
+    }
+    return false;
+}
+
 void refuseWhatFileStorageCrashesOn(const std::string& text, const std::string& name) {
     if (text.find('\0') != std::string::npos) fail(name, "holds a NUL byte: not a calibration file");
     const std::string_view closing = "</opencv_storage>";
@@ -243,6 +262,10 @@ void refuseWhatFileStorageCrashesOn(const std::string& text, const std::string& 
     if (startsWithXmlSignature(text) &&
         (end.size() < closing.size() || end.compare(end.size() - closing.size(), closing.size(), closing) != 0))
         fail(name, "is cut short: an OpenCV XML file ends with </opencv_storage>");
+    // What is neither XML nor JSON OpenCV reads as YAML.
+    const bool yaml = !end.empty() && end.front() != '<' && end.front() != '{';
+    if (yaml && indentedLessThanItsFirstKey(text))
+        fail(name, "is not a well-formed calibration YAML file: a line is indented less than its first key");
 }
 
 StereoCalibration parseFileStorage(const std::string& text, const std::string& name) {

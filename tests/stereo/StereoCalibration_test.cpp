@@ -208,6 +208,23 @@ TEST(StereoCalibration, WhatOpenCvsParserThrowsOrCrashesOnIsAnInputError) {
     EXPECT_NEAR(parseStereoCalibration(whole, "c.xml").geometry().baseline, 0.12, 1e-12);
 }
 
+// OpenCV 4.6's YAML parser loops for ever on a key indented less than the first one when a '-'
+// follows (the fuzzer's input, reduced): refused before OpenCV sees it, with or without the header.
+TEST(StereoCalibration, YamlIndentedLessThanItsFirstKeyIsRefusedBeforeOpenCvLoopsOnIt) {
+    const std::string message = "c.txt: is not a well-formed calibration YAML file: a line is indented less than its first key";
+    EXPECT_EQ(parseMessage("%YAML:1.0\n dt: d\n2: -\nR"), message);
+    EXPECT_EQ(parseMessage("%YAML:1.0\n---\n  a: d\n b: - 1\nR"), message);
+    EXPECT_EQ(parseMessage(" a: d\nb: -\nR"), message);
+    // Comments and blank lines do not count, nor the header; a matrix's lines are indented more.
+    const std::string yaml = "%YAML:1.0\n---\n# a comment\n\n"
+                             "P1: !!opencv-matrix\n   rows: 3\n   cols: 4\n   dt: d\n"
+                             "   data: [ 500, 0, 320, 0, 0, 500, 240, 0,\n      0, 0, 1, 0 ]\n"
+                             "  # an indented comment\n"
+                             "P2: !!opencv-matrix\n   rows: 3\n   cols: 4\n   dt: d\n"
+                             "   data: [ 500, 0, 320, -60, 0, 500, 240, 0, 0, 0, 1, 0 ]\n";
+    EXPECT_NEAR(parseStereoCalibration(yaml, "c.yml").geometry().baseline, 0.12, 1e-12);
+}
+
 TEST(StereoCalibration, NumbersThatAreNotFiniteAreRefused) {
     const std::string p1 = "P1: !!opencv-matrix\n   rows: 3\n   cols: 4\n   dt: d\n   data: [ 500, 0, 320, 0, 0, 500, 240, 0, 0, 0, 1, 0 ]\n";
     // The third row, which the geometry does not read, let .inf through.
