@@ -137,15 +137,15 @@ struct Renderer::Impl {
     explicit Impl(const std::optional<std::filesystem::path>& shader_dir)
         : cells(shader_dir), points(shader_dir), window(shader_dir), rings(shader_dir), marks(shader_dir) {}
 
-    ImagePlacement imagePlacement(const ViewState& view, int width, int height) const {
-        return placeImage(scene->imageWidth(), scene->imageHeight(), width, height, view.image);
+    ImagePlacement imagePlacement(const ImageView& view, int width, int height) const {
+        return placeImage(scene->imageWidth(), scene->imageHeight(), width, height, view);
     }
 
     // The 2D view: the tinted image, the selected cells' points and planes over it (Figure 33),
     // the rings. Returns the rings in window pixels.
     std::vector<std::vector<WindowPoint>> draw2D(const ViewModel& model, const ViewState& view, int width, int height) {
         glDisable(GL_DEPTH_TEST);
-        const ImagePlacement image = imagePlacement(view, width, height);
+        const ImagePlacement image = imagePlacement(view.image, width, height);
         cells.drawImage(model, view, image, *scene, windowProjection(width, height), PassOutput::Colours);
         // Seen through the reference camera itself, so each point lands on the pixel it came from;
         // without a camera model there is nowhere true to put them, and nothing is drawn.
@@ -192,7 +192,7 @@ struct Renderer::Impl {
             flat ? draw2D(model, view, width, height) : draw3D(model, view, width, height);
         rank_labels.draw(model, ring_windows, width, height, window);
         if (view.show_color_bar) {
-            const ImagePlacement image = imagePlacement(view, width, height);
+            const ImagePlacement image = imagePlacement(view.image, width, height);
             const float ring_margin = static_cast<float>(rank_labels.labelHeight() + rank_labels.labelWidth());
             color_bar.draw(model.bar, width, height,
                            colorBarAvoidRects(model, view, ring_windows, ring_margin, flat ? &image : nullptr), window);
@@ -205,7 +205,7 @@ struct Renderer::Impl {
     void drawCellIds(const ViewModel& model, const ViewState& view, int width, int height) {
         if (view.mode == ViewMode::View2D) {
             glDisable(GL_DEPTH_TEST);
-            cells.drawImage(model, view, imagePlacement(view, width, height), *scene,
+            cells.drawImage(model, view, imagePlacement(view.image, width, height), *scene,
                             windowProjection(width, height), PassOutput::CellIds);
             return;
         }
@@ -261,7 +261,7 @@ std::optional<CellId> Renderer::pick(const ViewState& view, int width, int heigh
 
 Renderer::ImageRect Renderer::imageRect(int width, int height, const ImageView& view) const {
     if (!impl_->scene || width <= 0 || height <= 0) return {};
-    return placeImage(impl_->scene->imageWidth(), impl_->scene->imageHeight(), width, height, view).rect;
+    return impl_->imagePlacement(view, width, height).rect;
 }
 
 }  // namespace landsite

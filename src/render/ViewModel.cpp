@@ -147,6 +147,14 @@ double ringLiftM(const LandingSite& site, double radius_m, std::span<const CellR
 
 namespace {
 
+// Where the 2D view puts camera-frame point p: image pixel coordinates (x, y) = (column, row), as
+// PickRing::pixels; nullopt behind the camera.
+std::optional<Eigen::Vector2d> imagePointOf(const PinholeModel& camera, const Eigen::Vector3d& p) {
+    const std::optional<Eigen::Vector2d> pixel = camera.project(p);
+    if (!pixel || !pixel->allFinite()) return std::nullopt;
+    return Eigen::Vector2d(pixel->y(), pixel->x());  // project gives (row, column)
+}
+
 // The ring of `radius` about `site` as both views draw it, lifted `lift_m` for 3D; pixels through
 // the camera model for 2D (none when part of it is behind the camera).
 PickRing ringAbout(const GridAnalysis& analysis, const LandingSite& site, double radius, double lift_m, int segments) {
@@ -160,12 +168,12 @@ PickRing ringAbout(const GridAnalysis& analysis, const LandingSite& site, double
     if (analysis.camera.valid) {
         ring.pixels.reserve(edge.size());
         for (const Eigen::Vector3d& p : edge) {
-            const std::optional<Eigen::Vector2d> pixel = analysis.camera.project(p);
-            if (!pixel || !pixel->allFinite()) {
+            const std::optional<Eigen::Vector2d> pixel = imagePointOf(analysis.camera, p);
+            if (!pixel) {
                 ring.pixels.clear();  // a ring cut by the image plane: no half ellipse
                 break;
             }
-            ring.pixels.emplace_back(pixel->y(), pixel->x());  // project gives (row, column)
+            ring.pixels.push_back(*pixel);
         }
     }
     return ring;
@@ -236,11 +244,11 @@ GroundMark squareOnGround(const GridAnalysis& analysis, const Eigen::Vector2d& c
         const Eigen::Vector3d p = ground.fromGround(g, height_m);
         mark.corners[static_cast<std::size_t>(c)] = p + kLift * ground.up;
         if (!mark.has_pixels) continue;
-        const std::optional<Eigen::Vector2d> pixel = analysis.camera.project(p);
-        if (!pixel || !pixel->allFinite())
-            mark.has_pixels = false;
+        const std::optional<Eigen::Vector2d> pixel = imagePointOf(analysis.camera, p);
+        if (pixel)
+            mark.pixels[static_cast<std::size_t>(c)] = *pixel;
         else
-            mark.pixels[static_cast<std::size_t>(c)] = {pixel->y(), pixel->x()};
+            mark.has_pixels = false;
     }
     return mark;
 }

@@ -75,6 +75,14 @@ json groundJson(const GroundFrame& used, const GroundFrame& estimated) {
     return j;
 }
 
+// How many of the nearest miss's blocking cells each MapReason names.
+std::map<std::string, std::size_t> blockingByReason(const NearestMiss& miss) {
+    std::map<std::string, std::size_t> counts;
+    for (const BlockingCell& c : miss.blocking)
+        for (const std::string& name : mapReasonNames(c.reasons)) ++counts[name];
+    return counts;
+}
+
 // How many map cells each MapReason blocks.
 std::map<std::string, std::size_t> cellsByReason(const FootprintMap& f) {
     std::map<std::string, std::size_t> blocked;
@@ -89,9 +97,7 @@ namespace {
 
 // "12 unknown, 3 uneven": the blocking cells counted by reason, most first.
 std::string blockingCounts(const NearestMiss& miss) {
-    std::map<std::string, std::size_t> counts;
-    for (const BlockingCell& c : miss.blocking)
-        for (const std::string& name : mapReasonNames(c.reasons)) ++counts[name];
+    const std::map<std::string, std::size_t> counts = blockingByReason(miss);
     std::vector<std::pair<std::size_t, std::string>> order;
     for (const auto& [name, count] : counts) order.emplace_back(count, name);
     std::sort(order.begin(), order.end(), [](const auto& a, const auto& b) {
@@ -193,9 +199,6 @@ json noSiteJson(const GridAnalysis& analysis) {
     if (!analysis.sites.empty()) return nullptr;
     json j = {{"reason", explainNoSite(analysis)}};
     if (const auto& miss = analysis.nearest_miss) {
-        std::map<std::string, std::size_t> blocking;
-        for (const BlockingCell& c : miss->blocking)
-            for (const std::string& name : mapReasonNames(c.reasons)) ++blocking[name];
         j["nearest_miss"] = {{"failed_test", toString(miss->failed)},
                              {"ground", json::array({miss->ground.x(), miss->ground.y()})},
                              {"centroid", vec3(miss->centre)},
@@ -204,7 +207,7 @@ json noSiteJson(const GridAnalysis& analysis) {
                              {"p_safe", number(miss->p_safe)},
                              {"slope_deg", number(miss->slope_deg)},
                              {"slope_sigma_deg", number(miss->slope_sigma_deg)},
-                             {"blocking_cells", blocking}};
+                             {"blocking_cells", blockingByReason(*miss)}};
     }
     return j;
 }

@@ -75,7 +75,7 @@ TEST(PanelWidgets, TextThatFitsIsKeptWhole) {
 TEST(PanelWidgets, TextTooWideKeepsTheLongestEndThatFitsBehindAnEllipsis) {
     test::HeadlessImGui imgui;
     imgui.frame([] {
-        const std::string path = "/check/work/main/build/tests/app/scenes";
+        const std::string path = "/srv/ci/checkout/build/tests/app/scenes";
         const float max_width = ImGui::CalcTextSize("...build/tests/app/scenes").x + 1.0f;
         const std::string shown = elideFront(path, max_width);
         EXPECT_EQ(shown, "...build/tests/app/scenes");
