@@ -8,6 +8,7 @@
 #include "landsite/analysis/DistanceTransform.h"
 #include "landsite/analysis/ElevationMap.h"
 #include "landsite/analysis/FootprintMap.h"
+#include "landsite/core/Units.h"
 
 namespace landsite {
 namespace {
@@ -62,9 +63,8 @@ bool discInView(const ElevationMap& map, const GroundFrame& frame, const Eigen::
     if (!map.camera.valid || map.image_width <= 0 || !frame.valid) return true;
     const double height = frame.heightOf(centre_point);
     constexpr int kRim = 32;
-    constexpr double kTwoPi = 6.283185307179586;
     for (int k = 0; k < kRim; ++k) {
-        const double a = kTwoPi * k / kRim;
+        const double a = 2.0 * kPi * k / kRim;
         const auto pixel =
             map.camera.project(frame.fromGround(centre + radius * Eigen::Vector2d(std::cos(a), std::sin(a)), height));
         if (!pixel || pixel->x() < 0.5 || pixel->y() < 0.5 || pixel->x() > map.image_height - 1.5 ||
@@ -241,9 +241,8 @@ std::vector<Eigen::Vector3d> siteRing(const LandingSite& site, double radius_m, 
     std::vector<Eigen::Vector3d> ring;
     ring.reserve(static_cast<std::size_t>(std::max(segments, 0)));
     const double height = frame.heightOf(site.centroid);
-    constexpr double kTwoPi = 6.283185307179586;
     for (int k = 0; k < segments; ++k) {
-        const double a = kTwoPi * k / segments;
+        const double a = 2.0 * kPi * k / segments;
         ring.push_back(frame.fromGround(site.ground + radius_m * Eigen::Vector2d(std::cos(a), std::sin(a)), height));
     }
     return ring;

@@ -9,6 +9,7 @@
 #include "landsite/capture/DeviceError.h"
 #include "landsite/core/Error.h"
 #include "landsite/io/DataSet.h"
+#include "landsite/io/InputFile.h"
 #include "landsite/stereo/ImageFile.h"
 
 namespace landsite {
@@ -152,8 +153,7 @@ bool naturalLess(const std::string& a, const std::string& b) {
 std::vector<ReplayItem> listReplayItems(const fs::path& folder, std::vector<fs::path>* unpaired) {
     std::vector<fs::path> alone;
     std::error_code ec;
-    if (!fs::exists(folder, ec)) throw InputError(folder.string() + ": no such folder");
-    if (!fs::is_directory(folder, ec)) throw InputError(folder.string() + ": not a folder");
+    requireFolder(folder);
     std::vector<ReplayItem> items;
     try {
         collect(folder, "", items, alone);

@@ -87,8 +87,8 @@ void weighMemory(const Scene& scene, const AnalysisOptions& options) {
 
 // The data sets of a descent, in frame order.
 std::vector<fs::path> listSequence(const std::string& dir) {
+    requireFolder(dir);
     std::error_code ec;
-    if (!fs::is_directory(dir, ec)) throw InputError(dir + ": not a folder");
     std::vector<fs::path> files;
     for (const auto& entry : fs::directory_iterator(dir, ec))
         if (entry.is_regular_file() && isSceneFileName(entry.path())) files.push_back(entry.path());

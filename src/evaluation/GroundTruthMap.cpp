@@ -7,7 +7,7 @@
 
 #include <Eigen/Geometry>
 
-#include "landsite/analysis/RasterDisc.h"
+#include "landsite/core/RasterDisc.h"
 #include "landsite/core/Error.h"
 #include "landsite/evaluation/CellTruth.h"
 

@@ -1,6 +1,6 @@
 #include "landsite/evaluation/RigTruth.h"
 
-#include "landsite/capture/SimRigRenderer.h"
+#include "landsite/synth/SceneCaster.h"
 
 namespace landsite {
 
@@ -24,18 +24,17 @@ GroundTruth groundTruthOfRig(const SimRigTruth& rig, double pallet_tilt_deg, dou
     t.object_ids.assign(n, -1);
     t.depth.assign(n, 0.0f);
     t.normals.assign(n, Eigen::Vector3f::Zero());
-    // Colours do not matter here, only where each ray lands.
-    const SimRigRenderer caster(rig.objects, 1);
+    const synth::SceneCaster caster(rig.objects);
     for (int i = 0; i < t.height(); ++i)
         for (int j = 0; j < t.width(); ++j) {
             const Eigen::Vector3d ray = t.camera.ray(i, j);
-            const auto hit = caster.cast(Eigen::Vector3d::Zero(), ray);
-            if (!hit || hit->object < 0 || hit->point.z() >= max_depth_m) continue;
+            const auto hit = caster.nearest(Eigen::Vector3d::Zero(), ray);
+            if (!hit || hit->object < 0 || hit->t * ray.z() >= max_depth_m) continue;
             const std::size_t k = t.index(i, j);
             const SceneObject& object = rig.objects[static_cast<std::size_t>(hit->object)];
             t.labels[k] = object.label;
             t.object_ids[k] = object.id;
-            t.depth[k] = static_cast<float>(hit->point.z());
+            t.depth[k] = static_cast<float>(hit->t * ray.z());
             const Eigen::Vector3d facing = hit->normal.dot(ray) > 0 ? Eigen::Vector3d(-hit->normal) : hit->normal;
             t.normals[k] = facing.normalized().cast<float>();
             ++t.point_count;

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <map>
 
-#include "landsite/analysis/RasterDisc.h"
+#include "landsite/core/RasterDisc.h"
 #include "landsite/evaluation/CellTruth.h"
 
 namespace landsite {

@@ -401,17 +401,13 @@ Scene parseDataSet(const char* data, std::size_t size, const std::string& name) 
 Scene readDataSet(const std::filesystem::path& path) {
     const std::string name = path.string();
     requireRegularFile(path, "a data set file");
-    // Non-blocking, should the path have become a FIFO since: a regular file reads the same.
+    // Non-blocking, and checked again once open, should the path have become something else since
+    // the check (a FIFO would block a plain open): a regular file reads the same.
     FileDescriptor file{::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK)};
-    if (file.fd < 0) {
-        if (errno == ENOENT) throw InputError(name + ": no such file");
-        throw InputError(name + ": cannot open: " + std::strerror(errno));
-    }
+    if (file.fd < 0) throw InputError(name + ": cannot open: " + std::strerror(errno));
     struct stat info {};
-    if (::fstat(file.fd, &info) != 0)
-        throw InputError(name + ": cannot read: " + std::strerror(errno));
-    if (S_ISDIR(info.st_mode)) throw InputError(name + ": is a folder, not a data set file");
-    if (!S_ISREG(info.st_mode)) throw InputError(name + ": is not a regular file");
+    if (::fstat(file.fd, &info) != 0) throw InputError(name + ": cannot read: " + std::strerror(errno));
+    if (!S_ISREG(info.st_mode)) throw InputError(name + ": is no longer a regular file");
 
     const auto size = static_cast<std::size_t>(info.st_size);
     auto buffer = std::make_unique_for_overwrite<char[]>(size > 0 ? size : 1);

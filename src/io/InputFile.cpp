@@ -29,6 +29,13 @@ void requireRegularFile(const std::filesystem::path& path, const std::string& wh
     }
 }
 
+void requireFolder(const std::filesystem::path& path) {
+    std::error_code ec;
+    const std::filesystem::file_status s = std::filesystem::status(path, ec);
+    if (s.type() == std::filesystem::file_type::not_found) throw InputError(path.string() + ": no such folder");
+    if (s.type() != std::filesystem::file_type::directory) throw InputError(path.string() + ": not a folder");
+}
+
 std::string readInputFile(const std::filesystem::path& path, const std::string& what) {
     requireRegularFile(path, what);
     std::ifstream in(path, std::ios::binary);

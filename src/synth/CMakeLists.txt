@@ -4,6 +4,7 @@ add_library(landsite_synth STATIC
   ConvexSolid.cpp
   GroundTruth.cpp
   GroundTruthFiles.cpp
+  SceneCaster.cpp
   SceneLayout.cpp
   StereoCamera.cpp
   SurfaceLabel.cpp

@@ -7,12 +7,10 @@
 #include <Eigen/Geometry>
 
 #include "SynthRandom.h"
+#include "landsite/core/Units.h"
 
 namespace landsite::synth {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-double radians(double deg) { return deg * kPi / 180.0; }
 
 // Builds objects on the level ground below a camera at height H. Ground positions (x, y) are the
 // camera's x and y; heights h are above the ground, so a ground point is (x, y, H - h).
@@ -162,7 +160,7 @@ private:
         o.axes.col(2) = a2;
         o.size = size;
         o.top_normal = a2;
-        o.slope_deg = std::acos(std::clamp(a2.dot(up_), -1.0, 1.0)) * 180.0 / kPi;
+        o.slope_deg = degrees(std::acos(std::clamp(a2.dot(up_), -1.0, 1.0)));
 
         const Eigen::Vector3d half = 0.5 * size;
         double highest = -1e300;

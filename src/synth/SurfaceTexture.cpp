@@ -1,4 +1,4 @@
-#include "SurfaceTexture.h"
+#include "landsite/synth/SurfaceTexture.h"
 
 #include <algorithm>
 #include <cmath>
@@ -75,10 +75,21 @@ Eigen::Vector3d SurfaceTexture::material(const SceneObject& object, const Eigen:
     }
 }
 
+double SurfaceTexture::grain(const SceneObject& object, const Eigen::Vector3d& local) const {
+    const Eigen::Vector3d q = local / grain_m_;
+    // The ground is flat: 2D noise over its own coordinates is enough and twice as quick. Each
+    // object reads the field at its own depth, so that two objects of one size differ.
+    if (object.label == SurfaceLabel::Ground) return noise_.fractal(q.x(), q.y(), 101, 3);
+    return noise_.fractal3(q.x(), q.y(), q.z() + 97.0 * object.id, 3);
+}
+
 Eigen::Vector3d SurfaceTexture::colour(const SceneObject& object, const Eigen::Vector3d& p,
                                        const Eigen::Vector3d& n) const {
     const Eigen::Vector3d local = object.axes.transpose() * (p - object.centre);
-    return (material(object, local) * shading(n)).cwiseMax(0.0).cwiseMin(255.0);
+    Eigen::Vector3d rgb = material(object, local);
+    // The grain darkens and brightens alike, keeping the material's colour on average.
+    if (grain_m_ > 0.0) rgb *= 1.0 + 0.8 * (grain(object, local) - 0.5);
+    return (rgb * shading(n)).cwiseMax(0.0).cwiseMin(255.0);
 }
 
 Eigen::Vector3d SurfaceTexture::plainColour(const SceneObject& object, const Eigen::Vector3d& n) const {

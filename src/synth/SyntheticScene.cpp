@@ -5,17 +5,16 @@
 #include <limits>
 #include <string>
 
-#include "landsite/synth/ConvexSolid.h"
+#include "landsite/synth/SceneCaster.h"
 #include "landsite/synth/SceneLayout.h"
-#include "SurfaceTexture.h"
+#include "landsite/synth/SurfaceTexture.h"
 #include "SynthRandom.h"
 #include "landsite/core/Error.h"
+#include "landsite/core/RasterDisc.h"
 
 namespace landsite {
 namespace {
 
-using synth::ConvexSolid;
-using synth::PixelRect;
 using synth::RandomStream;
 using synth::SceneLayout;
 using synth::SynthRandom;
@@ -67,17 +66,10 @@ std::vector<bool> lowTextureMask(const SynthSpec& spec, int width, int height) {
 
 std::vector<bool> holeMask(const std::vector<HoleRegion>& holes, int width, int height) {
     std::vector<bool> mask(static_cast<std::size_t>(width) * height, false);
-    for (const HoleRegion& h : holes) {
-        const double cu = h.u * width, cv = h.v * height, r = h.radius * width;
-        const int i0 = std::max(0, static_cast<int>(std::floor(cv - r)));
-        const int i1 = std::min(height - 1, static_cast<int>(std::ceil(cv + r)));
-        const int j0 = std::max(0, static_cast<int>(std::floor(cu - r)));
-        const int j1 = std::min(width - 1, static_cast<int>(std::ceil(cu + r)));
-        for (int i = i0; i <= i1; ++i)
-            for (int j = j0; j <= j1; ++j)
-                if ((j - cu) * (j - cu) + (i - cv) * (i - cv) <= r * r)
-                    mask[static_cast<std::size_t>(i) * width + j] = true;
-    }
+    for (const HoleRegion& h : holes)
+        forEachPixelInDisc({h.u * width, h.v * height}, h.radius * width, [&](int j, int i) {
+            if (i >= 0 && i < height && j >= 0 && j < width) mask[static_cast<std::size_t>(i) * width + j] = true;
+        });
     return mask;
 }
 
@@ -94,8 +86,10 @@ Rendering render(const SynthSpec& spec, const SceneLayout& layout, const StereoC
     truth.normals.assign(n, Eigen::Vector3f::Zero());
     out.image = Image(width, height, 255);
 
-    std::vector<PixelRect> rects;
-    for (const ConvexSolid& s : layout.solids) rects.push_back(s.pixelRect(camera));
+    const synth::SceneCaster caster(layout.solids, layout.objects);
+    // Which solids each pixel can see from the camera centre: most pixels see two or three.
+    std::vector<synth::PixelRect> rects;
+    for (const synth::ConvexSolid& s : layout.solids) rects.push_back(s.pixelRect(camera));
 
     const std::vector<bool> low_texture = lowTextureMask(spec, width, height);
     const std::vector<bool> holes = holeMask(layout.holes, width, height);
@@ -108,17 +102,11 @@ Rendering render(const SynthSpec& spec, const SceneLayout& layout, const StereoC
         for (int j = 0; j < width; ++j) {
             const std::size_t p = static_cast<std::size_t>(i) * width + j;
             const Eigen::Vector3d ray = camera.ray(i, j);
-            double best = std::numeric_limits<double>::infinity();
-            Eigen::Vector3d normal = Eigen::Vector3d::Zero();
-            int id = -1;
-            for (std::size_t k = 0; k < layout.solids.size(); ++k) {
-                if (!rects[k].contains(i, j)) continue;
-                if (const auto hit = layout.solids[k].intersect(ray); hit && hit->t < best) {
-                    best = hit->t;
-                    normal = hit->normal;
-                    id = layout.solids[k].objectId();
-                }
-            }
+            const std::optional<synth::SceneHit> hit =
+                caster.nearest(Eigen::Vector3d::Zero(), ray, [&](std::size_t k, const auto&) { return rects[k].contains(i, j); });
+            const double best = hit ? hit->t : std::numeric_limits<double>::infinity();
+            const Eigen::Vector3d normal = hit ? hit->normal : Eigen::Vector3d::Zero();
+            const int id = hit ? hit->object : -1;
 
             Eigen::Vector3d rgb = Eigen::Vector3d::Zero();
             if (id >= 0) {

@@ -12,7 +12,6 @@ landsite_add_test(landsite_analysis_tests
     ElevationMap_test.cpp
     FootprintMap_test.cpp
     NearestMiss_test.cpp
-    RasterDisc_test.cpp
   LIBS landsite_analysis)
 landsite_add_test(landsite_ground_memory_tests
   SOURCES GroundMemory_test.cpp

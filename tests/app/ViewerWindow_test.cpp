@@ -13,6 +13,8 @@
 #include <thread>
 
 #include <gtest/gtest.h>
+
+#include "landsite/core/Units.h"
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -218,7 +220,7 @@ xdotool key --delay 150 b h; sleep 0.3
     EXPECT_NEAR(z, 0.81 * home_z, 0.02 * home_z);
     // The right drag of 100 pixels moved the points under the cursor with it: 100 of the view's
     // 700 pixels of height at the pivot's distance. It was no click: nothing was selected.
-    const double fov = view["camera"]["fov_deg"].get<double>() * 3.14159265358979 / 180;
+    const double fov = radians(view["camera"]["fov_deg"].get<double>());
     EXPECT_NEAR(view["camera"]["x"].get<double>(), 100.0 / 700 * 2 * z * std::tan(fov / 2), 0.05 * z);
     EXPECT_TRUE(view["selection"].empty()) << view["selection"];
     // A is 3 degrees of yaw a press; held 1.2 s it repeated at 20 steps a second after 0.3 s.

@@ -13,12 +13,13 @@
 #include <opencv2/imgproc.hpp>
 
 #include "landsite/core/Error.h"
+#include "landsite/core/Units.h"
+#include "landsite/synth/SceneCaster.h"
 #include "landsite/stereo/StereoPipeline.h"
 
 namespace landsite {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 struct PlaneFitResult {
     Eigen::Vector3d normal, centroid;
@@ -48,11 +49,11 @@ PlaneFitResult fitPlane(const Scene& scene, const cv::Mat& mask) {
 cv::Mat pixelsOf(const SimRigTruth& truth, int object, const Eigen::Vector3d* face, int erode) {
     cv::Mat mask = truth.object_ids == object;
     if (face) {
-        const SimRigRenderer renderer(truth.objects, 1);
+        const synth::SceneCaster caster(truth.objects);
         for (int i = 0; i < mask.rows; ++i)
             for (int j = 0; j < mask.cols; ++j) {
                 if (!mask.at<uchar>(i, j)) continue;
-                const auto hit = renderer.cast(Eigen::Vector3d::Zero(), truth.camera.ray(i, j));
+                const auto hit = caster.nearest(Eigen::Vector3d::Zero(), truth.camera.ray(i, j));
                 if (!hit || hit->normal.dot(*face) < 0.999) mask.at<uchar>(i, j) = 0;
             }
     }
@@ -88,14 +89,14 @@ TEST_P(PalletTilts, GroundHeightAndPalletSlope) {
     ASSERT_GT(g.points, 50000u);
     const double height = std::abs(g.normal.dot(g.centroid));
     EXPECT_NEAR(height, 2.44, stereoTolerance(truth.camera, 2.44));
-    EXPECT_LT(std::acos(std::min(1.0, g.normal.dot(truth.up))) * 180 / kPi, 0.5);
+    EXPECT_LT(degrees(std::acos(std::min(1.0, g.normal.dot(truth.up)))), 0.5);
 
     const int pallet = indexOf(truth, SurfaceLabel::Pallet);
     ASSERT_GE(pallet, 0);
     const Eigen::Vector3d top = truth.objects[pallet].top_normal;
     const PlaneFitResult p = fitPlane(r.scene, pixelsOf(truth, pallet, &top, 3));
     ASSERT_GT(p.points, 20000u);
-    const double slope = std::acos(std::min(1.0, std::abs(p.normal.dot(truth.up)))) * 180 / kPi;
+    const double slope = degrees(std::acos(std::min(1.0, std::abs(p.normal.dot(truth.up)))));
     EXPECT_NEAR(slope, GetParam(), 1.0);
 }
 

@@ -7,16 +7,17 @@
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
+#include "landsite/core/Units.h"
+
 #include "landsite/core/Error.h"
 
 namespace landsite {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kThesisTilts[] = {0.0, 4.10, 13.07, 15.89, 21.29, 26.52};
 
 double angleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-    return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) * 180.0 / kPi;
+    return degrees(std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)));
 }
 
 SynthSpec preset(SynthSceneKind kind) {
@@ -115,7 +116,7 @@ TEST(SyntheticScene, PalletLowEdgeRestsOnTheGround) {
                 highest = std::max(highest, s.truth.heightAboveGround(corner));
             }
     EXPECT_NEAR(lowest, 0.0, 1e-12);
-    const double t = 21.29 * kPi / 180;
+    const double t = radians(21.29);
     EXPECT_NEAR(highest, 1.2 * std::sin(t) + 0.14 * std::cos(t), 1e-12);
     EXPECT_NEAR(pallet.height_m, highest, 1e-12);
 }
@@ -164,7 +165,7 @@ TEST(SyntheticScene, LabelsAgreeWithGeometry) {
             } else if (o.shape == "wedge" && (n - o.top_normal).norm() < 1e-6) {
                 // On the slope: height grows with the distance along the ramp.
                 const double along = o.axes.col(0).dot(p - o.centre) + 0.5 * o.size.x();
-                ASSERT_NEAR(h, along * std::tan(o.slope_deg * kPi / 180), 1e-5);
+                ASSERT_NEAR(h, along * std::tan(radians(o.slope_deg)), 1e-5);
             }
         }
     }

@@ -1,37 +1,29 @@
 #pragma once
 // The images a stereo rig would see of one of synth's scenes: each pixel's rays are cast from the
-// camera's eye at synth's solids for the scene's objects (ground plane, boxes, wedges, half
-// barrels) and coloured by a texture that is a function of the surface point, so that the two
-// views agree as a real scene's would. The texture is the rig's own, finer than synth's surface
-// colours (4-6 mm grain, what block matching needs at the heights the thesis flew).
+// camera's eye at the scene's solids (synth's SceneCaster) and coloured by synth's surface texture
+// with a fine grain (synth::SurfaceTexture's grain_m): block matching needs detail at the scale of a
+// pixel, 4-6 mm at the heights the thesis flew, finer than synth's own scenes need.
 #include <cstdint>
 #include <optional>
-#include <string>
 #include <vector>
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
-#include "landsite/synth/ConvexSolid.h"
 #include "landsite/synth/GroundTruth.h"
+#include "landsite/synth/SceneCaster.h"
 #include "landsite/synth/StereoCamera.h"
+#include "landsite/synth/SurfaceTexture.h"
 
 namespace landsite {
 
 class SimRigRenderer {
 public:
+    // InputError for an object of an unknown shape.
     SimRigRenderer(std::vector<SceneObject> objects, std::uint64_t seed);
 
-    struct Hit {
-        double t = 0;  // along the direction given
-        int object = -1;  // index into objects()
-        Eigen::Vector3d point = Eigen::Vector3d::Zero();
-        Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // unit, out of the solid
-    };
-    // The nearest surface along origin + t * direction, t > 0.
-    std::optional<Hit> cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction) const;
-    // RGB (0..255) of a hit, lit from above.
-    Eigen::Vector3d colour(const Hit& hit) const;
+    // RGB (0..255) of the surface `hit` from `eye` along `direction`, lit from above.
+    Eigen::Vector3d colour(const synth::SceneHit& hit, const Eigen::Vector3d& eye, const Eigen::Vector3d& direction) const;
 
     // What `camera` sees from `eye` (camera axes, frame of synth's reference camera): 8-bit BGR,
     // `supersample`^2 rays per pixel. `object_ids`, when given, gets the object seen through each
@@ -39,20 +31,13 @@ public:
     cv::Mat render(const StereoCamera& camera, const Eigen::Vector3d& eye, int supersample,
                    cv::Mat* object_ids = nullptr) const;
 
+    const synth::SceneCaster& caster() const { return caster_; }
     const std::vector<SceneObject>& objects() const { return objects_; }
 
 private:
-    // What the caster keeps beside each object's solid: a bounding sphere to skip it quickly
-    // (infinite radius for the ground) and the turn into the object's frame, where its texture lies.
-    struct Placement {
-        Eigen::Matrix3d to_local;
-        Eigen::Vector3d sphere_centre;
-        double sphere_radius = 0;
-    };
     std::vector<SceneObject> objects_;
-    std::vector<synth::ConvexSolid> solids_;
-    std::vector<Placement> placements_;
-    std::uint64_t seed_;
+    synth::SceneCaster caster_;
+    synth::SurfaceTexture texture_;
 };
 
 }  // namespace landsite

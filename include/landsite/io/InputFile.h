@@ -1,6 +1,7 @@
 #pragma once
 // Inputs a user names are regular files. A FIFO with no writer blocks open() for ever, a device
-// reads without end, a folder is no input: each is refused before anything opens it.
+// reads without end, a folder is no input: each is refused before anything opens it. And an input
+// that is a folder of files is a folder.
 #include <filesystem>
 #include <string>
 
@@ -9,6 +10,9 @@ namespace landsite {
 // Throws InputError "PATH: no such file", "PATH: is a folder, not <what>", "PATH: is a FIFO (named
 // pipe), not a regular file", ... unless `path` (its symbolic links followed) is a regular file.
 void requireRegularFile(const std::filesystem::path& path, const std::string& what = "a file");
+
+// Throws InputError "PATH: no such folder" or "PATH: not a folder" unless `path` is a folder.
+void requireFolder(const std::filesystem::path& path);
 
 // The whole of `path`'s bytes once requireRegularFile passes; InputError "PATH: cannot be read"
 // when it then does not open.

@@ -1,4 +1,4 @@
-#include "landsite/analysis/RasterDisc.h"
+#include "landsite/core/RasterDisc.h"
 
 #include <utility>
 #include <vector>

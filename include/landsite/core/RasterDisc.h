@@ -1,5 +1,6 @@
 #pragma once
-// The raster pixels a vehicle's disc covers, for the judges that count what lies under it.
+// The raster pixels a disc covers: the judges that count what lies under a vehicle, synth's
+// holes.
 #include <cmath>
 
 #include <Eigen/Core>
