@@ -6,3 +6,8 @@ landsite_add_test(landsite_sequence_cli_tests
   SOURCES SequenceCommand_test.cpp
   LIBS nlohmann_json::nlohmann_json)
 add_dependencies(landsite_sequence_cli_tests landsite)
+# The evaluate command, one test file for each of its files.
+landsite_add_test(landsite_evaluate_cli_tests
+  SOURCES EvaluateCommand_test.cpp EvaluateSuite_test.cpp EvaluateTable7_test.cpp
+  LIBS nlohmann_json::nlohmann_json)
+add_dependencies(landsite_evaluate_cli_tests landsite)

@@ -8,8 +8,3 @@ landsite_add_test(landsite_evaluation_tests
     Table7_test.cpp
   LIBS landsite_evaluation)
 
-# The landsite executable's evaluate command, run as a script would.
-landsite_add_test(landsite_evaluate_command_tests
-  SOURCES EvaluateCommand_test.cpp
-  LIBS nlohmann_json::nlohmann_json)
-add_dependencies(landsite_evaluate_command_tests landsite)
