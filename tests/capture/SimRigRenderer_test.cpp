@@ -9,20 +9,10 @@
 namespace landsite {
 namespace {
 
-SceneObject ground(double height) {
-    SceneObject g;
-    g.id = 0;
-    g.label = SurfaceLabel::Ground;
-    g.shape = "plane";
-    g.centre = {0, 0, height};
-    g.axes.col(0) = Eigen::Vector3d(0, 1, 0);
-    g.axes.col(1) = Eigen::Vector3d(1, 0, 0);
-    g.axes.col(2) = Eigen::Vector3d(0, 0, -1);  // up, toward the camera
-    return g;
-}
+using test::groundBelow;
 
 TEST(SimRigRenderer, ColourIsAPropertyOfThePointNotTheEye) {
-    const SimRigRenderer r({ground(2.0)}, 5);
+    const SimRigRenderer r({groundBelow(2.0)}, 5);
     const Eigen::Vector3d target(0.31, -0.17, 2.0), right_eye(-0.12, 0, 0);
     const auto a = r.caster().nearest(Eigen::Vector3d::Zero(), target);
     const auto b = r.caster().nearest(right_eye, target - right_eye);
@@ -33,7 +23,7 @@ TEST(SimRigRenderer, ColourIsAPropertyOfThePointNotTheEye) {
 }
 
 TEST(SimRigRenderer, TexturesHaveDetailForMatching) {
-    const SimRigRenderer r({ground(2.44)}, 1);
+    const SimRigRenderer r({groundBelow(2.44)}, 1);
     StereoCamera camera = StereoCamera::bumblebee2(160, 120);
     cv::Mat ids;
     const cv::Mat image = r.render(camera, Eigen::Vector3d::Zero(), 1, &ids);
@@ -48,7 +38,7 @@ TEST(SimRigRenderer, TexturesHaveDetailForMatching) {
 }
 
 TEST(SimRigRenderer, ThePixelsSeeTheObjectsThatStandThere) {
-    std::vector<SceneObject> objects{ground(2.0)};
+    std::vector<SceneObject> objects{groundBelow(2.0)};
     objects.push_back(test::standingObject(1, SurfaceLabel::Box, "box", {0, 0, 1.8}, {0.4, 0.4, 0.4}));
     const SimRigRenderer r(objects, 1);
     StereoCamera camera = StereoCamera::bumblebee2(160, 120);
@@ -62,7 +52,7 @@ TEST(SimRigRenderer, ThePixelsSeeTheObjectsThatStandThere) {
 }
 
 TEST(SimRigRenderer, UnknownShapesAreRefused) {
-    SceneObject cone = ground(1.0);
+    SceneObject cone = groundBelow(1.0);
     cone.shape = "cone";
     EXPECT_THROW(SimRigRenderer({cone}, 1), InputError);
 }

@@ -23,4 +23,17 @@ inline SceneObject standingObject(int id, SurfaceLabel label, const std::string&
     return o;
 }
 
+// Level ground `height` metres below such a camera: its normal, local z, up toward the camera.
+inline SceneObject groundBelow(double height) {
+    SceneObject g;
+    g.id = 0;
+    g.label = SurfaceLabel::Ground;
+    g.shape = "plane";
+    g.centre = {0, 0, height};
+    g.axes.col(0) = Eigen::Vector3d(0, 1, 0);
+    g.axes.col(1) = Eigen::Vector3d(1, 0, 0);
+    g.axes.col(2) = Eigen::Vector3d(0, 0, -1);
+    return g;
+}
+
 }  // namespace landsite::test

@@ -14,20 +14,10 @@
 namespace landsite::synth {
 namespace {
 
-SceneObject ground(double height) {
-    SceneObject g;
-    g.id = 0;
-    g.label = SurfaceLabel::Ground;
-    g.shape = "plane";
-    g.centre = {0, 0, height};
-    g.axes.col(0) = Eigen::Vector3d(0, 1, 0);
-    g.axes.col(1) = Eigen::Vector3d(1, 0, 0);
-    g.axes.col(2) = Eigen::Vector3d(0, 0, -1);  // up, toward the camera
-    return g;
-}
+using test::groundBelow;
 
 TEST(SceneCaster, RaysHitTheNearestSurface) {
-    std::vector<SceneObject> objects{ground(2.0)};
+    std::vector<SceneObject> objects{groundBelow(2.0)};
     // A box 0.2 m tall standing at x = 0.5; a wedge at x = -0.5 rising 0.3 m along +x; a half barrel
     // of radius 0.25 at y = 0.6.
     objects.push_back(test::standingObject(1, SurfaceLabel::Box, "box", {0.5, 0, 1.9}, {0.2, 0.2, 0.2}));
@@ -108,7 +98,7 @@ TEST(SceneCaster, SkipsNothingThatTryingEverySolidWouldHit) {
 }
 
 TEST(SceneCaster, UnknownShapesAreRefused) {
-    SceneObject cone = ground(1.0);
+    SceneObject cone = groundBelow(1.0);
     cone.shape = "cone";
     EXPECT_THROW(SceneCaster({cone}), InputError);
 }
