@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "landsite/core/RasterDisc.h"
 #include "landsite/core/Units.h"
 
 namespace landsite {
@@ -87,18 +88,13 @@ std::vector<int> cellsUnderDisc(const GroundMap& map, const Eigen::Vector2d& cen
     if (map.width <= 0 || map.height <= 0 || !(map.resolution_m > 0) || !(radius_m >= 0) ||
         map.state.size() != map.size() || map.cell.size() != map.size() || !centre.allFinite())
         return cells;
-    const Eigen::Vector2d p = (centre - map.origin) / map.resolution_m;
-    const double r = radius_m / map.resolution_m;
-    const int x0 = std::max(0, static_cast<int>(std::floor(p.x() - r)));
-    const int x1 = std::min(map.width - 1, static_cast<int>(std::ceil(p.x() + r)));
-    const int y0 = std::max(0, static_cast<int>(std::floor(p.y() - r)));
-    const int y1 = std::min(map.height - 1, static_cast<int>(std::ceil(p.y() + r)));
-    for (int y = y0; y <= y1; ++y)
-        for (int x = x0; x <= x1; ++x) {
-            if ((map.centre(x, y) - centre).squaredNorm() > radius_m * radius_m) continue;
-            const std::size_t k = map.index(x, y);
-            if (map.state[k] == GroundState::Safe && map.cell[k] >= 0) cells.push_back(map.cell[k]);
-        }
+    // The map's pixel (x, y) has its centre at origin + resolution * (x, y): in pixels, the disc's
+    // as RasterDisc takes it.
+    forEachPixelInDisc((centre - map.origin) / map.resolution_m, radius_m / map.resolution_m, [&](int x, int y) {
+        if (x < 0 || y < 0 || x >= map.width || y >= map.height) return;
+        const std::size_t k = map.index(x, y);
+        if (map.state[k] == GroundState::Safe && map.cell[k] >= 0) cells.push_back(map.cell[k]);
+    });
     std::sort(cells.begin(), cells.end());
     cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
     return cells;

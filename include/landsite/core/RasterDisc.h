@@ -1,6 +1,6 @@
 #pragma once
-// The raster pixels a disc covers: the judges that count what lies under a vehicle, synth's
-// holes.
+// The raster pixels a disc covers: what the judges count under a vehicle, the map cells the view
+// shows under a pick, synth's holes.
 #include <cmath>
 
 #include <Eigen/Core>
