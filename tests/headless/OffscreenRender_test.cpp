@@ -416,6 +416,16 @@ CameraPose testPose() {
     return pose;
 }
 
+// The 3D view from testPose() with points `point_size` wide and no colour bar over them.
+ViewState pointsIn3D(float point_size) {
+    ViewState view;
+    view.mode = ViewMode::View3D;
+    view.show_color_bar = false;
+    view.point_size = point_size;
+    view.camera = testPose();
+    return view;
+}
+
 // The thesis's projection of a point, composed here with GLM calls of its own.
 std::pair<float, float> projectIndependently(const CameraPose& pose, const Point& p, int w, int h) {
     glm::mat4 view(1.0f);
@@ -433,11 +443,7 @@ std::pair<float, float> projectIndependently(const CameraPose& pose, const Point
 TEST_F(OffscreenRender, ThreeDPutsEachPointWhereTheProjectionSays) {
     const PointsFixture f = fourPoints();
     renderer_->setScene(f.scene, f.analysis);
-    ViewState view;
-    view.mode = ViewMode::View3D;
-    view.show_color_bar = false;
-    view.point_size = 5.0f;
-    view.camera = testPose();
+    ViewState view = pointsIn3D(5.0f);
     const int w = 200, h = 150;
     const Picture pic = render(view, w, h);
     for (const Point& p : f.scene.points) {
@@ -458,11 +464,7 @@ TEST_F(OffscreenRender, ThreeDPutsEachPointWhereTheProjectionSays) {
 TEST_F(OffscreenRender, PointBudgetDrawsAnEvenSubsample) {
     const PointsFixture f = fourPoints();  // one point a cell, cells in row-major order
     renderer_->setScene(f.scene, f.analysis);
-    ViewState view;
-    view.mode = ViewMode::View3D;
-    view.show_color_bar = false;
-    view.point_size = 5.0f;
-    view.camera = testPose();
+    ViewState view = pointsIn3D(5.0f);
     view.max_points = 2;  // every second point: cells 0 and 2 (red, blue), not 1 and 3
     const int w = 200, h = 150;
     const Picture pic = render(view, w, h);
@@ -478,11 +480,7 @@ TEST_F(OffscreenRender, PointBudgetDrawsAnEvenSubsample) {
 TEST_F(OffscreenRender, OrthographicToggleChangesWhereOffCentrePointsLand) {
     const PointsFixture f = fourPoints();
     renderer_->setScene(f.scene, f.analysis);
-    ViewState view;
-    view.mode = ViewMode::View3D;
-    view.show_color_bar = false;
-    view.point_size = 3.0f;
-    view.camera = testPose();
+    ViewState view = pointsIn3D(3.0f);
     view.camera.perspective = false;
     const int w = 200, h = 150;
     const Picture pic = render(view, w, h);
