@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "landsite/analysis/GroundMap.h"
 #include "landsite/core/Point.h"
@@ -130,24 +131,19 @@ std::ptrdiff_t ElevationMap::indexAt(const Eigen::Vector2d& g) const {
     return rasterIndexAt(origin, 1.0 / resolution_m, width, height, g);
 }
 
-void buildElevationMap(const Scene& scene, const GroundFrame& frame, const DepthNoise& noise,
-                       const ElevationMapOptions& options, ElevationMap& map, const PinholeModel& camera) {
-    map.width = map.height = 0;
-    map.noise = noise;
-    map.camera = camera;
-    map.image_width = scene.width();
-    map.image_height = scene.height();
-    map.resolution_m = options.resolution_m;
-    map.points_used = map.points_dropped = 0;
-    const std::size_t n = scene.points.size();
-    if (!frame.valid || n == 0 || !(options.resolution_m > 0) || !(noise.focal_baseline_pxm > 0)) {
-        map.count.clear();
-        map.point_cell.clear();
-        return;
-    }
-    const double res = options.resolution_m;
+namespace {
 
-    // The extent from a sample: percentiles, so that a wild point cannot stretch it.
+// The raster's lattice-aligned extent: origin, width and height.
+struct MapExtent {
+    Eigen::Vector2d origin;
+    int width = 0, height = 0;
+};
+
+// The extent from a sample of the points: percentiles, so that a wild point cannot stretch it;
+// nullopt when no sampled point is usable.
+std::optional<MapExtent> mapExtent(const Scene& scene, const GroundFrame& frame, const ElevationMapOptions& options) {
+    const std::size_t n = scene.points.size();
+    const double res = options.resolution_m;
     std::vector<double> us, vs;
     const std::size_t stride = std::max<std::size_t>(1, n / kSamples);
     us.reserve(std::min(n, kSamples + 1));
@@ -162,11 +158,7 @@ void buildElevationMap(const Scene& scene, const GroundFrame& frame, const Depth
         us.push_back(g.x());
         vs.push_back(g.y());
     }
-    if (us.empty()) {
-        map.count.clear();
-        map.point_cell.clear();
-        return;
-    }
+    if (us.empty()) return std::nullopt;
     auto range = [&](std::vector<double>& values) {
         const auto [smallest, largest] = std::minmax_element(values.begin(), values.end());
         const double lo_sample = *smallest, hi_sample = *largest;
@@ -192,14 +184,17 @@ void buildElevationMap(const Scene& scene, const GroundFrame& frame, const Depth
         v0 = onLattice(quantile(vs, 0.5) - 0.5 * options.max_side * res);
         h = options.max_side;
     }
-    map.width = w;
-    map.height = h;
-    map.origin = Eigen::Vector2d(u0, v0);
+    return MapExtent{Eigen::Vector2d(u0, v0), w, h};
+}
 
-    static thread_local std::vector<ColumnSums> sums;
+// Each point's height into its column's sums, weighted by its depth's inverse variance; the map's
+// point_cell and point counts. The sums are the caller's (one buffer a thread, reused).
+void accumulateColumns(const Scene& scene, const GroundFrame& frame, const DepthNoise& noise,
+                       const ElevationMapOptions& options, ElevationMap& map, std::vector<ColumnSums>& sums) {
+    const std::size_t n = scene.points.size();
     sums.assign(map.size(), ColumnSums{});
     const Eigen::Vector2d origin = map.origin;
-    const double inv_res = 1.0 / res;
+    const double inv_res = 1.0 / options.resolution_m;
     const double noise_scale = noise.disparity_sigma_px / noise.focal_baseline_pxm;
     const double inv_scale2 = 1.0 / (noise_scale * noise_scale);
     std::size_t used = 0;
@@ -208,7 +203,7 @@ void buildElevationMap(const Scene& scene, const GroundFrame& frame, const Depth
         const Point& p = scene.points[index];
         if (!usable(p)) continue;
         const Eigen::Vector3d x(p.x, p.y, p.z);
-        const std::ptrdiff_t k = rasterIndexAt(origin, inv_res, w, h, frame.toGround(x));
+        const std::ptrdiff_t k = rasterIndexAt(origin, inv_res, map.width, map.height, frame.toGround(x));
         map.point_cell[index] = static_cast<std::int32_t>(k);
         const double height = frame.heightOf(x);
         if (k < 0 || !(height <= options.max_height_m)) continue;
@@ -228,7 +223,10 @@ void buildElevationMap(const Scene& scene, const GroundFrame& frame, const Depth
     }
     map.points_used = used;
     map.points_dropped = n - used;
+}
 
+// The map's layers from the columns' sums.
+void setColumns(const std::vector<ColumnSums>& sums, ElevationMap& map) {
     const std::size_t size = map.size();
     map.count.assign(size, 0);
     map.mean_m.assign(size, kNaN);
@@ -254,8 +252,11 @@ void buildElevationMap(const Scene& scene, const GroundFrame& frame, const Depth
         map.max_m[k] = s.hi;
         map.second_m[k] = s.n > 1 ? s.second : s.hi;
     }
-    // One-cell gaps between known cells along a row or a column take their neighbours' mean; the
-    // sigma of a neighbour's mean, doubled, stands for not having looked there.
+}
+
+// One-cell gaps between known cells along a row or a column take their neighbours' mean; the
+// sigma of a neighbour's mean, doubled, stands for not having looked there.
+void fillOneCellGaps(ElevationMap& map) {
     auto fill = [&](std::size_t k, std::size_t a, std::size_t b) {
         map.filled[k] = 1;
         map.mean_m[k] = 0.5f * (map.mean_m[a] + map.mean_m[b]);
@@ -266,6 +267,7 @@ void buildElevationMap(const Scene& scene, const GroundFrame& frame, const Depth
         map.max_m[k] = std::max(map.max_m[a], map.max_m[b]);
         map.second_m[k] = std::max(map.second_m[a], map.second_m[b]);
     };
+    const int w = map.width, h = map.height;
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
             const std::size_t k = map.index(x, y);
@@ -277,6 +279,36 @@ void buildElevationMap(const Scene& scene, const GroundFrame& frame, const Depth
                 fill(k, k - static_cast<std::size_t>(w), k + static_cast<std::size_t>(w));
             }
         }
+}
+
+}  // namespace
+
+void buildElevationMap(const Scene& scene, const GroundFrame& frame, const DepthNoise& noise,
+                       const ElevationMapOptions& options, ElevationMap& map, const PinholeModel& camera) {
+    map.width = map.height = 0;
+    map.noise = noise;
+    map.camera = camera;
+    map.image_width = scene.width();
+    map.image_height = scene.height();
+    map.resolution_m = options.resolution_m;
+    map.points_used = map.points_dropped = 0;
+    const std::optional<MapExtent> extent =
+        frame.valid && !scene.points.empty() && options.resolution_m > 0 && noise.focal_baseline_pxm > 0
+            ? mapExtent(scene, frame, options)
+            : std::nullopt;
+    if (!extent) {
+        map.count.clear();
+        map.point_cell.clear();
+        return;
+    }
+    map.width = extent->width;
+    map.height = extent->height;
+    map.origin = extent->origin;
+
+    static thread_local std::vector<ColumnSums> sums;
+    accumulateColumns(scene, frame, noise, options, map, sums);
+    setColumns(sums, map);
+    fillOneCellGaps(map);
     if (camera.valid && scene.width() > 0 && scene.height() > 0) markInView(map, frame, camera, scene.width(), scene.height());
 }
 
