@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <ctime>
+#include <thread>
 #include <vector>
 
 #include <libusb.h>
@@ -179,18 +180,28 @@ UvcFrameSource::~UvcFrameSource() = default;
 std::optional<StereoFrame> UvcFrameSource::next() {
     Device& d = *device_;
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(options_.timeout_ms);
+    auto next_unplug_check = std::chrono::steady_clock::now();
     for (;;) {
         uvc_frame_t* frame = nullptr;
-        const uvc_error_t e = uvc_stream_get_frame(d.stream, &frame, 100 * 1000);
-        if (e != UVC_SUCCESS && e != UVC_ERROR_TIMEOUT)
+        // Polled (-1: no wait), never a timed wait: libuvc 0.0.6, Debian 12's, returns from a wait
+        // that times out with the stream's mutex still locked, and the next call deadlocks (fixed
+        // upstream after 0.0.6). A camera slower than the wait hung capture for ever.
+        const uvc_error_t e = uvc_stream_get_frame(d.stream, &frame, -1);
+        if (e != UVC_SUCCESS)
             throw DeviceError("the camera " + formatUsbId(d.vendor, d.product) + " stopped streaming (libuvc: " +
                               uvcError(e) + ")");
         if (!frame) {
-            if (d.unplugged())
-                throw DeviceError("the camera " + formatUsbId(d.vendor, d.product) + " was unplugged while streaming");
-            if (std::chrono::steady_clock::now() > deadline)
+            const auto now = std::chrono::steady_clock::now();
+            if (now >= next_unplug_check) {
+                if (d.unplugged())
+                    throw DeviceError("the camera " + formatUsbId(d.vendor, d.product) +
+                                      " was unplugged while streaming");
+                next_unplug_check = now + std::chrono::milliseconds(100);
+            }
+            if (now > deadline)
                 throw DeviceError("no frame from the camera " + formatUsbId(d.vendor, d.product) + " in " +
                                   std::to_string(options_.timeout_ms) + " ms (unplugged, or the USB link is saturated)");
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
             continue;
         }
         const auto coding = codingOf(frame->frame_format);
