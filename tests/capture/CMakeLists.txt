@@ -12,14 +12,15 @@ landsite_add_test(landsite_capture_tests
     V4l2FrameSource_test.cpp
   LIBS landsite_capture landsite_stereo landsite_io landsite_synth opencv_core opencv_imgproc opencv_imgcodecs)
 
-# The USB listing against buses emulated by umockdev (tests/capture/EmulatedUsb.h): run under
-# umockdev-wrapper, which ctest puts before the test binary. Without umockdev the tests are not built.
+# The USB listing against buses emulated by umockdev (tests/capture/EmulatedUsb.h), and a UVC stereo
+# camera that answers its URBs (EmulatedUvcCamera.h): run under umockdev-wrapper, which ctest puts
+# before the test binary. Without umockdev the tests are not built.
 pkg_check_modules(UMOCKDEV IMPORTED_TARGET umockdev-1.0)
 find_program(UMOCKDEV_WRAPPER umockdev-wrapper)
 if(UMOCKDEV_FOUND AND UMOCKDEV_WRAPPER)
   landsite_add_test(landsite_capture_usb_tests
-    SOURCES UsbDevicesEmulated_test.cpp
-    LIBS landsite_capture PkgConfig::UMOCKDEV
+    SOURCES UsbDevicesEmulated_test.cpp UvcCameraEmulated_test.cpp EmulatedUvcCamera.cpp
+    LIBS landsite_capture landsite_io PkgConfig::UMOCKDEV opencv_core opencv_imgproc
     RUN_UNDER ${UMOCKDEV_WRAPPER})
   add_dependencies(landsite_capture_usb_tests landsite)
 else()

@@ -22,6 +22,9 @@ public:
     // a live testbed: umockdev answers from the environment the testbed sets up.)
     bool active() const { return umockdev_in_mock_environment(); }
 
+    // For devices that answer their ioctls too (EmulatedUvcCamera.h).
+    UMockdevTestbed* testbed() const { return testbed_; }
+
     // A device at bus `bus`, address `address` with one configuration of one interface of class
     // `interface_class` (0x0e: video, 0xff: vendor specific, as the Bumblebee's).
     void addDevice(std::uint16_t vendor, std::uint16_t product, int bus, int address, std::uint8_t interface_class) {

@@ -1,0 +1,362 @@
+// A UVC side-by-side stereo camera emulated down to its URBs (EmulatedUvcCamera.h), reached
+// through the production path: libusb's listing, libuvc's negotiation and streaming in
+// UvcFrameSource, and the `landsite` binary itself. The frames are a textured pair with a known,
+// constant disparity, so what arrives can be compared pixel for pixel, and the scenes `landsite
+// capture` writes have a depth that is known in advance.
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "EmulatedUsb.h"
+#include "EmulatedUvcCamera.h"
+#include "common/CommandRun.h"
+#include "common/SkipOrFail.h"
+#include "common/TempFolder.h"
+#include "landsite/capture/DeviceError.h"
+#include "landsite/capture/UsbDevices.h"
+#include "landsite/capture/UvcFrameSource.h"
+#include "landsite/io/DataSet.h"
+
+namespace landsite {
+namespace {
+
+using test::EmulatedUsb;
+using test::EmulatedUvcCamera;
+using test::UvcCameraMode;
+using test::UvcCameraSpec;
+
+constexpr int kDisparity = 16;             // pixels, the same everywhere in the pair
+constexpr std::uint32_t k30Fps = 333333, k10Fps = 1000000;
+
+UvcCameraSpec stereoCamera() {
+    UvcCameraSpec spec;
+    spec.modes = {{640, 240, {k30Fps, k10Fps}}, {1280, 480, {k30Fps}}};
+    return spec;
+}
+
+// Frame k: a grey texture seen by both views, the right one kDisparity pixels further along
+// (a point at left column x is at right column x - d), as YUYV with neutral chroma.
+std::vector<std::uint8_t> stereoPair(int k, const UvcCameraMode& mode) {
+    const int w = mode.width / 2, h = mode.height;
+    cv::Mat texture(h, w + kDisparity, CV_8U);
+    cv::RNG rng(0x5eed + static_cast<std::uint64_t>(k));
+    rng.fill(texture, cv::RNG::UNIFORM, 16, 236);
+    cv::GaussianBlur(texture, texture, cv::Size(3, 3), 0.8);
+    std::vector<std::uint8_t> yuyv(static_cast<std::size_t>(mode.width) * h * 2);
+    for (int r = 0; r < h; ++r)
+        for (int c = 0; c < mode.width; ++c) {
+            const int x = c < w ? c : c - w + kDisparity;
+            const std::size_t at = (static_cast<std::size_t>(r) * mode.width + c) * 2;
+            yuyv[at] = texture.at<std::uint8_t>(r, x);
+            yuyv[at + 1] = 128;
+        }
+    return yuyv;
+}
+
+// What a frame of YUYV bytes is once decoded, by OpenCV alone: the views landsite must give.
+std::pair<cv::Mat, cv::Mat> expectedViews(const std::vector<std::uint8_t>& yuyv, const UvcCameraMode& mode) {
+    const cv::Mat raw(mode.height, mode.width, CV_8UC2, const_cast<std::uint8_t*>(yuyv.data()));
+    cv::Mat bgr;
+    cv::cvtColor(raw, bgr, cv::COLOR_YUV2BGR_YUYV);
+    const int w = mode.width / 2;
+    return {bgr.colRange(0, w).clone(), bgr.colRange(w, mode.width).clone()};
+}
+
+bool same(const cv::Mat& a, const cv::Mat& b) {
+    return a.size() == b.size() && a.type() == b.type() && cv::norm(a, b, cv::NORM_INF) == 0;
+}
+
+// Which frame k (from `from` on, within `within`) a captured frame is; -1: none of them.
+int whichFrame(const StereoFrame& got, const UvcCameraMode& mode, int from, int within) {
+    for (int k = from; k < from + within; ++k) {
+        const auto [left, right] = expectedViews(stereoPair(k, mode), mode);
+        if (same(got.left, left) && same(got.right, right)) return k;
+    }
+    return -1;
+}
+
+UvcOptions optionsFor(const UvcCameraSpec& spec) {
+    UvcOptions o;
+    o.vendor = spec.vendor;
+    o.product = spec.product;
+    o.timeout_ms = 3000;
+    return o;
+}
+
+#define SKIP_UNLESS_EMULATED(usb) \
+    if (!(usb).active()) LANDSITE_SKIP_OR_FAIL("not run under umockdev-wrapper (apt-get install umockdev)")
+
+TEST(UvcCameraEmulated, TheListingGivesItsIdsPlaceAndNames) {
+    EmulatedUsb usb;
+    SKIP_UNLESS_EMULATED(usb);
+    const UvcCameraSpec spec = stereoCamera();
+    EmulatedUvcCamera camera(usb.testbed(), spec, stereoPair);
+    const std::vector<UsbDeviceInfo> devices = listUsbDevices();
+    ASSERT_EQ(devices.size(), 1u);
+    EXPECT_EQ(formatUsbId(devices[0].vendor, devices[0].product), "1d6b:0102");
+    EXPECT_EQ(devices[0].bus, 1);
+    EXPECT_EQ(devices[0].address, 5);
+    EXPECT_TRUE(devices[0].video);
+    EXPECT_TRUE(devices[0].accessible);
+    EXPECT_EQ(devices[0].manufacturer, "landsite");
+    EXPECT_EQ(devices[0].name, "Emulated stereo camera");
+    EXPECT_TRUE(camera.refusedRequests().empty()) << camera.refusedRequests().front();
+}
+
+TEST(UvcCameraEmulated, LandsiteDevicesListsItAsAVideoCameraWithItsName) {
+    EmulatedUsb usb;
+    SKIP_UNLESS_EMULATED(usb);
+    EmulatedUvcCamera camera(usb.testbed(), stereoCamera(), stereoPair);
+    const test::CommandRun devices = test::landsite("devices", 60);
+    EXPECT_EQ(devices.status, 0) << devices.out;
+    EXPECT_NE(devices.out.find("USB: 1 devices, 1 with a video (UVC) interface"), std::string::npos) << devices.out;
+    EXPECT_NE(devices.out.find("bus 001 device 005  1d6b:0102  video  landsite Emulated stereo camera"),
+              std::string::npos)
+        << devices.out;
+    EXPECT_EQ(devices.out.find("no permission"), std::string::npos) << devices.out;
+}
+
+TEST(UvcCameraEmulated, CaptureNegotiatesTheDefaultModeAndGivesTheFramesSentPixelForPixel) {
+    EmulatedUsb usb;
+    SKIP_UNLESS_EMULATED(usb);
+    const UvcCameraSpec spec = stereoCamera();
+    EmulatedUvcCamera camera(usb.testbed(), spec, stereoPair);
+    UvcFrameSource source(optionsFor(spec));
+    EXPECT_EQ(source.describe(), "usb 1d6b:0102 (landsite Emulated stereo camera), sbs layout");
+    const test::UvcNegotiation committed = camera.commit();
+    EXPECT_EQ(committed.format, 1);
+    EXPECT_EQ(committed.frame, 1) << "the default frame descriptor";
+    EXPECT_EQ(committed.interval, k30Fps) << "the first interval it offers";
+    int last = -1;
+    for (int n = 0; n < 5; ++n) {
+        const std::optional<StereoFrame> frame = source.next();
+        ASSERT_TRUE(frame);
+        ASSERT_EQ(frame->left.size(), cv::Size(320, 240));
+        ASSERT_EQ(frame->right.size(), cv::Size(320, 240));
+        // Frames the program did not ask for in time are dropped (libuvc keeps the newest), but
+        // each one given is one sent, whole, and they come in order.
+        const int k = whichFrame(*frame, spec.modes[0], last + 1, camera.framesSent() - last + 1);
+        ASSERT_GE(k, 0) << "frame " << n << " is none of the frames sent after frame " << last;
+        last = k;
+        EXPECT_EQ(frame->name, "frame " + std::to_string(n + 1));
+    }
+    EXPECT_TRUE(camera.refusedRequests().empty()) << camera.refusedRequests().front();
+}
+
+TEST(UvcCameraEmulated, TheSizeAndRateAskedForAreTheOnesCommitted) {
+    EmulatedUsb usb;
+    SKIP_UNLESS_EMULATED(usb);
+    const UvcCameraSpec spec = stereoCamera();
+    EmulatedUvcCamera camera(usb.testbed(), spec, stereoPair);
+    UvcOptions o = optionsFor(spec);
+    o.width = 1280;
+    o.height = 480;
+    {
+        UvcFrameSource big(o);
+        EXPECT_EQ(camera.commit().frame, 2);
+        const std::optional<StereoFrame> frame = big.next();
+        ASSERT_TRUE(frame);
+        EXPECT_GE(whichFrame(*frame, spec.modes[1], 0, camera.framesSent() + 1), 0);
+    }
+    o.width = 640;
+    o.height = 240;
+    o.fps = 10;
+    UvcFrameSource slow(o);
+    EXPECT_EQ(camera.commit().frame, 1);
+    EXPECT_EQ(camera.commit().interval, k10Fps);
+    ASSERT_TRUE(slow.next());
+    // A size the camera does not have is refused before any frame, naming it.
+    o.width = 800;
+    o.height = 600;
+    o.fps = 0;
+    try {
+        UvcFrameSource none(o);
+        FAIL() << "opened at a size the camera does not have";
+    } catch (const DeviceError& e) {
+        EXPECT_NE(std::string(e.what()).find("1d6b:0102 offers no 800x600 format"), std::string::npos) << e.what();
+    }
+}
+
+TEST(UvcCameraEmulated, ACameraThatStopsSendingIsReportedWhenTheTimeoutPasses) {
+    EmulatedUsb usb;
+    SKIP_UNLESS_EMULATED(usb);
+    const UvcCameraSpec spec = stereoCamera();
+    EmulatedUvcCamera camera(usb.testbed(), spec, [](int k, const UvcCameraMode& mode) {
+        return k < 2 ? stereoPair(k, mode) : std::vector<std::uint8_t>();
+    });
+    UvcOptions o = optionsFor(spec);
+    o.timeout_ms = 500;
+    // libuvc 0.0.6 deadlocked on the wait after a timed-out one: should that come back, this
+    // test ends with the reason instead of hanging until ctest gives up.
+    std::atomic<bool> finished{false};
+    std::thread watchdog([&] {
+        for (int k = 0; k < 200 && !finished; ++k) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        if (!finished) {
+            std::fprintf(stderr, "UvcFrameSource::next() hung on a camera that stopped sending (libuvc deadlock?)\n");
+            std::_Exit(1);
+        }
+    });
+    UvcFrameSource source(o);
+    ASSERT_TRUE(source.next());
+    const auto started = std::chrono::steady_clock::now();
+    try {
+        // The second frame may be the last one sent or already past; the one after never comes.
+        source.next();
+        source.next();
+        FAIL() << "a frame from a camera that sent only two";
+    } catch (const DeviceError& e) {
+        EXPECT_NE(std::string(e.what()).find("no frame from the camera 1d6b:0102 in 500 ms"), std::string::npos)
+            << e.what();
+    }
+    finished = true;
+    watchdog.join();
+    EXPECT_LT(std::chrono::steady_clock::now() - started, std::chrono::seconds(3));
+    EXPECT_EQ(camera.framesSent(), 2);
+}
+
+// The production path end to end: `landsite capture --source usb:VID:PID` in a process of its
+// own, against the camera this process answers for, writes one scene a frame, at the depth the
+// disparity sent means: z = f * baseline / d.
+TEST(UvcCameraEmulated, LandsiteCaptureWritesAFrameAsASceneAtTheDepthSent) {
+    EmulatedUsb usb;
+    SKIP_UNLESS_EMULATED(usb);
+    const UvcCameraSpec spec = stereoCamera();
+    EmulatedUvcCamera camera(usb.testbed(), spec, stereoPair);
+    test::TempFolder folder;
+    constexpr double focal = 400, baseline_m = 0.1;
+    {
+        std::ofstream calib(folder / "calib.txt");
+        calib << "cam0=[400 0 160; 0 400 120; 0 0 1]\ncam1=[400 0 160; 0 400 120; 0 0 1]\n"
+                 "doffs=0\nbaseline=100\nwidth=320\nheight=240\nndisp=64\n";
+    }
+    const test::CommandRun run = test::landsite("capture --source usb:1d6b:0102 --frames 3 --calib " +
+                                                    (folder / "calib.txt").string() + " -o " +
+                                                    (folder / "scenes").string(),
+                                                120);
+    ASSERT_EQ(run.status, 0) << run.out;
+    EXPECT_NE(run.out.find("source: usb 1d6b:0102 (landsite Emulated stereo camera), sbs layout"), std::string::npos)
+        << run.out;
+    EXPECT_NE(run.out.find("3 frames in"), std::string::npos) << run.out;
+    std::vector<std::filesystem::path> scenes;
+    for (const auto& entry : std::filesystem::directory_iterator(folder / "scenes")) scenes.push_back(entry.path());
+    ASSERT_EQ(scenes.size(), 3u) << run.out;
+    const double expected_z = focal * baseline_m / kDisparity;
+    for (const auto& path : scenes) {
+        const Scene scene = readDataSet(path);
+        EXPECT_EQ(scene.width(), 320);
+        EXPECT_EQ(scene.height(), 240);
+        ASSERT_GT(scene.points.size(), 320u * 240u / 2) << path << ": most of a textured pair matches";
+        std::vector<float> z;
+        for (const Point& p : scene.points) z.push_back(p.z);
+        std::nth_element(z.begin(), z.begin() + z.size() / 2, z.end());
+        EXPECT_NEAR(z[z.size() / 2], expected_z, expected_z * 0.02) << path;
+        const auto near = std::count_if(scene.points.begin(), scene.points.end(),
+                                        [&](const Point& p) { return std::abs(p.z - expected_z) < expected_z * 0.05; });
+        EXPECT_GT(near, static_cast<long>(scene.points.size() * 9 / 10)) << path;
+    }
+    EXPECT_GE(camera.framesSent(), 3);
+}
+
+// What the emulated path (umockdev's socket, libusb, libuvc, the decoding in UvcFrameSource) costs
+// a frame: the camera sends as fast as the host takes its transfers, and the frames it finishes in
+// a second tell the cost. Each URB is a round of messages between libusb's thread and umockdev's,
+// so the cost is mostly per payload: with frame-sized payloads (as bulk cameras commonly commit)
+// it is a few milliseconds for a 1280x480 frame, with 64 KiB ones several times that.
+double millisecondsPerFrame(std::uint32_t payload_bytes, int& frames) {
+    EmulatedUsb usb;
+    UvcCameraSpec spec = stereoCamera();
+    spec.payload_bytes = payload_bytes;
+    // One frame's bytes, made once: the cost measured is the path's, not the texture's.
+    const std::vector<std::uint8_t> frame = stereoPair(0, spec.modes[1]);
+    EmulatedUvcCamera camera(usb.testbed(), spec, [&](int, const UvcCameraMode&) { return frame; });
+    camera.setPaced(false);
+    UvcOptions o = optionsFor(spec);
+    o.width = 1280;
+    o.height = 480;
+    UvcFrameSource source(o);
+    if (!source.next()) return -1;
+    const int before = camera.framesSent();
+    const auto started = std::chrono::steady_clock::now();
+    while (std::chrono::steady_clock::now() - started < std::chrono::seconds(1))
+        if (!source.next()) return -1;
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+    frames = camera.framesSent() - before;
+    return frames > 0 ? ms / frames : -1;
+}
+
+TEST(UvcCameraEmulated, TheEmulatedPathCostsLittlePerFrame) {
+    if (!EmulatedUsb().active()) LANDSITE_SKIP_OR_FAIL("not run under umockdev-wrapper (apt-get install umockdev)");
+    constexpr std::uint32_t whole = 1280 * 480 * 2 + 12;
+    int frames_whole = 0, frames_64k = 0;
+    const double ms_whole = millisecondsPerFrame(whole, frames_whole);
+    const double ms_64k = millisecondsPerFrame(65536, frames_64k);
+    ASSERT_GT(ms_whole, 0);
+    ASSERT_GT(ms_64k, 0);
+    std::printf("emulated USB, 1280x480 YUYV frames: %.2f ms a frame in one payload (%d in 1 s), "
+                "%.2f ms in 64 KiB payloads (%d in 1 s)\n",
+                ms_whole, frames_whole, ms_64k, frames_64k);
+    RecordProperty("ms_per_frame_whole_payload", std::to_string(ms_whole));
+    RecordProperty("ms_per_frame_64k_payloads", std::to_string(ms_64k));
+    // The aim is 2 ms; the bound is looser for a shared, loaded machine, but catches a
+    // path that went back to a sleep per transfer or a copy per byte.
+    EXPECT_LT(ms_whole, 20.0);
+}
+
+// A Point Grey camera behind a UVC bridge, as landsite reaches a Bumblebee: both 8-bit views in
+// one 16-bit pixel (byte 0 the right camera's, byte 1 the left's), carried as YUYV.
+TEST(UvcCameraEmulated, ABumblebeeStyleInterleavedCameraGivesBothViewsBackByteForByte) {
+    EmulatedUsb usb;
+    SKIP_UNLESS_EMULATED(usb);
+    UvcCameraSpec spec;
+    spec.vendor = 0x1e10;
+    spec.product = 0x2002;
+    spec.manufacturer = "Point Grey Research";
+    spec.product_name = "Bumblebee2 BB2-08S2";
+    spec.modes = {{320, 240, {k30Fps}}};
+    auto views = [](int k) {
+        cv::Mat left(240, 320, CV_8U), right(240, 320, CV_8U);
+        cv::RNG rng(0xb00 + static_cast<std::uint64_t>(k));
+        rng.fill(left, cv::RNG::UNIFORM, 0, 256);
+        rng.fill(right, cv::RNG::UNIFORM, 0, 256);
+        return std::pair{left, right};
+    };
+    EmulatedUvcCamera camera(usb.testbed(), spec, [&](int k, const UvcCameraMode&) {
+        const auto [left, right] = views(k);
+        std::vector<std::uint8_t> bytes;
+        for (int r = 0; r < 240; ++r)
+            for (int c = 0; c < 320; ++c) {
+                bytes.push_back(right.at<std::uint8_t>(r, c));
+                bytes.push_back(left.at<std::uint8_t>(r, c));
+            }
+        return bytes;
+    });
+    UvcOptions o = optionsFor(spec);
+    o.format.layout = FrameLayout::Interleaved16;
+    UvcFrameSource source(o);
+    EXPECT_EQ(source.describe(), "usb 1e10:2002 (Point Grey Research Bumblebee2 BB2-08S2), interleaved16 layout");
+    int last = -1;
+    for (int n = 0; n < 3; ++n) {
+        const std::optional<StereoFrame> frame = source.next();
+        ASSERT_TRUE(frame);
+        int found = -1;
+        for (int k = last + 1; k <= camera.framesSent() + 1 && found < 0; ++k) {
+            const auto [left, right] = views(k);
+            if (same(frame->left, left) && same(frame->right, right)) found = k;
+        }
+        ASSERT_GE(found, 0) << "frame " << n << " is none of the pairs sent after pair " << last;
+        last = found;
+    }
+}
+
+}  // namespace
+}  // namespace landsite
