@@ -68,6 +68,11 @@ struct UvcFrameSource::Device {
     std::uint16_t vendor = 0, product = 0;
 
     ~Device() {
+        // libuvc 0.0.6 waits in uvc_stream_stop (and in uvc_close, which stops the streams) until
+        // each transfer has come back; on a gone device one whose resubmission failed never does,
+        // and one it could not cancel it frees while libusb still holds it. So an unplugged
+        // camera's libuvc objects are left to the end of the process: capture hung there instead.
+        if (stream && unplugged()) return;
         if (stream) {
             uvc_stream_stop(stream);
             uvc_stream_close(stream);
@@ -180,7 +185,8 @@ UvcFrameSource::~UvcFrameSource() = default;
 std::optional<StereoFrame> UvcFrameSource::next() {
     Device& d = *device_;
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(options_.timeout_ms);
-    auto next_unplug_check = std::chrono::steady_clock::now();
+    // Whether the camera is gone is asked of libusb each 100 ms without a frame, not each poll.
+    auto next_unplug_check = std::chrono::steady_clock::now() + std::chrono::milliseconds(100);
     for (;;) {
         uvc_frame_t* frame = nullptr;
         // Polled (-1: no wait), never a timed wait: libuvc 0.0.6, Debian 12's, returns from a wait
