@@ -98,7 +98,8 @@ EmulatedUvcCamera::EmulatedUvcCamera(UMockdevTestbed* testbed, UvcCameraSpec spe
     std::snprintf(vid, sizeof vid, "%04x", spec_.vendor);
     std::snprintf(pid, sizeof pid, "%04x", spec_.product);
     const std::string bus = std::to_string(spec_.bus), address = std::to_string(spec_.address);
-    const std::string record = "P: /devices/" + bus + "-" + address + "\n" + "N: " + node_.substr(5) + "\n" +
+    syspath_ = "/sys/devices/" + bus + "-" + address;
+    const std::string record = "P: " + syspath_.substr(4) + "\n" + "N: " + node_.substr(5) + "\n" +
                                "E: SUBSYSTEM=usb\nE: DEVTYPE=usb_device\nE: DEVNAME=" + node_ + "\n" +
                                "E: BUSNUM=" + bus + "\nE: DEVNUM=" + address + "\n" + "A: busnum=" + bus +
                                "\\n\nA: devnum=" + address + "\\n\nA: idVendor=" + vid + "\\n\nA: idProduct=" + pid +
@@ -124,6 +125,21 @@ EmulatedUvcCamera::~EmulatedUvcCamera() {
 void EmulatedUvcCamera::setPaced(bool paced) {
     std::lock_guard lock(mutex_);
     paced_ = paced;
+}
+
+void EmulatedUvcCamera::unplug() {
+    std::lock_guard lock(mutex_);
+    if (unplugged_) return;
+    unplugged_ = true;
+    for (auto* queue : {&streaming_, &waiting_}) {
+        for (Urb& u : *queue) {
+            u.status = -ENODEV;
+            reinterpret_cast<usbdevfs_urb*>(u.data->data)->actual_length = 0;
+            done_.push_back(u);
+        }
+        queue->clear();
+    }
+    umockdev_testbed_remove_device(testbed_, syspath_.c_str());
 }
 
 int EmulatedUvcCamera::framesSent() const {
@@ -333,7 +349,19 @@ void EmulatedUvcCamera::onClientVanished(UMockdevIoctlBase*, UMockdevIoctlClient
 
 bool EmulatedUvcCamera::handle(UMockdevIoctlClient* client) {
     UMockdevIoctlData* arg = umockdev_ioctl_client_get_arg(client);
-    switch (umockdev_ioctl_client_get_request(client)) {
+    const gulong request = umockdev_ioctl_client_get_request(client);
+    // Transfers decide under the lock (an unplug may come between two ioctls, or within one);
+    // the rest has no state that an unplug changes.
+    const bool transfer = request == USBDEVFS_SUBMITURB || request == USBDEVFS_REAPURB ||
+                          request == USBDEVFS_REAPURBNDELAY || request == USBDEVFS_DISCARDURB;
+    if (!transfer && [&] {
+            std::lock_guard lock(mutex_);
+            return unplugged_;
+        }()) {
+        umockdev_ioctl_client_complete(client, -1, ENODEV);
+        return true;
+    }
+    switch (request) {
         case USBDEVFS_GET_CAPABILITIES: {
             Resolved caps(arg, 0, sizeof(std::uint32_t));
             if (!caps.data) return false;
@@ -373,6 +401,11 @@ void EmulatedUvcCamera::submit(UMockdevIoctlClient* client, UMockdevIoctlData* a
     }
     auto* urb = reinterpret_cast<usbdevfs_urb*>(urb_data->data);
     std::lock_guard lock(mutex_);
+    if (unplugged_) {
+        g_object_unref(urb_data);
+        umockdev_ioctl_client_complete(client, -1, ENODEV);
+        return;
+    }
     if (urb->type == USBDEVFS_URB_TYPE_CONTROL) {
         Resolved buffer(urb_data, offsetof(usbdevfs_urb, buffer), static_cast<std::size_t>(urb->buffer_length));
         if (!buffer.data || urb->buffer_length < 8) {
@@ -458,6 +491,11 @@ void EmulatedUvcCamera::reap(UMockdevIoctlClient* client, UMockdevIoctlData* arg
             it = std::prev(done_.end());
         }
     }
+    if (it == done_.end() && unplugged_) {
+        lock.unlock();
+        umockdev_ioctl_client_complete(client, -1, ENODEV);  // all given back: the device is gone
+        return;
+    }
     if (it == done_.end()) {
         lock.unlock();
         // The usbfs node is a plain file here, always ready to poll: without a pause libusb would
@@ -479,6 +517,10 @@ void EmulatedUvcCamera::reap(UMockdevIoctlClient* client, UMockdevIoctlData* arg
 void EmulatedUvcCamera::discard(UMockdevIoctlClient* client, UMockdevIoctlData* arg) {
     const gulong address = *reinterpret_cast<gulong*>(arg->data);
     std::lock_guard lock(mutex_);
+    if (unplugged_) {
+        umockdev_ioctl_client_complete(client, -1, ENODEV);
+        return;
+    }
     for (auto* queue : {&streaming_, &waiting_}) {
         auto it = std::find_if(queue->begin(), queue->end(),
                                [&](const Urb& u) { return u.client == client && u.data->client_addr == address; });

@@ -57,6 +57,9 @@ public:
 
     // Off: every frame as soon as the host has a transfer for it (to measure the path's own cost).
     void setPaced(bool paced);
+    // The cable pulled: the sysfs entry goes, the transfers in flight come back failed with ENODEV,
+    // and every ioctl after them fails with ENODEV, as usbfs does.
+    void unplug();
 
     int framesSent() const;       // whole frames, EOF sent
     UvcNegotiation probe() const;
@@ -87,7 +90,7 @@ private:
     UMockdevIoctlBase* handler_;
     UvcCameraSpec spec_;
     FrameMaker frames_;
-    std::string node_;
+    std::string node_, syspath_;
 
     mutable std::mutex mutex_;
     struct Urb {
@@ -101,6 +104,7 @@ private:
     UvcNegotiation probe_, commit_;
     std::vector<std::string> refused_;
     bool paced_ = true;
+    bool unplugged_ = false;
     // The stream: started at commit, frame by frame.
     std::chrono::steady_clock::time_point stream_start_;
     bool stream_started_ = false;

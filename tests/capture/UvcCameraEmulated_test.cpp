@@ -23,6 +23,8 @@
 #include "common/SkipOrFail.h"
 #include "common/TempFolder.h"
 #include "landsite/capture/DeviceError.h"
+#include "landsite/capture/FrameLayout.h"
+#include "landsite/capture/RawFrame.h"
 #include "landsite/capture/UsbDevices.h"
 #include "landsite/capture/UvcFrameSource.h"
 #include "landsite/io/DataSet.h"
@@ -92,6 +94,30 @@ UvcOptions optionsFor(const UvcCameraSpec& spec) {
     o.timeout_ms = 3000;
     return o;
 }
+
+// Ends the test program with `why` if the scope it guards is not left within 10 s: a hang in
+// libusb or libuvc fails the test at once instead of when ctest gives up.
+class Watchdog {
+public:
+    explicit Watchdog(std::string why)
+        : thread_([this, why = std::move(why)] {
+              const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+              while (!done_ && std::chrono::steady_clock::now() < until)
+                  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+              if (!done_) {
+                  std::fprintf(stderr, "%s\n", why.c_str());
+                  std::_Exit(1);
+              }
+          }) {}
+    ~Watchdog() {
+        done_ = true;
+        thread_.join();
+    }
+
+private:
+    std::atomic<bool> done_{false};
+    std::thread thread_;
+};
 
 #define SKIP_UNLESS_EMULATED(usb) \
     if (!(usb).active()) LANDSITE_SKIP_OR_FAIL("not run under umockdev-wrapper (apt-get install umockdev)")
@@ -198,14 +224,7 @@ TEST(UvcCameraEmulated, ACameraThatStopsSendingIsReportedWhenTheTimeoutPasses) {
     o.timeout_ms = 500;
     // libuvc 0.0.6 deadlocked on the wait after a timed-out one: should that come back, this
     // test ends with the reason instead of hanging until ctest gives up.
-    std::atomic<bool> finished{false};
-    std::thread watchdog([&] {
-        for (int k = 0; k < 200 && !finished; ++k) std::this_thread::sleep_for(std::chrono::milliseconds(50));
-        if (!finished) {
-            std::fprintf(stderr, "UvcFrameSource::next() hung on a camera that stopped sending (libuvc deadlock?)\n");
-            std::_Exit(1);
-        }
-    });
+    const Watchdog watchdog("UvcFrameSource hung on a camera that stopped sending (libuvc's deadlock?)");
     UvcFrameSource source(o);
     ASSERT_TRUE(source.next());
     const auto started = std::chrono::steady_clock::now();
@@ -218,10 +237,27 @@ TEST(UvcCameraEmulated, ACameraThatStopsSendingIsReportedWhenTheTimeoutPasses) {
         EXPECT_NE(std::string(e.what()).find("no frame from the camera 1d6b:0102 in 500 ms"), std::string::npos)
             << e.what();
     }
-    finished = true;
-    watchdog.join();
     EXPECT_LT(std::chrono::steady_clock::now() - started, std::chrono::seconds(3));
     EXPECT_EQ(camera.framesSent(), 2);
+}
+
+TEST(UvcCameraEmulated, ACameraUnpluggedWhileStreamingIsReportedAsUnplugged) {
+    EmulatedUsb usb;
+    SKIP_UNLESS_EMULATED(usb);
+    const UvcCameraSpec spec = stereoCamera();
+    EmulatedUvcCamera camera(usb.testbed(), spec, stereoPair);
+    const Watchdog watchdog("UvcFrameSource hung on a camera unplugged while streaming");
+    UvcFrameSource source(optionsFor(spec));
+    ASSERT_TRUE(source.next());
+    camera.unplug();
+    try {
+        // A frame libuvc already holds may still come; none after the next transfer's failure.
+        for (int n = 0; n < 3; ++n) source.next();
+        FAIL() << "frames from an unplugged camera";
+    } catch (const DeviceError& e) {
+        EXPECT_NE(std::string(e.what()).find("the camera 1d6b:0102 was unplugged while streaming"), std::string::npos)
+            << e.what();
+    }
 }
 
 // The production path end to end: `landsite capture --source usb:VID:PID` in a process of its
@@ -302,9 +338,21 @@ TEST(UvcCameraEmulated, TheEmulatedPathCostsLittlePerFrame) {
     const double ms_64k = millisecondsPerFrame(65536, frames_64k);
     ASSERT_GT(ms_whole, 0);
     ASSERT_GT(ms_64k, 0);
+    // Of which UvcFrameSource's own work, as with a real camera: YUYV to BGR and the split.
+    const std::vector<std::uint8_t> frame = stereoPair(0, stereoCamera().modes[1]);
+    constexpr int decodes = 50;
+    const auto started = std::chrono::steady_clock::now();
+    for (int k = 0; k < decodes; ++k) {
+        const cv::Mat raw = decodeRawFrame(frame.data(), frame.size(), 1280, 480, PixelCoding::Yuyv,
+                                           FrameLayout::SideBySide);
+        ASSERT_EQ(splitStereoFrame(raw, FrameFormat{}).first.cols, 640);
+    }
+    const double ms_decode =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count() / decodes;
     std::printf("emulated USB, 1280x480 YUYV frames: %.2f ms a frame in one payload (%d in 1 s), "
-                "%.2f ms in 64 KiB payloads (%d in 1 s)\n",
-                ms_whole, frames_whole, ms_64k, frames_64k);
+                "%.2f ms in 64 KiB payloads (%d in 1 s); decoding and splitting alone %.2f ms\n",
+                ms_whole, frames_whole, ms_64k, frames_64k, ms_decode);
+    RecordProperty("ms_decode_per_frame", std::to_string(ms_decode));
     RecordProperty("ms_per_frame_whole_payload", std::to_string(ms_whole));
     RecordProperty("ms_per_frame_64k_payloads", std::to_string(ms_64k));
     // The aim is 2 ms; the bound is looser for a shared, loaded machine, but catches a
