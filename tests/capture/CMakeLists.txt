@@ -20,7 +20,7 @@ find_program(UMOCKDEV_WRAPPER umockdev-wrapper)
 if(UMOCKDEV_FOUND AND UMOCKDEV_WRAPPER)
   landsite_add_test(landsite_capture_usb_tests
     SOURCES UsbDevicesEmulated_test.cpp UvcCameraEmulated_test.cpp EmulatedUvcCamera.cpp
-    LIBS landsite_capture landsite_io PkgConfig::UMOCKDEV opencv_core opencv_imgproc
+    LIBS landsite_capture landsite_io PkgConfig::UMOCKDEV opencv_core opencv_imgproc opencv_imgcodecs
     RUN_UNDER ${UMOCKDEV_WRAPPER})
   add_dependencies(landsite_capture_usb_tests landsite)
 else()

@@ -59,6 +59,7 @@ std::string hex(const std::vector<std::uint8_t>& bytes) {
     return out;
 }
 
+// The most a frame takes: YUYV's size, which bounds an MJPEG frame's too (as cameras declare it).
 std::uint32_t frameBytes(const UvcCameraMode& m) {
     return static_cast<std::uint32_t>(m.width) * static_cast<std::uint32_t>(m.height) * kYuyvBytes;
 }
@@ -189,14 +190,16 @@ std::vector<std::uint8_t> EmulatedUvcCamera::configuration() const {
     put16(vc, 0x0101);  // TT_STREAMING
     vc.insert(vc.end(), {0, 1, 0});
 
-    // VideoStreaming: the frame descriptors of the one YUYV format.
+    // VideoStreaming: the frame descriptors of the one format.
+    const bool mjpeg = spec_.format == UvcPayloadFormat::Mjpeg;
     std::vector<std::uint8_t> frames;
     for (std::size_t k = 0; k < spec_.modes.size(); ++k) {
         const UvcCameraMode& m = spec_.modes[k];
         const std::uint32_t bytes = frameBytes(m);
         const std::uint32_t slowest = *std::max_element(m.intervals.begin(), m.intervals.end());
         const std::uint32_t fastest = *std::min_element(m.intervals.begin(), m.intervals.end());
-        frames.insert(frames.end(), {static_cast<std::uint8_t>(26 + 4 * m.intervals.size()), 0x24, 0x05,
+        frames.insert(frames.end(), {static_cast<std::uint8_t>(26 + 4 * m.intervals.size()), 0x24,
+                                     static_cast<std::uint8_t>(mjpeg ? 0x07 : 0x05),
                                      static_cast<std::uint8_t>(k + 1), 0});
         put16(frames, static_cast<unsigned>(m.width));
         put16(frames, static_cast<unsigned>(m.height));
@@ -207,9 +210,15 @@ std::vector<std::uint8_t> EmulatedUvcCamera::configuration() const {
         frames.push_back(static_cast<std::uint8_t>(m.intervals.size()));
         for (std::uint32_t i : m.intervals) put32(frames, i);
     }
-    std::vector<std::uint8_t> format{27, 0x24, 0x04, 1, static_cast<std::uint8_t>(spec_.modes.size())};
-    format.insert(format.end(), std::begin(kYuyvGuid), std::end(kYuyvGuid));
-    format.insert(format.end(), {16, 1, 0, 0, 0, 0});
+    const auto count = static_cast<std::uint8_t>(spec_.modes.size());
+    std::vector<std::uint8_t> format;
+    if (mjpeg) {
+        format = {11, 0x24, 0x06, 1, count, 0x01, 1, 0, 0, 0, 0};  // fixed-size samples, frame 1 the default
+    } else {
+        format = {27, 0x24, 0x04, 1, count};
+        format.insert(format.end(), std::begin(kYuyvGuid), std::end(kYuyvGuid));
+        format.insert(format.end(), {16, 1, 0, 0, 0, 0});
+    }
     std::vector<std::uint8_t> vs{14, 0x24, 0x01, 1};
     put16(vs, static_cast<unsigned>(14 + format.size() + frames.size()));
     vs.insert(vs.end(), {kStreamingEndpoint, 0, 2, 0, 0, 0, 1, 0});

@@ -3,7 +3,7 @@
 // ioctls libusb sends (through umockdev's ioctl socket), so that libuvc, libusb and landsite run
 // unchanged against it, in the test process or in a `landsite` it starts. It has real descriptors
 // (device, configuration, interface association, VideoControl and VideoStreaming with one YUYV
-// format and a frame descriptor per mode), answers probe and commit with GET_MIN, MAX, DEF, CUR
+// or MJPEG format and a frame descriptor per mode), answers probe and commit with GET_MIN, MAX, DEF, CUR
 // and SET_CUR, and streams the test's frames on a bulk endpoint as UVC payloads (a 12-byte header,
 // FID toggling per frame, EOF on each frame's last payload), one frame each frame interval that
 // was committed. What a frame's bytes hold (two views side by side, or a Bumblebee's two views
@@ -28,10 +28,13 @@ struct UvcCameraMode {
     std::vector<std::uint32_t> intervals;  // frame intervals offered, 100 ns units, first the default
 };
 
+enum class UvcPayloadFormat { Yuyv, Mjpeg };
+
 struct UvcCameraSpec {
     std::uint16_t vendor = 0x1d6b, product = 0x0102;  // the Linux Foundation's id, as USB gadgets have
     int bus = 1, address = 5;
     std::string manufacturer = "landsite", product_name = "Emulated stereo camera", serial = "0001";
+    UvcPayloadFormat format = UvcPayloadFormat::Yuyv;
     std::vector<UvcCameraMode> modes;   // frame descriptors 1, 2, ... in this order; the first is the default
     std::uint32_t payload_bytes = 65536;  // dwMaxPayloadTransferSize: one bulk transfer, header included
 };
@@ -44,8 +47,9 @@ struct UvcNegotiation {
 
 class EmulatedUvcCamera {
 public:
-    // Frame k's YUYV bytes at the committed mode (width * 2 bytes a row); an empty answer: the
-    // camera stops sending (it stays connected, its transfers pending), as a stalled camera does.
+    // Frame k's bytes at the committed mode: YUYV (width * 2 bytes a row) or one JPEG, as the
+    // spec's format says; an empty answer: the camera stops sending (it stays connected, its
+    // transfers pending), as a stalled camera does.
     using FrameMaker = std::function<std::vector<std::uint8_t>(int k, const UvcCameraMode& mode)>;
 
     // Adds the camera to the testbed (its sysfs entry and its device node) with its ioctl handler

@@ -15,6 +15,7 @@
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "EmulatedUsb.h"
@@ -28,6 +29,7 @@
 #include "landsite/capture/UsbDevices.h"
 #include "landsite/capture/UvcFrameSource.h"
 #include "landsite/io/DataSet.h"
+#include "landsite/io/ImageCodec.h"
 
 namespace landsite {
 namespace {
@@ -373,6 +375,56 @@ TEST(UvcCameraEmulated, TheEmulatedPathCostsLittlePerFrame) {
     // path that went back to a sleep per transfer or a copy per byte.
     EXPECT_LT(small_whole.ms_per_frame, 20.0);
     EXPECT_LT(large_whole.ms_per_frame, 40.0);
+}
+
+// An MJPEG camera: frames of their own lengths, each JPEG over several payloads. What arrives is
+// the JPEG sent, decoded: as landsite's decoder makes it of the bytes sent, and close to the
+// picture before compression.
+TEST(UvcCameraEmulated, AnMjpegCameraGivesTheJpegsSentDecoded) {
+    EmulatedUsb usb;
+    SKIP_UNLESS_EMULATED(usb);
+    UvcCameraSpec spec = stereoCamera();
+    spec.format = test::UvcPayloadFormat::Mjpeg;
+    spec.payload_bytes = 16384;
+    auto picture = [](int k, const UvcCameraMode& mode) {
+        cv::Mat small(mode.height / 8, mode.width / 8, CV_8UC3), bgr;
+        cv::RNG rng(0x3e9 + static_cast<std::uint64_t>(k));
+        rng.fill(small, cv::RNG::UNIFORM, 0, 256);
+        cv::resize(small, bgr, cv::Size(mode.width, mode.height), 0, 0, cv::INTER_CUBIC);
+        return bgr;
+    };
+    auto jpeg = [&](int k, const UvcCameraMode& mode) {
+        std::vector<std::uint8_t> bytes;
+        cv::imencode(".jpg", picture(k, mode), bytes, {cv::IMWRITE_JPEG_QUALITY, 95});
+        return bytes;
+    };
+    const UvcCameraMode& mode = spec.modes[0];
+    ASSERT_GT(jpeg(0, mode).size(), 2 * spec.payload_bytes) << "a JPEG that fits one payload tests less";
+    EmulatedUvcCamera camera(usb.testbed(), spec, jpeg);
+    UvcFrameSource source(optionsFor(spec));
+    EXPECT_EQ(camera.commit().frame, 1);
+    int last = -1;
+    for (int n = 0; n < 3; ++n) {
+        const std::optional<StereoFrame> frame = source.next();
+        ASSERT_TRUE(frame);
+        int found = -1;
+        for (int k = last + 1; k <= camera.framesSent() + 1 && found < 0; ++k) {
+            const std::vector<std::uint8_t> bytes = jpeg(k, mode);
+            const DecodedImage decoded = decodeImage(bytes.data(), bytes.size(), "frame");
+            cv::Mat bgr;
+            cv::cvtColor(cv::Mat(decoded.height, decoded.width, CV_8UC3, const_cast<std::uint8_t*>(decoded.bytes.data())),
+                         bgr, cv::COLOR_RGB2BGR);
+            if (same(frame->left, bgr.colRange(0, mode.width / 2).clone()) &&
+                same(frame->right, bgr.colRange(mode.width / 2, mode.width).clone()))
+                found = k;
+        }
+        ASSERT_GE(found, 0) << "frame " << n << " is none of the JPEGs sent after JPEG " << last;
+        last = found;
+        const cv::Mat sent = picture(found, mode);
+        const double mean_error = cv::norm(frame->left, sent.colRange(0, mode.width / 2), cv::NORM_L1) /
+                                  (frame->left.total() * 3);
+        EXPECT_LT(mean_error, 3.0) << "grey levels from the picture before compression";
+    }
 }
 
 // A Point Grey camera behind a UVC bridge, as landsite reaches a Bumblebee: both 8-bit views in
