@@ -243,6 +243,26 @@ TEST(UvcCameraEmulated, ACameraThatStopsSendingIsReportedWhenTheTimeoutPasses) {
     EXPECT_EQ(camera.framesSent(), 2);
 }
 
+TEST(UvcCameraEmulated, LandsiteCaptureFromACameraThatStopsSendingEndsWithTheReason) {
+    EmulatedUsb usb;
+    SKIP_UNLESS_EMULATED(usb);
+    EmulatedUvcCamera camera(usb.testbed(), stereoCamera(), [](int k, const UvcCameraMode& mode) {
+        return k < 2 ? stereoPair(k, mode) : std::vector<std::uint8_t>();
+    });
+    test::TempFolder folder;
+    {
+        std::ofstream calib(folder / "calib.txt");
+        calib << "cam0=[400 0 160; 0 400 120; 0 0 1]\ncam1=[400 0 160; 0 400 120; 0 0 1]\n"
+                 "baseline=100\nwidth=320\nheight=240\n";
+    }
+    const test::CommandRun run = test::landsite(
+        "capture --source usb:1d6b:0102 --frames 5 --calib " + (folder / "calib.txt").string(), 60);
+    EXPECT_EQ(run.status, 1) << run.out;
+    EXPECT_NE(run.out.find("capture stopped after "), std::string::npos) << run.out;
+    EXPECT_NE(run.out.find("frames: no frame from the camera 1d6b:0102 in 2000 ms"), std::string::npos) << run.out;
+    EXPECT_EQ(camera.framesSent(), 2);
+}
+
 TEST(UvcCameraEmulated, ACameraUnpluggedWhileStreamingIsReportedAsUnplugged) {
     EmulatedUsb usb;
     SKIP_UNLESS_EMULATED(usb);
