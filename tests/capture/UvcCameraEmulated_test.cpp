@@ -202,6 +202,7 @@ TEST(UvcCameraEmulated, TheSizeAndRateAskedForAreTheOnesCommitted) {
     UvcFrameSource slow(o);
     EXPECT_EQ(camera.commit().frame, 1);
     EXPECT_EQ(camera.commit().interval, k10Fps);
+    EXPECT_EQ(camera.probe().interval, k10Fps) << "probed before it was committed";
     ASSERT_TRUE(slow.next());
     // A size the camera does not have is refused before any frame, naming it.
     o.width = 800;
