@@ -15,3 +15,15 @@ if(TARGET landsite_capture AND TARGET landsite_analysis)
     benchmark::benchmark benchmark::benchmark_main)
   target_compile_definitions(landsite_bench_stereo PRIVATE LANDSITE_SOURCE_DIR="${LANDSITE_SOURCE_DIR}")
 endif()
+
+# The USB capture path's cost per frame against the emulated UVC camera (docs/performance.md,
+# "USB capture"). umockdev redirects /sys and /dev only under its wrapper, so run it as
+#   umockdev-wrapper build/tests/bench/landsite_usb_bench --benchmark_counters_tabular=true
+# (without the wrapper it says so and exits with 1). Not built without umockdev.
+pkg_check_modules(UMOCKDEV IMPORTED_TARGET umockdev-1.0)
+if(TARGET landsite_capture AND UMOCKDEV_FOUND)
+  add_executable(landsite_usb_bench UsbBench.cpp ${LANDSITE_SOURCE_DIR}/tests/capture/EmulatedUvcCamera.cpp)
+  target_include_directories(landsite_usb_bench PRIVATE ${LANDSITE_SOURCE_DIR}/tests/capture)
+  target_link_libraries(landsite_usb_bench PRIVATE landsite_capture PkgConfig::UMOCKDEV opencv_core
+    benchmark::benchmark)
+endif()

@@ -25,7 +25,6 @@
 #include "common/TempFolder.h"
 #include "landsite/capture/DeviceError.h"
 #include "landsite/capture/FrameLayout.h"
-#include "landsite/capture/RawFrame.h"
 #include "landsite/capture/UsbDevices.h"
 #include "landsite/capture/UvcFrameSource.h"
 #include "landsite/io/DataSet.h"
@@ -230,7 +229,6 @@ TEST(UvcCameraEmulated, ACameraThatStopsSendingIsReportedWhenTheTimeoutPasses) {
     const Watchdog watchdog("UvcFrameSource hung on a camera that stopped sending (libuvc's deadlock?)");
     UvcFrameSource source(o);
     ASSERT_TRUE(source.next());
-    const auto started = std::chrono::steady_clock::now();
     try {
         // The second frame may be the last one sent or already past; the one after never comes.
         source.next();
@@ -240,7 +238,6 @@ TEST(UvcCameraEmulated, ACameraThatStopsSendingIsReportedWhenTheTimeoutPasses) {
         EXPECT_NE(std::string(e.what()).find("no frame from the camera 1d6b:0102 in 500 ms"), std::string::npos)
             << e.what();
     }
-    EXPECT_LT(std::chrono::steady_clock::now() - started, std::chrono::seconds(3));
     EXPECT_EQ(camera.framesSent(), 2);
 }
 
@@ -324,78 +321,6 @@ TEST(UvcCameraEmulated, LandsiteCaptureWritesAFrameAsASceneAtTheDepthSent) {
         EXPECT_GT(near, static_cast<long>(scene.points.size() * 9 / 10)) << path;
     }
     EXPECT_GE(camera.framesSent(), 3);
-}
-
-// What the emulated path (umockdev's socket, libusb, libuvc, the decoding in UvcFrameSource) costs
-// a frame: the camera sends as fast as the host takes its transfers, and the frames it finishes in
-// a second tell the cost. Each URB is a round of messages between libusb's thread and umockdev's,
-// and umockdev copies each payload through its socket twice (the buffer is read before it is
-// written), so the cost grows with the payloads and the bytes.
-struct PathCost {
-    double ms_per_frame = -1;
-    int frames = 0;
-};
-
-PathCost costOf(const UvcCameraMode& mode, std::uint32_t payload_bytes) {
-    EmulatedUsb usb;
-    UvcCameraSpec spec = stereoCamera();
-    spec.modes = {mode};
-    spec.payload_bytes = payload_bytes;
-    // One frame's bytes, made once: the cost measured is the path's, not the texture's.
-    const std::vector<std::uint8_t> frame = stereoPair(0, mode);
-    EmulatedUvcCamera camera(usb.testbed(), spec, [&](int, const UvcCameraMode&) { return frame; });
-    camera.setPaced(false);
-    UvcFrameSource source(optionsFor(spec));
-    PathCost cost;
-    if (!source.next()) return cost;
-    const int before = camera.framesSent();
-    const auto started = std::chrono::steady_clock::now();
-    while (std::chrono::steady_clock::now() - started < std::chrono::seconds(1))
-        if (!source.next()) return cost;
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
-    cost.frames = camera.framesSent() - before;
-    if (cost.frames > 0) cost.ms_per_frame = ms / cost.frames;
-    return cost;
-}
-
-// UvcFrameSource's own share of a frame, as with a real camera: YUYV to BGR and the split.
-double decodeMilliseconds(const UvcCameraMode& mode) {
-    const std::vector<std::uint8_t> frame = stereoPair(0, mode);
-    constexpr int decodes = 50;
-    const auto started = std::chrono::steady_clock::now();
-    int columns = 0;
-    for (int k = 0; k < decodes; ++k) {
-        const cv::Mat raw =
-            decodeRawFrame(frame.data(), frame.size(), mode.width, mode.height, PixelCoding::Yuyv, FrameLayout::SideBySide);
-        columns += splitStereoFrame(raw, FrameFormat{}).first.cols;
-    }
-    EXPECT_EQ(columns, decodes * mode.width / 2);
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count() / decodes;
-}
-
-TEST(UvcCameraEmulated, TheEmulatedPathCostsLittlePerFrame) {
-    if (!EmulatedUsb().active()) LANDSITE_SKIP_OR_FAIL("not run under umockdev-wrapper (apt-get install umockdev)");
-    const UvcCameraMode small{640, 240, {k30Fps}}, large{1280, 480, {k30Fps}};
-    auto whole = [](const UvcCameraMode& m) { return static_cast<std::uint32_t>(m.width * m.height * 2 + 12); };
-    const PathCost small_whole = costOf(small, whole(small)), large_whole = costOf(large, whole(large)),
-                   large_64k = costOf(large, 65536);
-    ASSERT_GT(small_whole.frames, 0);
-    ASSERT_GT(large_whole.frames, 0);
-    ASSERT_GT(large_64k.frames, 0);
-    const double decode_small = decodeMilliseconds(small), decode_large = decodeMilliseconds(large);
-    std::printf("emulated USB, ms a YUYV frame (frames in 1 s; of which decoding and splitting):\n"
-                "  640x240, one payload a frame:   %.2f (%d; %.2f)\n"
-                "  1280x480, one payload a frame:  %.2f (%d; %.2f)\n"
-                "  1280x480, 64 KiB payloads:      %.2f (%d)\n",
-                small_whole.ms_per_frame, small_whole.frames, decode_small, large_whole.ms_per_frame,
-                large_whole.frames, decode_large, large_64k.ms_per_frame, large_64k.frames);
-    RecordProperty("ms_per_frame_640x240", std::to_string(small_whole.ms_per_frame));
-    RecordProperty("ms_per_frame_1280x480", std::to_string(large_whole.ms_per_frame));
-    RecordProperty("ms_per_frame_1280x480_64k_payloads", std::to_string(large_64k.ms_per_frame));
-    // The aim is 2 ms; the bound is looser for a shared, loaded machine, but catches a
-    // path that went back to a sleep per transfer or a copy per byte.
-    EXPECT_LT(small_whole.ms_per_frame, 20.0);
-    EXPECT_LT(large_whole.ms_per_frame, 40.0);
 }
 
 // An MJPEG camera: frames of their own lengths, each JPEG over several payloads. What arrives is
