@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <memory>
 
 #include <libusb.h>
@@ -11,17 +12,66 @@
 namespace landsite {
 namespace {
 
-bool hasVideoInterface(libusb_device* device) {
+constexpr std::uint8_t kCsInterface = 0x24;
+constexpr std::uint8_t kVsFormatUncompressed = 0x04, kVsFrameUncompressed = 0x05, kVsFormatMjpeg = 0x06,
+                       kVsFrameMjpeg = 0x07;
+constexpr std::uint8_t kVideoStreamingSubclass = 0x02;
+// A frame descriptor up to bFrameIntervalType; the intervals follow it.
+constexpr std::size_t kFrameFixedBytes = 26;
+// The uncompressed format's GUID is its FourCC followed by these bytes, for the formats UVC names.
+constexpr std::uint8_t kGuidSuffix[12] = {0x00, 0x00, 0x10, 0x00, 0x80, 0x00, 0x00, 0xaa, 0x00, 0x38, 0x9b, 0x71};
+
+std::uint16_t get16(const std::uint8_t* at) { return static_cast<std::uint16_t>(at[0] | (at[1] << 8)); }
+std::uint32_t get32(const std::uint8_t* at) {
+    return static_cast<std::uint32_t>(at[0]) | (static_cast<std::uint32_t>(at[1]) << 8) |
+           (static_cast<std::uint32_t>(at[2]) << 16) | (static_cast<std::uint32_t>(at[3]) << 24);
+}
+
+std::string uncompressedFormatName(const std::uint8_t* guid) {
+    if (std::memcmp(guid + 4, kGuidSuffix, sizeof kGuidSuffix) != 0) return "unknown";
+    std::string fourcc;
+    for (int k = 0; k < 4; ++k) {
+        if (guid[k] < 0x20 || guid[k] > 0x7e) return "unknown";
+        fourcc += static_cast<char>(guid[k]);
+    }
+    while (!fourcc.empty() && fourcc.back() == ' ') fourcc.pop_back();
+    // libuvc and V4L2 call YUY2 YUYV, as landsite's own options do.
+    return fourcc == "YUY2" ? "YUYV" : fourcc.empty() ? "unknown" : fourcc;
+}
+
+std::string fpsText(std::uint32_t interval) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.2f", 1e7 / interval);
+    std::string out = text;
+    while (out.back() == '0') out.pop_back();
+    if (out.back() == '.') out.pop_back();
+    return out;
+}
+
+struct VideoInterfaces {
+    bool video = false;
+    std::vector<UsbVideoMode> modes;
+};
+
+VideoInterfaces videoInterfaces(libusb_device* device) {
     libusb_config_descriptor* config = nullptr;
     if (libusb_get_active_config_descriptor(device, &config) != 0 &&
         libusb_get_config_descriptor(device, 0, &config) != 0)
-        return false;
-    bool video = false;
-    for (int i = 0; i < config->bNumInterfaces && !video; ++i)
-        for (int a = 0; a < config->interface[i].num_altsetting; ++a)
-            if (config->interface[i].altsetting[a].bInterfaceClass == LIBUSB_CLASS_VIDEO) video = true;
+        return {};
+    VideoInterfaces found;
+    for (int i = 0; i < config->bNumInterfaces; ++i)
+        for (int a = 0; a < config->interface[i].num_altsetting; ++a) {
+            const libusb_interface_descriptor& alt = config->interface[i].altsetting[a];
+            if (alt.bInterfaceClass != LIBUSB_CLASS_VIDEO) continue;
+            found.video = true;
+            if (alt.bInterfaceSubClass != kVideoStreamingSubclass || alt.extra_length <= 0) continue;
+            // A stereo camera may stream each view on an interface of its own, with the same modes.
+            for (UsbVideoMode& m : parseVideoStreamingModes(alt.extra, static_cast<std::size_t>(alt.extra_length)))
+                if (std::find(found.modes.begin(), found.modes.end(), m) == found.modes.end())
+                    found.modes.push_back(std::move(m));
+        }
     libusb_free_config_descriptor(config);
-    return video;
+    return found;
 }
 
 std::string stringDescriptor(libusb_device_handle* handle, std::uint8_t index) {
@@ -53,7 +103,9 @@ std::vector<UsbDeviceInfo> listUsbDevices() {
         info.product = d.idProduct;
         info.bus = libusb_get_bus_number(list[k]);
         info.address = libusb_get_device_address(list[k]);
-        info.video = hasVideoInterface(list[k]);
+        VideoInterfaces video = videoInterfaces(list[k]);
+        info.video = video.video;
+        info.modes = std::move(video.modes);
         libusb_device_handle* handle = nullptr;
         if (libusb_open(list[k], &handle) == 0) {
             info.accessible = true;
@@ -64,7 +116,70 @@ std::vector<UsbDeviceInfo> listUsbDevices() {
         devices.push_back(std::move(info));
     }
     libusb_free_device_list(list, 1);
+    // libusb's order is the kernel's enumeration's, which changes from one listing to the next.
+    std::sort(devices.begin(), devices.end(), [](const UsbDeviceInfo& a, const UsbDeviceInfo& b) {
+        return std::pair(a.bus, a.address) < std::pair(b.bus, b.address);
+    });
     return devices;
+}
+
+std::vector<UsbVideoMode> parseVideoStreamingModes(const std::uint8_t* bytes, std::size_t length) {
+    std::vector<UsbVideoMode> modes;
+    if (!bytes) return modes;
+    std::string format;               // of the format descriptor the frames that follow belong to
+    std::uint8_t frame_subtype = 0;   // the frame descriptors' subtype for that format; 0: none
+    for (std::size_t at = 0; at + 2 <= length;) {
+        const std::size_t size = bytes[at];
+        // A zero length would never move on; one past the end is a truncated descriptor.
+        if (size < 2 || size > length - at) break;
+        const std::uint8_t* d = bytes + at;
+        at += size;
+        if (d[1] != kCsInterface || size < 3) continue;
+        const std::uint8_t subtype = d[2];
+        if (subtype == kVsFormatUncompressed) {
+            format = size >= 21 ? uncompressedFormatName(d + 5) : "unknown";
+            frame_subtype = kVsFrameUncompressed;
+        } else if (subtype == kVsFormatMjpeg) {
+            format = "MJPEG";
+            frame_subtype = kVsFrameMjpeg;
+        } else if (subtype == kVsFrameUncompressed || subtype == kVsFrameMjpeg) {
+            if (subtype != frame_subtype || size < kFrameFixedBytes) continue;
+            UsbVideoMode mode;
+            mode.format = format;
+            mode.width = get16(d + 5);
+            mode.height = get16(d + 7);
+            const std::size_t listed = d[25];
+            mode.continuous = listed == 0;
+            const std::size_t wanted = mode.continuous ? 3 : listed;
+            for (std::size_t k = 0; k < wanted && kFrameFixedBytes + 4 * (k + 1) <= size; ++k)
+                mode.intervals.push_back(get32(d + kFrameFixedBytes + 4 * k));
+            if (mode.continuous && mode.intervals.size() < 2) mode.intervals.clear();
+            modes.push_back(std::move(mode));
+        } else if (subtype >= 0x08) {
+            // A format landsite does not read (frame-based, DV, stream-based...): its frames are not ours.
+            frame_subtype = 0;
+        }
+    }
+    return modes;
+}
+
+std::string describeVideoMode(const UsbVideoMode& mode) {
+    std::string out = mode.format + " " + std::to_string(mode.width) + "x" + std::to_string(mode.height);
+    std::vector<std::uint32_t> shown;
+    for (std::uint32_t i : mode.intervals)
+        if (i > 0) shown.push_back(i);
+    if (mode.continuous && mode.intervals.size() >= 2 && mode.intervals[0] > 0 && mode.intervals[1] > 0) {
+        // The shortest interval is the fastest rate.
+        const auto [fast, slow] = std::minmax(mode.intervals[0], mode.intervals[1]);
+        return out + " " + fpsText(slow) + "-" + fpsText(fast) + " fps";
+    }
+    if (mode.continuous || shown.empty()) return out;
+    out += " ";
+    for (std::size_t k = 0; k < shown.size(); ++k) {
+        if (k > 0) out += '/';
+        out += fpsText(shown[k]);
+    }
+    return out + " fps";
 }
 
 std::string formatUsbId(std::uint16_t vendor, std::uint16_t product) {

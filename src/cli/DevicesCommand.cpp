@@ -30,6 +30,8 @@ void listUsb() {
     for (const UsbDeviceInfo& d : devices) {
         std::printf("  bus %03d device %03d  %s  %-5s  %s%s%s\n", d.bus, d.address, formatUsbId(d.vendor, d.product).c_str(),
                     d.video ? "video" : "", d.manufacturer.c_str(), d.name.empty() ? "" : " ", d.name.c_str());
+        // One line a mode, under the device: a webcam offers a dozen or more, too many for one line.
+        for (const UsbVideoMode& m : d.modes) std::printf("      %s\n", describeVideoMode(m).c_str());
         if (d.video && !d.accessible)
             std::printf("      no permission to open it: %s\n", udevRuleAdvice(d.vendor, d.product).c_str());
     }

@@ -29,11 +29,14 @@ TEST(UsbDevicesEmulated, EachDeviceIsListedWithItsIdsPlaceAndVideoInterface) {
     usb.addDevice(0x0781, 0x5567, 1, 9, 0x08);  // a memory stick
     std::vector<UsbDeviceInfo> devices = listUsbDevices();
     ASSERT_EQ(devices.size(), 3u);
+    EXPECT_EQ((std::vector<int>{devices[0].address, devices[1].address, devices[2].address}), (std::vector<int>{4, 9, 7}))
+        << "by bus, then address";
     std::sort(devices.begin(), devices.end(), [](const auto& a, const auto& b) { return a.vendor < b.vendor; });
     EXPECT_EQ(formatUsbId(devices[0].vendor, devices[0].product), "046d:0825");
     EXPECT_EQ(devices[0].bus, 2);
     EXPECT_EQ(devices[0].address, 7);
     EXPECT_TRUE(devices[0].video);
+    EXPECT_TRUE(devices[0].modes.empty()) << "a video interface with no streaming descriptors offers none";
     EXPECT_EQ(formatUsbId(devices[1].vendor, devices[1].product), "0781:5567");
     EXPECT_FALSE(devices[1].video);
     EXPECT_EQ(formatUsbId(devices[2].vendor, devices[2].product), "1e10:2002");

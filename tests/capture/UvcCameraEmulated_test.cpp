@@ -153,6 +153,43 @@ TEST(UvcCameraEmulated, LandsiteDevicesListsItAsAVideoCameraWithItsName) {
     EXPECT_EQ(devices.out.find("no permission"), std::string::npos) << devices.out;
 }
 
+// The modes come from the configuration descriptor libusb reads from sysfs, as the camera's
+// frame descriptors give them: a YUYV camera's two sizes and an MJPEG camera's one, each with
+// the rates it lists in its order.
+TEST(UvcCameraEmulated, TheListingAndLandsiteDevicesGiveTheModesAsTheCamerasOfferThem) {
+    EmulatedUsb usb;
+    SKIP_UNLESS_EMULATED(usb);
+    const UvcCameraSpec yuyv = stereoCamera();
+    UvcCameraSpec mjpeg = stereoCamera();
+    mjpeg.product = 0x0103;
+    mjpeg.address = 6;
+    mjpeg.product_name = "Emulated MJPEG stereo camera";
+    mjpeg.format = test::UvcPayloadFormat::Mjpeg;
+    mjpeg.modes = {{2560, 960, {666666, 333333, 2000000}}};
+    EmulatedUvcCamera yuyv_camera(usb.testbed(), yuyv, stereoPair);
+    EmulatedUvcCamera mjpeg_camera(usb.testbed(), mjpeg, [](int, const UvcCameraMode&) { return std::vector<std::uint8_t>(); });
+    const std::vector<UsbDeviceInfo> devices = listUsbDevices();
+    ASSERT_EQ(devices.size(), 2u);
+    ASSERT_EQ(devices[0].address, 5) << "listed by bus and address";
+    ASSERT_EQ(devices[0].modes.size(), 2u);
+    EXPECT_EQ(devices[0].modes[0], (UsbVideoMode{"YUYV", 640, 240, {k30Fps, k10Fps}, false}));
+    EXPECT_EQ(devices[0].modes[1], (UsbVideoMode{"YUYV", 1280, 480, {k30Fps}, false}));
+    ASSERT_EQ(devices[1].modes.size(), 1u);
+    EXPECT_EQ(devices[1].modes[0], (UsbVideoMode{"MJPEG", 2560, 960, {666666, 333333, 2000000}, false}));
+
+    const test::CommandRun run = test::landsite("devices", 60);
+    EXPECT_EQ(run.status, 0) << run.out;
+    EXPECT_NE(run.out.find("USB: 2 devices, 2 with a video (UVC) interface:\n"
+                           "  bus 001 device 005  1d6b:0102  video  landsite Emulated stereo camera\n"
+                           "      YUYV 640x240 30/10 fps\n"
+                           "      YUYV 1280x480 30 fps\n"
+                           "  bus 001 device 006  1d6b:0103  video  landsite Emulated MJPEG stereo camera\n"
+                           "      MJPEG 2560x960 15/30/5 fps\n"),
+              std::string::npos)
+        << run.out;
+    EXPECT_TRUE(yuyv_camera.refusedRequests().empty()) << yuyv_camera.refusedRequests().front();
+}
+
 TEST(UvcCameraEmulated, CaptureNegotiatesTheDefaultModeAndGivesTheFramesSentPixelForPixel) {
     EmulatedUsb usb;
     SKIP_UNLESS_EMULATED(usb);
