@@ -1,6 +1,7 @@
 #include "landsite/capture/UvcFrameSource.h"
 
 #include <chrono>
+#include <cstdio>
 #include <ctime>
 #include <thread>
 #include <vector>
@@ -14,6 +15,9 @@
 
 namespace landsite {
 namespace {
+
+// GET_STATUS of an endpoint: device to host, standard, to an endpoint.
+constexpr std::uint8_t kEndpointStatusRequest = 0x82;
 
 std::string uvcError(uvc_error_t e) { return std::string(uvc_strerror(e)); }
 
@@ -80,6 +84,29 @@ struct UvcFrameSource::Device {
         if (handle) uvc_close(handle);
         if (device) uvc_unref_device(device);
         if (context) uvc_exit(context);
+    }
+
+    // The streaming interface's IN endpoint, when libusb shows it halted (a STALL that libuvc
+    // retries for ever without clearing): 0 when not, or when it cannot tell.
+    std::uint8_t haltedEndpoint() const {
+        libusb_device_handle* usb = handle ? uvc_get_libusb_handle(handle) : nullptr;
+        libusb_config_descriptor* config = nullptr;
+        if (!usb || libusb_get_active_config_descriptor(libusb_get_device(usb), &config) != 0) return 0;
+        std::uint8_t endpoint = 0;
+        for (int i = 0; i < config->bNumInterfaces && !endpoint; ++i)
+            for (int a = 0; a < config->interface[i].num_altsetting && !endpoint; ++a) {
+                const libusb_interface_descriptor& alt = config->interface[i].altsetting[a];
+                if (alt.bInterfaceNumber != control.bInterfaceNumber) continue;
+                for (int e = 0; e < alt.bNumEndpoints; ++e)
+                    if (alt.endpoint[e].bEndpointAddress & LIBUSB_ENDPOINT_IN) endpoint = alt.endpoint[e].bEndpointAddress;
+            }
+        libusb_free_config_descriptor(config);
+        unsigned char status[2] = {};
+        if (!endpoint ||
+            libusb_control_transfer(usb, kEndpointStatusRequest, LIBUSB_REQUEST_GET_STATUS, 0, endpoint, status,
+                                    sizeof status, 200) != 2)
+            return 0;
+        return (status[0] & 1) ? endpoint : 0;
     }
 
     bool unplugged() const {
@@ -156,20 +183,44 @@ UvcFrameSource::UvcFrameSource(const UvcOptions& options) : device_(std::make_un
                 else sizes.push_back(size);
             }
     }
+    // The frame size the probe's answer names: libuvc 0.0.6 commits what the camera answers
+    // without comparing it with what was set, and a camera may answer a mode of its own.
+    auto probedSize = [&]() -> std::pair<int, int> {
+        for (const uvc_format_desc_t* f = uvc_get_format_descs(d.handle); f; f = f->next)
+            for (const uvc_frame_desc_t* fr = f->frame_descs; fr; fr = fr->next)
+                if (f->bFormatIndex == d.control.bFormatIndex && fr->bFrameIndex == d.control.bFrameIndex)
+                    return {fr->wWidth, fr->wHeight};
+        return {0, 0};
+    };
+    std::string answered_other;  // "1280x480 with 640x240", when the camera answered another size
     uvc_error_t negotiated = UVC_ERROR_INVALID_MODE;
     for (uvc_frame_format format : preferredFormats(options_.format)) {
         for (const auto& [w, h] : sizes) {
             negotiated = uvc_get_stream_ctrl_format_size(d.handle, &d.control, format, w, h, options_.fps);
+            if (negotiated == UVC_SUCCESS && options_.width > 0 && probedSize() != std::pair(w, h)) {
+                const auto [pw, ph] = probedSize();
+                answered_other = std::to_string(w) + "x" + std::to_string(h) + " with " +
+                                 (pw ? std::to_string(pw) + "x" + std::to_string(ph) : std::string("a mode it does not list"));
+                negotiated = UVC_ERROR_INVALID_MODE;
+            }
             if (negotiated == UVC_SUCCESS) break;
         }
         if (negotiated == UVC_SUCCESS) break;
     }
+    if (negotiated != UVC_SUCCESS && !answered_other.empty())
+        throw DeviceError("the camera " + formatUsbId(d.vendor, d.product) + " answered " + answered_other +
+                          " when asked for a frame size (its probe names a mode of its own): ask for that size");
     if (negotiated != UVC_SUCCESS)
         throw DeviceError("the camera " + formatUsbId(d.vendor, d.product) + " offers no " +
                           (options_.width ? std::to_string(options_.width) + "x" + std::to_string(options_.height) + " "
                                           : std::string()) +
                           "format for the " + toString(options_.format.layout) + " layout (libuvc: " +
                           uvcError(negotiated) + ")");
+    // libuvc 0.0.6 ignores the probe's errors: a camera that STALLs every probe request leaves
+    // the control with no payload size, and libuvc would stream in transfers of 0 bytes.
+    if (d.control.dwMaxPayloadTransferSize == 0)
+        throw DeviceError("the camera " + formatUsbId(d.vendor, d.product) +
+                          " does not answer the probe of its format (no payload size), so it cannot stream");
     e = uvc_stream_open_ctrl(d.handle, &d.stream, &d.control);
     if (e == UVC_SUCCESS) e = uvc_stream_start(d.stream, nullptr, nullptr, 0);  // polled with get_frame
     if (e != UVC_SUCCESS) {
@@ -187,6 +238,12 @@ std::optional<StereoFrame> UvcFrameSource::next() {
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(options_.timeout_ms);
     // Whether the camera is gone is asked of libusb each 100 ms without a frame, not each poll.
     auto next_unplug_check = std::chrono::steady_clock::now() + std::chrono::milliseconds(100);
+    std::string torn;  // why the last frame that came could not be used
+    const std::string id = formatUsbId(d.vendor, d.product);
+    auto onlyTorn = [&] {
+        return DeviceError("no whole frame from the camera " + id + " in " + std::to_string(options_.timeout_ms) +
+                           " ms, only torn ones: " + torn);
+    };
     for (;;) {
         uvc_frame_t* frame = nullptr;
         // Polled (-1: no wait), never a timed wait: libuvc 0.0.6, Debian 12's, returns from a wait
@@ -204,9 +261,18 @@ std::optional<StereoFrame> UvcFrameSource::next() {
                                       " was unplugged while streaming");
                 next_unplug_check = now + std::chrono::milliseconds(100);
             }
-            if (now > deadline)
-                throw DeviceError("no frame from the camera " + formatUsbId(d.vendor, d.product) + " in " +
-                                  std::to_string(options_.timeout_ms) + " ms (unplugged, or the USB link is saturated)");
+            if (now > deadline) {
+                if (!torn.empty()) throw onlyTorn();
+                const std::string none =
+                    "no frame from the camera " + id + " in " + std::to_string(options_.timeout_ms) + " ms";
+                if (const std::uint8_t endpoint = d.haltedEndpoint()) {
+                    char hex[8];
+                    std::snprintf(hex, sizeof hex, "0x%02x", endpoint);
+                    throw DeviceError(none + ": its video endpoint " + hex +
+                                      " is halted (it answers STALL); unplug the camera and plug it in again");
+                }
+                throw DeviceError(none + " (unplugged, or the USB link is saturated)");
+            }
             std::this_thread::sleep_for(std::chrono::milliseconds(1));
             continue;
         }
@@ -214,6 +280,16 @@ std::optional<StereoFrame> UvcFrameSource::next() {
         if (!coding)
             throw DeviceError("the camera sends a pixel format landsite cannot read (" +
                               std::to_string(static_cast<int>(frame->frame_format)) + ")");
+        // More bytes than the mode's frame: two frames' payloads run together, or a payload header
+        // libuvc took for pixels (a bHeaderLength of 0 or 1); the pixels are shifted, so torn too.
+        const std::size_t whole = static_cast<std::size_t>(frame->width) * frame->height * bytesPerPixel(*coding);
+        if (whole > 0 && frame->data_bytes > whole) {
+            torn = std::string(toString(*coding)) + " frame " + std::to_string(frame->width) + "x" +
+                   std::to_string(frame->height) + " is long: " + std::to_string(frame->data_bytes) + " of " +
+                   std::to_string(whole) + " bytes";
+            if (std::chrono::steady_clock::now() > deadline) throw onlyTorn();
+            continue;
+        }
         FrameFormat format = options_.format;
         if (format.bayer == BayerPattern::None && *coding == PixelCoding::Bayer8) format.bayer = patternOf(frame->frame_format);
         try {
@@ -226,9 +302,10 @@ std::optional<StereoFrame> UvcFrameSource::next() {
                                                            : static_cast<std::int64_t>(std::time(nullptr));
             out.name = "frame " + std::to_string(++frames_);
             return out;
-        } catch (const InputError&) {
+        } catch (const InputError& e) {
             // A torn or short frame: wait for the next one, within the same deadline.
-            if (std::chrono::steady_clock::now() > deadline) throw;
+            torn = e.what();
+            if (std::chrono::steady_clock::now() > deadline) throw onlyTorn();
         }
     }
 }

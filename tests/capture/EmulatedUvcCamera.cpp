@@ -143,6 +143,26 @@ void EmulatedUvcCamera::unplug() {
     umockdev_testbed_remove_device(testbed_, syspath_.c_str());
 }
 
+void EmulatedUvcCamera::stallStreaming(int transfers) {
+    std::lock_guard lock(mutex_);
+    stall_remaining_ = transfers;
+}
+
+int EmulatedUvcCamera::stalledTransfers() const {
+    std::lock_guard lock(mutex_);
+    return stalled_;
+}
+
+int EmulatedUvcCamera::haltsCleared() const {
+    std::lock_guard lock(mutex_);
+    return halts_cleared_;
+}
+
+void EmulatedUvcCamera::setPayloadEditor(PayloadEditor editor) {
+    std::lock_guard lock(mutex_);
+    editor_ = std::move(editor);
+}
+
 int EmulatedUvcCamera::framesSent() const {
     std::lock_guard lock(mutex_);
     return frames_sent_;
@@ -255,6 +275,9 @@ std::vector<std::uint8_t> EmulatedUvcCamera::probeBlock(int frame, std::uint32_t
 
 bool EmulatedUvcCamera::streamingControl(std::uint8_t request, int selector, std::uint8_t* data, int& length) {
     if (selector != kProbeControl && selector != kCommitControl) return false;
+    const auto& stalled = spec_.stalled_controls;
+    if (std::find(stalled.begin(), stalled.end(), std::pair<int, std::uint8_t>(selector, request)) != stalled.end())
+        return false;
     const UvcCameraMode& first = spec_.modes.front();
     auto answer = [&](const std::vector<std::uint8_t>& block) {
         length = std::min<int>(length, static_cast<int>(block.size()));
@@ -272,6 +295,9 @@ bool EmulatedUvcCamera::streamingControl(std::uint8_t request, int selector, std
             return answer(probeBlock(probe_.frame, request == kGetMin ? *lo : *hi));
         }
         case kGetCur: {
+            if (selector == kProbeControl && spec_.probe_answer_frame > 0)
+                return answer(probeBlock(spec_.probe_answer_frame,
+                                         spec_.modes[static_cast<std::size_t>(spec_.probe_answer_frame - 1)].intervals[0]));
             const UvcNegotiation& n = selector == kProbeControl || commit_.frame == 0 ? probe_ : commit_;
             return answer(probeBlock(n.frame, n.interval));
         }
@@ -330,6 +356,8 @@ bool EmulatedUvcCamera::control(const std::uint8_t* setup, std::uint8_t* data, i
         return false;
     }
     if (type == 0x80 && request == 0x08) return answer({1});  // GET_CONFIGURATION
+    if (type == 0x82 && request == 0x00 && (index & 0xff) == kStreamingEndpoint)  // GET_STATUS: halted?
+        return answer({static_cast<std::uint8_t>(stall_remaining_ == kUntilCleared ? 1 : 0), 0});
     if (type == 0x00 && request == 0x09) {                    // SET_CONFIGURATION
         length = 0;
         return value == 1;
@@ -388,10 +416,19 @@ bool EmulatedUvcCamera::handle(UMockdevIoctlClient* client) {
             // No kernel driver holds the interfaces (as with uvcvideo not loaded).
             umockdev_ioctl_client_complete(client, -1, ENODATA);
             return true;
+        case USBDEVFS_CLEAR_HALT: {
+            Resolved endpoint(arg, 0, sizeof(unsigned int));
+            if (endpoint.data && *reinterpret_cast<unsigned int*>(endpoint.data->data) == kStreamingEndpoint) {
+                std::lock_guard lock(mutex_);
+                if (stall_remaining_ == kUntilCleared) stall_remaining_ = 0;
+                ++halts_cleared_;
+            }
+            umockdev_ioctl_client_complete(client, 0, 0);
+            return true;
+        }
         case USBDEVFS_CLAIMINTERFACE:
         case USBDEVFS_RELEASEINTERFACE:
         case USBDEVFS_SETINTERFACE:
-        case USBDEVFS_CLEAR_HALT:
         case USBDEVFS_RESETEP:
         case USBDEVFS_RESET: umockdev_ioctl_client_complete(client, 0, 0); return true;
         case USBDEVFS_SUBMITURB: submit(client, arg); return true;
@@ -459,6 +496,7 @@ bool EmulatedUvcCamera::nextPayload(Urb& urb) {
         if (!stream_started_) stream_start_ = now;
         stream_started_ = true;
         ++stream_frames_;
+        payload_in_frame_ = 0;
     }
     auto* header = reinterpret_cast<usbdevfs_urb*>(urb.data->data);
     const auto length = static_cast<std::size_t>(header->buffer_length);
@@ -477,6 +515,12 @@ bool EmulatedUvcCamera::nextPayload(Urb& urb) {
     out[10] = out[11] = 0;
     std::memcpy(out + kHeaderLength, frame_.data() + frame_offset_, chunk);
     header->actual_length = static_cast<int>(kHeaderLength + chunk);
+    if (editor_) {
+        int edited = header->actual_length;
+        editor_(next_frame_, payload_in_frame_, out, edited);
+        header->actual_length = std::clamp(edited, 0, header->actual_length);
+    }
+    ++payload_in_frame_;
     frame_offset_ += chunk;
     if (last) {
         fid_ ^= 1;
@@ -494,7 +538,16 @@ void EmulatedUvcCamera::reap(UMockdevIoctlClient* client, UMockdevIoctlData* arg
     auto it = std::find_if(done_.begin(), done_.end(), mine);
     if (it == done_.end()) {
         auto s = std::find_if(streaming_.begin(), streaming_.end(), mine);
-        if (s != streaming_.end() && nextPayload(*s)) {
+        if (s != streaming_.end() && stall_remaining_ != 0 && commit_.frame != 0) {
+            // A halted endpoint answers each transfer with a STALL handshake and no data.
+            s->status = -EPIPE;
+            reinterpret_cast<usbdevfs_urb*>(s->data->data)->actual_length = 0;
+            if (stall_remaining_ > 0) --stall_remaining_;
+            ++stalled_;
+            done_.push_back(*s);
+            streaming_.erase(s);
+            it = std::prev(done_.end());
+        } else if (s != streaming_.end() && nextPayload(*s)) {
             done_.push_back(*s);
             streaming_.erase(s);
             it = std::prev(done_.end());

@@ -17,6 +17,7 @@
 #include <functional>
 #include <mutex>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <umockdev.h>
@@ -37,6 +38,12 @@ struct UvcCameraSpec {
     UvcPayloadFormat format = UvcPayloadFormat::Yuyv;
     std::vector<UvcCameraMode> modes;   // frame descriptors 1, 2, ... in this order; the first is the default
     std::uint32_t payload_bytes = 65536;  // dwMaxPayloadTransferSize: one bulk transfer, header included
+    // Faults in the negotiation, as cameras with odd firmware have them: requests to the probe (1)
+    // or commit (2) control that STALL, as {selector, bRequest} (0x01 SET_CUR, 0x81 GET_CUR, ...),
+    // and a frame descriptor the probe's GET_CUR names whatever was set (0: the one set), as a
+    // camera that picks a mode of its own.
+    std::vector<std::pair<int, std::uint8_t>> stalled_controls;
+    int probe_answer_frame = 0;
 };
 
 // What the host last set with SET_CUR, in the fields landsite's negotiation decides.
@@ -61,6 +68,18 @@ public:
 
     // Off: every frame as soon as the host has a transfer for it (to measure the path's own cost).
     void setPaced(bool paced);
+    // The next `transfers` streaming transfers come back STALLed (-EPIPE, no bytes); kUntilCleared:
+    // every one until the host clears the endpoint's halt (USBDEVFS_CLEAR_HALT), as a halted
+    // endpoint stays. GET_STATUS on the endpoint says whether it is halted.
+    static constexpr int kUntilCleared = -1;
+    void stallStreaming(int transfers);
+    int stalledTransfers() const;  // streaming transfers given back STALLed
+    int haltsCleared() const;
+    // Changes each payload once it is made, for corrupt headers and short payloads: frame k's
+    // payload p (both from 0), its bytes (the header first) and its length, which it may lower.
+    using PayloadEditor = std::function<void(int k, int payload, std::uint8_t* bytes, int& length)>;
+    void setPayloadEditor(PayloadEditor editor);
+
     // The cable pulled: the sysfs entry goes, the transfers in flight come back failed with ENODEV,
     // and every ioctl after them fails with ENODEV, as usbfs does.
     void unplug();
@@ -109,6 +128,10 @@ private:
     std::vector<std::string> refused_;
     bool paced_ = true;
     bool unplugged_ = false;
+    int stall_remaining_ = 0;        // kUntilCleared, or how many more transfers STALL
+    int stalled_ = 0, halts_cleared_ = 0;
+    PayloadEditor editor_;
+    int payload_in_frame_ = 0;
     // The stream: started at commit, frame by frame.
     std::chrono::steady_clock::time_point stream_start_;
     bool stream_started_ = false;

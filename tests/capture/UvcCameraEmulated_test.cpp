@@ -456,5 +456,244 @@ TEST(UvcCameraEmulated, ABumblebeeStyleInterleavedCameraGivesBothViewsBackByteFo
     }
 }
 
+// Issue 11 item 2: a camera that misbehaves. Each frame given is one sent, whole and of the
+// mode's size; a frame that cannot be is dropped, and when none comes capture stops with a
+// one-line reason; never a crash or a hang.
+
+// Frames given from `source`, each checked to be a frame sent (after the last one given) at the
+// mode's size; the k of each.
+std::vector<int> framesGiven(UvcFrameSource& source, EmulatedUvcCamera& camera, const UvcCameraMode& mode, int count) {
+    std::vector<int> ks;
+    int last = -1;
+    for (int n = 0; n < count; ++n) {
+        const std::optional<StereoFrame> frame = source.next();
+        if (!frame) {
+            ADD_FAILURE() << "the stream ended after " << n << " frames";
+            break;
+        }
+        EXPECT_EQ(frame->left.size(), cv::Size(mode.width / 2, mode.height));
+        EXPECT_EQ(frame->right.size(), cv::Size(mode.width / 2, mode.height));
+        const int k = whichFrame(*frame, mode, last + 1, camera.framesSent() - last + 1);
+        if (k < 0) {
+            ADD_FAILURE() << "frame " << n << " is none of the frames sent after frame " << last;
+            break;
+        }
+        ks.push_back(k);
+        last = k;
+    }
+    return ks;
+}
+
+TEST(UvcCameraFaults, TransfersThatStallAFewTimesAreRetriedAndTheFramesComeWhole) {
+    EmulatedUsb usb;
+    SKIP_UNLESS_EMULATED(usb);
+    UvcCameraSpec spec = stereoCamera();
+    spec.payload_bytes = 16384;  // a frame in 19 payloads: the stalls fall inside frames
+    EmulatedUvcCamera camera(usb.testbed(), spec, stereoPair);
+    const Watchdog watchdog("UvcFrameSource hung on a camera whose endpoint stalled");
+    UvcFrameSource source(optionsFor(spec));
+    ASSERT_TRUE(source.next());
+    camera.stallStreaming(7);
+    EXPECT_EQ(framesGiven(source, camera, spec.modes[0], 4).size(), 4u);
+    EXPECT_EQ(camera.stalledTransfers(), 7);
+}
+
+TEST(UvcCameraFaults, AnEndpointThatStaysHaltedStopsCaptureWithTheReason) {
+    EmulatedUsb usb;
+    SKIP_UNLESS_EMULATED(usb);
+    const UvcCameraSpec spec = stereoCamera();
+    EmulatedUvcCamera camera(usb.testbed(), spec, stereoPair);
+    UvcOptions o = optionsFor(spec);
+    o.timeout_ms = 500;
+    const Watchdog watchdog("UvcFrameSource hung on a camera whose endpoint stays halted");
+    UvcFrameSource source(o);
+    ASSERT_TRUE(source.next());
+    camera.stallStreaming(EmulatedUvcCamera::kUntilCleared);
+    try {
+        for (int n = 0; n < 3; ++n) source.next();  // what libuvc holds already may still come
+        FAIL() << "frames from a halted endpoint";
+    } catch (const DeviceError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("no frame from the camera 1d6b:0102 in 500 ms"), std::string::npos) << what;
+        EXPECT_NE(what.find("its video endpoint 0x81 is halted"), std::string::npos) << what;
+        EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+    }
+    EXPECT_GT(camera.stalledTransfers(), 0);
+}
+
+TEST(UvcCameraFaults, AFrameShorterThanTheModeIsDroppedAndCaptureGoesOn) {
+    EmulatedUsb usb;
+    SKIP_UNLESS_EMULATED(usb);
+    const UvcCameraSpec spec = stereoCamera();
+    EmulatedUvcCamera camera(usb.testbed(), spec, [](int k, const UvcCameraMode& mode) {
+        std::vector<std::uint8_t> bytes = stereoPair(k, mode);
+        if (k == 2 || k == 3) bytes.resize(bytes.size() / 2);  // EOF half way
+        return bytes;
+    });
+    const Watchdog watchdog("UvcFrameSource hung on a short frame");
+    UvcFrameSource source(optionsFor(spec));
+    const std::vector<int> ks = framesGiven(source, camera, spec.modes[0], 4);
+    ASSERT_EQ(ks.size(), 4u);
+    EXPECT_EQ(std::count_if(ks.begin(), ks.end(), [](int k) { return k == 2 || k == 3; }), 0);
+    EXPECT_GE(ks.back(), 4);
+}
+
+TEST(UvcCameraFaults, ACameraSendingOnlyShortFramesIsReportedInOneLine) {
+    EmulatedUsb usb;
+    SKIP_UNLESS_EMULATED(usb);
+    const UvcCameraSpec spec = stereoCamera();
+    EmulatedUvcCamera camera(usb.testbed(), spec, [](int k, const UvcCameraMode& mode) {
+        std::vector<std::uint8_t> bytes = stereoPair(k, mode);
+        bytes.resize(bytes.size() - 640);
+        return bytes;
+    });
+    UvcOptions o = optionsFor(spec);
+    o.timeout_ms = 300;
+    const Watchdog watchdog("UvcFrameSource hung on a camera of short frames");
+    UvcFrameSource source(o);
+    try {
+        source.next();
+        FAIL() << "a frame from a camera whose frames are all short";
+    } catch (const DeviceError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("no whole frame from the camera 1d6b:0102 in 300 ms, only torn ones: YUYV frame 640x240 "
+                            "is short: 306560 of 307200 bytes"),
+                  std::string::npos)
+            << what;
+        EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+    }
+    EXPECT_GT(camera.framesSent(), 2);
+}
+
+// `landsite capture` in a process of its own: a camera of short frames stops it with the reason,
+// status 1, no scene written.
+TEST(UvcCameraFaults, LandsiteCaptureFromACameraOfShortFramesEndsWithTheReason) {
+    EmulatedUsb usb;
+    SKIP_UNLESS_EMULATED(usb);
+    EmulatedUvcCamera camera(usb.testbed(), stereoCamera(), [](int k, const UvcCameraMode& mode) {
+        std::vector<std::uint8_t> bytes = stereoPair(k, mode);
+        bytes.resize(bytes.size() / 4);
+        return bytes;
+    });
+    test::TempFolder folder;
+    {
+        std::ofstream calib(folder / "calib.txt");
+        calib << "cam0=[400 0 160; 0 400 120; 0 0 1]\ncam1=[400 0 160; 0 400 120; 0 0 1]\n"
+                 "baseline=100\nwidth=320\nheight=240\n";
+    }
+    const test::CommandRun run = test::landsite("capture --source usb:1d6b:0102 --frames 3 --calib " +
+                                                    (folder / "calib.txt").string() + " -o " + (folder / "scenes").string(),
+                                                60);
+    EXPECT_EQ(run.status, 1) << run.out;
+    EXPECT_NE(run.out.find("capture stopped after 0 frames: no whole frame from the camera 1d6b:0102 in 2000 ms, only "
+                           "torn ones: YUYV frame 640x240 is short: 76800 of 307200 bytes\n"),
+              std::string::npos)
+        << run.out;
+    EXPECT_FALSE(std::filesystem::exists(folder / "scenes") && !std::filesystem::is_empty(folder / "scenes")) << run.out;
+    EXPECT_GT(camera.framesSent(), 10);
+}
+
+// Payload headers that lie about their length: longer than the payload (libuvc drops the payload,
+// so its frame is short), and 0 (libuvc takes the header for pixels, so its frame is 12 bytes
+// long and shifted). Neither frame may be given; the ones around them are.
+TEST(UvcCameraFaults, AFrameWithAPayloadHeaderOfTheWrongLengthIsDropped) {
+    EmulatedUsb usb;
+    SKIP_UNLESS_EMULATED(usb);
+    UvcCameraSpec spec = stereoCamera();
+    spec.payload_bytes = 16384;
+    EmulatedUvcCamera camera(usb.testbed(), spec, stereoPair);
+    camera.setPayloadEditor([](int k, int payload, std::uint8_t* bytes, int&) {
+        if (k == 2 && payload == 3) bytes[0] = 255;
+        if (k == 4 && payload == 5) bytes[0] = 0;
+    });
+    const Watchdog watchdog("UvcFrameSource hung on a payload header of the wrong length");
+    UvcFrameSource source(optionsFor(spec));
+    const std::vector<int> ks = framesGiven(source, camera, spec.modes[0], 6);
+    ASSERT_EQ(ks.size(), 6u);
+    EXPECT_EQ(std::count_if(ks.begin(), ks.end(), [](int k) { return k == 2 || k == 4; }), 0);
+}
+
+// A payload cut short on the wire (fewer bytes than its header and the frame promise) and one
+// with the header's error bit: the frame they belong to is short and dropped.
+TEST(UvcCameraFaults, AFrameWithACutOrFailedPayloadIsDropped) {
+    EmulatedUsb usb;
+    SKIP_UNLESS_EMULATED(usb);
+    UvcCameraSpec spec = stereoCamera();
+    spec.payload_bytes = 16384;
+    EmulatedUvcCamera camera(usb.testbed(), spec, stereoPair);
+    camera.setPayloadEditor([](int k, int payload, std::uint8_t* bytes, int& length) {
+        if (k == 1 && payload == 2) length = 100;
+        if (k == 3 && payload == 0) bytes[1] |= 0x40;  // UVC's error bit
+    });
+    const Watchdog watchdog("UvcFrameSource hung on a cut payload");
+    UvcFrameSource source(optionsFor(spec));
+    const std::vector<int> ks = framesGiven(source, camera, spec.modes[0], 5);
+    ASSERT_EQ(ks.size(), 5u);
+    EXPECT_EQ(std::count_if(ks.begin(), ks.end(), [](int k) { return k == 1 || k == 3; }), 0);
+}
+
+// A camera that STALLs the commit: refused before any frame, in one line.
+TEST(UvcCameraFaults, ACameraThatRefusesTheCommitIsReportedBeforeAnyFrame) {
+    EmulatedUsb usb;
+    SKIP_UNLESS_EMULATED(usb);
+    UvcCameraSpec spec = stereoCamera();
+    spec.stalled_controls = {{2, 0x01}};  // SET_CUR of the commit control
+    EmulatedUvcCamera camera(usb.testbed(), spec, stereoPair);
+    try {
+        UvcFrameSource source(optionsFor(spec));
+        FAIL() << "streaming from a camera that refused the commit";
+    } catch (const DeviceError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("the camera 1d6b:0102 does not start streaming"), std::string::npos) << what;
+        EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+    }
+    EXPECT_EQ(camera.framesSent(), 0);
+    EXPECT_EQ(camera.commit().frame, 0);
+}
+
+// A camera that STALLs every probe request: libuvc 0.0.6 does not look at the probe's errors,
+// and would commit its own guess and stream in transfers of no bytes until the timeout.
+TEST(UvcCameraFaults, ACameraThatRefusesTheProbeIsReportedBeforeAnyFrame) {
+    EmulatedUsb usb;
+    SKIP_UNLESS_EMULATED(usb);
+    UvcCameraSpec spec = stereoCamera();
+    spec.stalled_controls = {{1, 0x01}, {1, 0x81}, {1, 0x82}, {1, 0x83}, {1, 0x87}};
+    EmulatedUvcCamera camera(usb.testbed(), spec, stereoPair);
+    const Watchdog watchdog("UvcFrameSource hung on a camera that refused the probe");
+    try {
+        UvcFrameSource source(optionsFor(spec));
+        FAIL() << "streaming from a camera that refused the probe";
+    } catch (const DeviceError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("the camera 1d6b:0102 does not answer the probe of its format"), std::string::npos) << what;
+        EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+    }
+    EXPECT_EQ(camera.commit().frame, 0) << "refused before the commit";
+    EXPECT_FALSE(camera.refusedRequests().empty());
+}
+
+// A camera whose probe answers another mode than the one set (it picks its own): the stream is
+// at the size asked for, or the camera is refused naming both sizes; never frames of a size
+// nobody asked for.
+TEST(UvcCameraFaults, ACameraThatAnswersTheProbeWithAnotherModeIsRefused) {
+    EmulatedUsb usb;
+    SKIP_UNLESS_EMULATED(usb);
+    UvcCameraSpec spec = stereoCamera();
+    spec.probe_answer_frame = 1;  // 640x240, whatever is asked
+    EmulatedUvcCamera camera(usb.testbed(), spec, stereoPair);
+    UvcOptions o = optionsFor(spec);
+    o.width = 1280;
+    o.height = 480;
+    try {
+        UvcFrameSource source(o);
+        FAIL() << "streaming " << camera.commit().frame << " from a camera that answered 640x240 for 1280x480";
+    } catch (const DeviceError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("the camera 1d6b:0102 answered 1280x480 with 640x240"), std::string::npos) << what;
+        EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+    }
+    EXPECT_EQ(camera.framesSent(), 0);
+}
+
 }  // namespace
 }  // namespace landsite
