@@ -3,8 +3,10 @@
 # UndefinedBehaviorSanitizer) in their own build folder and runs each in turn, the time split evenly
 # among them: the data set (parseDataSet), the stereo calibration in its three kinds
 # (parseStereoCalibration: OpenCV YAML/XML/JSON, Middlebury, KIT) and the poses of a descent
-# (parsePoses). Fails (non-zero) if any of them finds a crash, leak, sanitizer report, failed check
-# or timeout; libFuzzer leaves the input that did it in build-fuzz/fuzz/<target>/artifacts.
+# (parsePoses), PCD and PLY clouds, and a UVC camera's VideoStreaming descriptors
+# (parseVideoStreamingModes, what `landsite devices` reads of each camera). Fails (non-zero) if
+# any of them finds a crash, leak, sanitizer report, failed check or timeout; libFuzzer leaves
+# the input that did it in build-fuzz/fuzz/<target>/artifacts.
 #
 #   scripts/fuzz.sh [SECONDS]        (default 60, for all the fuzzers together)
 #
@@ -40,8 +42,8 @@ cmake -S "$root" -B "$build" \
     -DLANDSITE_BUILD_BENCHMARKS=OFF >/dev/null
 
 # Each fuzzer, landsite_fuzz_TARGET, with the longest input it is given.
-targets=(dataset calibration poses cloud)
-declare -A max_len=([dataset]=4096 [calibration]=4096 [poses]=1024 [cloud]=4096)
+targets=(dataset calibration poses cloud uvc_descriptors)
+declare -A max_len=([dataset]=4096 [calibration]=4096 [poses]=1024 [cloud]=4096 [uvc_descriptors]=1024)
 cmake --build "$build" -j"${LANDSITE_FUZZ_JOBS:-2}" --target "${targets[@]/#/landsite_fuzz_}"
 
 share=$(( seconds / ${#targets[@]} ))
@@ -280,6 +282,22 @@ cat >"$work/cloud/dict" <<'DICT'
 "comment landsite organised"
 "end_header"
 "nan"
+DICT
+
+# UVC descriptor seeds: a VideoStreaming interface's class-specific descriptors as a camera sends
+# them (input header, a YUY2 format with two frames of discrete rates, MJPEG with a continuous one).
+seeds="$work/uvc_descriptors/seeds"
+printf '\x0e\x24\x01\x02\x00\x00\x81\x00\x02\x00\x00\x00\x01\x00''\x1b\x24\x04\x01\x02YUY2\x00\x00\x10\x00\x80\x00\x00\xaa\x00\x38\x9b\x71\x10\x01\x00\x00\x00\x00''\x22\x24\x05\x01\x00\x00\x05\xe0\x01\x00\x00\x00\x01\x00\x00\x00\x02\x00\xb0\x04\x00\x15\x16\x05\x00\x02\x15\x16\x05\x00\x2a\x2c\x0a\x00''\x1e\x24\x05\x02\x00\x80\x02\xf0\x00\x00\x00\x00\x01\x00\x00\x00\x02\x00\xb0\x04\x00\x15\x16\x05\x00\x01\x15\x16\x05\x00''\x0b\x24\x06\x02\x01\x01\x01\x00\x00\x00\x00''\x26\x24\x07\x01\x00\x00\x0a\xc0\x03\x00\x00\x00\x01\x00\x00\x00\x02\x00\x60\x12\x00\x15\x16\x05\x00\x00\x15\x16\x05\x00\x80\x84\x1e\x00\x15\x16\x05\x00' \
+    >"$seeds/yuyv-mjpeg.bin"
+cat >"$work/uvc_descriptors/dict" <<'DICT'
+"\x24\x04"
+"\x24\x05"
+"\x24\x06"
+"\x24\x07"
+"\x24\x10"
+"YUY2"
+"NV12"
+"\x00\x00\x10\x00\x80\x00\x00\xaa\x00\x38\x9b\x71"
 DICT
 
 failed=()
