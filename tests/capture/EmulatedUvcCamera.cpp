@@ -262,10 +262,10 @@ std::vector<std::uint8_t> EmulatedUvcCamera::configuration() const {
     return out;
 }
 
-std::vector<std::uint8_t> EmulatedUvcCamera::probeBlock(int frame, std::uint32_t interval) const {
+std::vector<std::uint8_t> EmulatedUvcCamera::probeBlock(int frame, std::uint32_t interval, int format) const {
     std::vector<std::uint8_t> out(kProbeLength, 0);
     out[0] = 1;  // bmHint: the frame interval is fixed
-    out[2] = 1;
+    out[2] = static_cast<std::uint8_t>(format);
     out[3] = static_cast<std::uint8_t>(frame);
     set32(&out[4], interval);
     set32(&out[18], frameBytes(spec_.modes[static_cast<std::size_t>(frame - 1)]));
@@ -295,9 +295,11 @@ bool EmulatedUvcCamera::streamingControl(std::uint8_t request, int selector, std
             return answer(probeBlock(probe_.frame, request == kGetMin ? *lo : *hi));
         }
         case kGetCur: {
-            if (selector == kProbeControl && spec_.probe_answer_frame > 0)
-                return answer(probeBlock(spec_.probe_answer_frame,
-                                         spec_.modes[static_cast<std::size_t>(spec_.probe_answer_frame - 1)].intervals[0]));
+            if (selector == kProbeControl && (spec_.probe_answer_frame > 0 || spec_.probe_answer_format > 0)) {
+                const int frame = spec_.probe_answer_frame > 0 ? spec_.probe_answer_frame : probe_.frame;
+                return answer(probeBlock(frame, spec_.modes[static_cast<std::size_t>(frame - 1)].intervals[0],
+                                         spec_.probe_answer_format > 0 ? spec_.probe_answer_format : 1));
+            }
             const UvcNegotiation& n = selector == kProbeControl || commit_.frame == 0 ? probe_ : commit_;
             return answer(probeBlock(n.frame, n.interval));
         }

@@ -44,6 +44,7 @@ struct UvcCameraSpec {
     // camera that picks a mode of its own.
     std::vector<std::pair<int, std::uint8_t>> stalled_controls;
     int probe_answer_frame = 0;
+    int probe_answer_format = 0;  // the bFormatIndex it names, likewise (0: 1, its only format)
 };
 
 // What the host last set with SET_CUR, in the fields landsite's negotiation decides.
@@ -104,7 +105,7 @@ private:
     // The setup packet's answer (IN) or effect (OUT); false: STALL.
     bool control(const std::uint8_t* setup, std::uint8_t* data, int& length);
     bool streamingControl(std::uint8_t request, int selector, std::uint8_t* data, int& length);
-    std::vector<std::uint8_t> probeBlock(int frame, std::uint32_t interval) const;
+    std::vector<std::uint8_t> probeBlock(int frame, std::uint32_t interval, int format = 1) const;
     std::vector<std::uint8_t> configuration() const;
     // Fills the oldest pending streaming transfer with the next payload when one is due.
     bool nextPayload(Urb& urb);

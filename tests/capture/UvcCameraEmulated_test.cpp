@@ -695,5 +695,34 @@ TEST(UvcCameraFaults, ACameraThatAnswersTheProbeWithAnotherModeIsRefused) {
     EXPECT_EQ(camera.framesSent(), 0);
 }
 
+// A camera whose probe names a format it does not have (bFormatIndex 2 of its one): refused before
+// any frame, whether a size was asked for or not, never frames decoded as a format it lacks.
+TEST(UvcCameraFaults, ACameraThatAnswersTheProbeWithAFormatItLacksIsRefused) {
+    EmulatedUsb usb;
+    SKIP_UNLESS_EMULATED(usb);
+    UvcCameraSpec spec = stereoCamera();
+    spec.probe_answer_format = 2;
+    EmulatedUvcCamera camera(usb.testbed(), spec, stereoPair);
+    UvcOptions sized = optionsFor(spec);
+    sized.width = 640;
+    sized.height = 240;
+    for (const UvcOptions& o : {optionsFor(spec), sized}) {
+        try {
+            UvcFrameSource source(o);
+            FAIL() << "streaming from a camera whose probe named format 2 of 1 (size asked: " << o.width << ")";
+        } catch (const DeviceError& e) {
+            const std::string what = e.what();
+            EXPECT_EQ(what.rfind("the camera 1d6b:0102 ", 0), 0u) << what;
+            EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+            if (o.width > 0) {
+                EXPECT_NE(what.find("answered 640x240 with a mode it does not list"), std::string::npos) << what;
+            } else {
+                EXPECT_NE(what.find("does not start streaming"), std::string::npos) << what;
+            }
+        }
+    }
+    EXPECT_EQ(camera.framesSent(), 0);
+}
+
 }  // namespace
 }  // namespace landsite
