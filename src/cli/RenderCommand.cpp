@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,7 @@
 #include "landsite/headless/OffscreenContext.h"
 #include "landsite/io/DataSet.h"
 #include "landsite/render/Camera.h"
+#include "landsite/render/ImageView.h"
 #include "landsite/render/Renderer.h"
 #include "landsite/render/Shaders.h"
 
@@ -38,6 +40,8 @@ struct RenderArgs {
     std::string color = "threshold";
     std::string size;  // empty: the image's size
     std::string camera;
+    float zoom = 1.0f;
+    std::string pan;
     bool ortho = false;
     std::vector<std::string> select;
     float point_size = 2.0f;
@@ -65,6 +69,9 @@ ViewMode parseView(const std::string& text) {
 std::pair<int, int> parseSize(const std::string& text) {
     return parseIntPair(text, "--size", "xX", 1, 16384, "WIDTHxHEIGHT from 1x1 to 16384x16384 such as 1024x768");
 }
+
+// A number as a person writes it (32, 0.25): for the flags' messages.
+std::string shortNumber(double v) { return (std::ostringstream() << v).str(); }
 
 std::string formatPose(const CameraPose& p) {
     char text[160];
@@ -126,6 +133,19 @@ void runRender(const RenderArgs& a) {
         view.camera.yaw = static_cast<float>(c[5]);
     }
     view.camera.perspective = !a.ortho;
+    if (!(a.zoom >= kMinImageZoom && a.zoom <= kMaxImageZoom))
+        throw OptionsError("--zoom must be " + shortNumber(kMinImageZoom) + " to " + shortNumber(kMaxImageZoom) +
+                           ", got " + shortNumber(a.zoom));
+    view.image.zoom = a.zoom;
+    if (!a.pan.empty()) {
+        const std::vector<double> p = parseNumbers(a.pan, "--pan (X,Y in widths and heights of the fitted image such as 0.25,-0.1)", 2);
+        view.image.pan_x = static_cast<float>(p[0]);
+        view.image.pan_y = static_cast<float>(p[1]);
+        const ImageView kept = clampImageView(view.image);
+        if (kept.pan_x != view.image.pan_x || kept.pan_y != view.image.pan_y)
+            throw OptionsError("--pan " + a.pan + " moves the image off the view at zoom " + shortNumber(a.zoom) +
+                               " (at most " + shortNumber(kept.pan_x) + "," + shortNumber(kept.pan_y) + " that way)");
+    }
 
     OffscreenContext context(OffscreenOptions{width, height, a.samples});
     Renderer renderer(shaderDirOverride());
@@ -174,6 +194,9 @@ void addRenderCommand(CLI::App& app) {
                     "3D camera as x,y,z,roll,pitch,yaw (metres, degrees) about the cloud's centre; "
                     "default: the fitted home pose, printed after rendering");
     cmd->add_flag("--ortho", args->ortho, "orthographic instead of perspective projection");
+    cmd->add_option("--zoom", args->zoom, "2D: zoom into the image, 1 (fitted) to 32, as the wheel does")
+        ->capture_default_str();
+    cmd->add_option("--pan", args->pan, "2D: move the zoomed image by X,Y widths and heights of the fitted image (x right, y down)");
     cmd->add_option("--select", args->select, "select cell ROW,COL (drawn white; repeat for more)");
     cmd->add_option("--point-size", args->point_size, "point size in pixels")->capture_default_str();
     cmd->add_option("--tint", args->tint, "2D: how strongly the colour mode tints the image, 0..1")

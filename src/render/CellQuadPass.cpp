@@ -1,5 +1,6 @@
 #include "CellQuadPass.h"
 
+#include <algorithm>
 #include <cstddef>
 
 #include <glm/gtc/type_ptr.hpp>
@@ -30,7 +31,8 @@ void CellQuadPass::drawImage(const ViewModel& model, const ViewState& view, cons
     glUniform1f(image_program_.uniform("u_full_tint"), kFullTint);
     glUniform1f(image_program_.uniform("u_shade_contrast"), kShadeContrast);
     glUniform1f(image_program_.uniform("u_shade_lod"), kShadeLod);
-    drawQuads(image_program_, mvp, scene);
+    const bool crisp = std::min(image.sx, image.sy) >= kCrispTexelPx;
+    drawQuads(image_program_, mvp, scene, crisp ? GL_NEAREST : GL_LINEAR);
 }
 
 // Planes are pulled a hair towards the eye so that they cover the points they were fitted to
@@ -46,13 +48,15 @@ void CellQuadPass::drawPlanes(const ViewModel& model, std::span<const CellResult
     glDisable(GL_POLYGON_OFFSET_FILL);
 }
 
-void CellQuadPass::drawQuads(const ShaderProgram& program, const glm::mat4& mvp, const SceneBuffers& scene) {
+void CellQuadPass::drawQuads(const ShaderProgram& program, const glm::mat4& mvp, const SceneBuffers& scene,
+                             GLint magnification) {
     if (quads_.empty()) return;
     program.use();
     glUniformMatrix4fv(program.uniform("u_mvp"), 1, GL_FALSE, glm::value_ptr(mvp));
     glUniform1i(program.uniform("u_image"), 0);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, scene.texture());
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, magnification);
     stream_.drawTriangles(std::span<const QuadVertex>(quads_));
 }
 

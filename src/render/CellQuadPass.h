@@ -26,6 +26,10 @@ namespace landsite {
 inline constexpr float kFullTint = 0.45f;
 inline constexpr float kShadeContrast = 0.5f;
 inline constexpr float kShadeLod = 3.0f;
+// From this many window pixels a texel the 2D image is magnified without filtering: an operator
+// zooms in to see the camera's pixels, and bilinear filtering would blur them into a soft blob.
+// Below it (the image fitted to the view, a little larger than itself) filtering keeps it smooth.
+inline constexpr float kCrispTexelPx = 3.0f;
 
 class CellQuadPass {
 public:
@@ -42,7 +46,8 @@ public:
                     const SceneBuffers& scene, const glm::mat4& mvp, PassOutput output);
 
 private:
-    void drawQuads(const ShaderProgram& program, const glm::mat4& mvp, const SceneBuffers& scene);
+    void drawQuads(const ShaderProgram& program, const glm::mat4& mvp, const SceneBuffers& scene,
+                   GLint magnification = GL_LINEAR);
 
     ShaderProgram image_program_, plane_program_, id_program_;
     VertexStream stream_;

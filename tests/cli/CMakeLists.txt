@@ -1,5 +1,5 @@
 landsite_add_test(landsite_cli_tests
-  SOURCES AnalyzeCommand_test.cpp ConvertCommand_test.cpp StereoCommand_test.cpp
+  SOURCES AnalyzeCommand_test.cpp ConvertCommand_test.cpp RenderCommand_test.cpp StereoCommand_test.cpp
   LIBS landsite_io nlohmann_json::nlohmann_json)
 add_dependencies(landsite_cli_tests landsite)
 landsite_add_test(landsite_sequence_cli_tests

@@ -163,6 +163,49 @@ TEST_F(CellQuadPassTest, UnrankedGroundInTopPicksIsFarFromTheFirstPicksColour) {
     EXPECT_GE(test::deltaE76(coloursOfCell(pic, 1).centre, first), 80.0);
 }
 
+// A 40 x 20 image of single black and white pixels in a checkerboard, the untinted 2D view of it.
+Scene checkerImage() {
+    Scene scene;
+    scene.image = Image(40, 20);
+    for (int y = 0; y < 20; ++y)
+        for (int x = 0; x < 40; ++x)
+            for (int c = 0; c < 3; ++c) scene.image.rgb[scene.image.sampleIndex(y, x) + c] = (x + y) % 2 ? 255 : 0;
+    return scene;
+}
+
+// Zoomed in, each camera pixel is a sharp square (the soft zoom was bilinear magnification);
+// nearly fitted, the image is still filtered smoothly.
+TEST_F(CellQuadPassTest, StrongMagnificationShowsTheCamerasPixelsSharp) {
+    const Scene scene = checkerImage();
+    const SceneBuffers buffers(scene, 1, 2);
+    CellQuadPass pass(std::nullopt);
+    ViewState view;
+    view.tint_opacity = 0.0f;
+    // The grey levels along the window row through image row 5's centre, the image fitted to w x h.
+    auto checkerRow = [&](int w, int h) {
+        clear(w, h, kBlack);
+        const ImagePlacement image = placeImage(40, 20, w, h);
+        pass.drawImage(test::twoCellView(20), view, image, buffers, windowProjection(w, h), PassOutput::Colours);
+        const test::Picture pic = readBack();
+        std::vector<int> row;
+        const int y = static_cast<int>(image.rect.y + 5.5f * image.sy);
+        for (int x = 0; x < w; ++x) row.push_back(pic.at(x, y).g);
+        return row;
+    };
+    const std::vector<int> sharp = checkerRow(320, 160);  // 8 window pixels a texel
+    int greys = 0;
+    for (int x = 2; x < 318; ++x) greys += sharp[x] > 8 && sharp[x] < 247;
+    EXPECT_EQ(greys, 0);
+    // Texel j covers window columns 8j to 8j + 7, all of them its own colour.
+    for (int j = 1; j < 39; ++j)
+        for (int x = 8 * j; x < 8 * j + 8; ++x) ASSERT_NEAR(sharp[x], (j + 5) % 2 ? 255 : 0, 8) << "column " << x;
+
+    const std::vector<int> smooth = checkerRow(60, 30);  // 1.5 window pixels a texel
+    greys = 0;
+    for (int x = 2; x < 58; ++x) greys += smooth[x] > 40 && smooth[x] < 215;
+    EXPECT_GT(greys, 10);
+}
+
 TEST_F(CellQuadPassTest, APlaneIsDrawnInItsColourWhereTheCameraSeesIt) {
     const Scene scene = greyImage();
     const SceneBuffers buffers(scene, 1, 2);
