@@ -12,15 +12,23 @@
 // table alike, with the ground's texture still in it. From u_full_tint up the tint covers the
 // image wholly and the texture fades until strength 1 is the flat swatch; below it the photo
 // shows through (the operator asked for less tint).
+//
+// A selected cell keeps its tint and is framed v_frame window pixels wide in u_selected, with the
+// darker outline just inside the frame, so that the verdict under a selection still reads; the
+// frames are drawn again over the overlay of the selected cells' points and planes
+// (u_frames_only).
 in vec2 v_uv;
 in vec2 v_local;
 in vec4 v_color;
 in float v_strength;
+in float v_frame;
 
 uniform sampler2D u_image;
 uniform float u_full_tint;       // strength from which the tint covers the image (CellQuadPass.h)
 uniform float u_shade_contrast;  // exponent on the photo's relative luminance at that strength
 uniform float u_shade_lod;       // mip level whose texels are the neighbourhood's mean
+uniform vec3 u_selected;         // the selection's frame (ColorMap.h's kSelectedColor)
+uniform bool u_frames_only;      // only the frames, drawn again over the 2D overlay
 
 out vec4 o_color;
 
@@ -36,7 +44,13 @@ void main() {
     vec3 around = textureLod(u_image, v_uv, u_shade_lod).rgb;
     // Distance to the cell's edge in window pixels, whatever the zoom.
     vec2 to_edge = min(v_local, 1.0 - v_local) / max(fwidth(v_local), vec2(1e-6));
-    bool outline = min(to_edge.x, to_edge.y) < 1.0;
+    float edge = min(to_edge.x, to_edge.y);
+    if (edge < v_frame) {
+        o_color = vec4(u_selected, 1.0);
+        return;
+    }
+    if (u_frames_only) discard;
+    bool outline = edge - v_frame < 1.0;
 
     float coverage = clamp(v_strength / u_full_tint, 0.0, 1.0);
     float flatness = clamp((v_strength - u_full_tint) / max(1.0 - u_full_tint, 1e-6), 0.0, 1.0);

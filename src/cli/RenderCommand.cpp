@@ -197,7 +197,7 @@ void addRenderCommand(CLI::App& app) {
     cmd->add_option("--zoom", args->zoom, "2D: zoom into the image, 1 (fitted) to 32, as the wheel does")
         ->capture_default_str();
     cmd->add_option("--pan", args->pan, "2D: move the zoomed image by X,Y widths and heights of the fitted image (x right, y down)");
-    cmd->add_option("--select", args->select, "select cell ROW,COL (drawn white; repeat for more)");
+    cmd->add_option("--select", args->select, "select cell ROW,COL (framed in white in 2D, white in 3D; repeat for more)");
     cmd->add_option("--point-size", args->point_size, "point size in pixels")->capture_default_str();
     cmd->add_option("--tint", args->tint, "2D: how strongly the colour mode tints the image, 0..1")
         ->capture_default_str();

@@ -36,9 +36,13 @@ public:
     // Compiles shaders/cell.vert with cell2d.frag, plane.frag and id.frag.
     explicit CellQuadPass(const std::optional<std::filesystem::path>& shader_dir);
 
-    // The 2D view's image and tinted cells (buildImageQuads); `mvp` maps window pixels to clip space.
+    // The 2D view's image and tinted cells (buildImageQuads), the selected ones framed; `mvp` maps
+    // window pixels to clip space.
     void drawImage(const ViewModel& model, const ViewState& view, const ImagePlacement& image,
                    const SceneBuffers& scene, const glm::mat4& mvp, PassOutput output);
+    // The selected cells' frames of the last drawImage again, over what was drawn since (the 2D
+    // overlay's points and planes would hide them); `mvp` maps window pixels to clip space.
+    void drawSelectionFrames(const SceneBuffers& scene, const glm::mat4& mvp);
     // The planes of the cells `which` over their patches (buildPlaneQuads), seen from `pose`
     // through `mvp`.
     void drawPlanes(const ViewModel& model, std::span<const CellResult> cells, std::span<const PlanePatch> patches,
@@ -47,11 +51,13 @@ public:
 
 private:
     void drawQuads(const ShaderProgram& program, const glm::mat4& mvp, const SceneBuffers& scene,
-                   GLint magnification = GL_LINEAR);
+                   std::span<const QuadVertex> quads, GLint magnification = GL_LINEAR);
 
     ShaderProgram image_program_, plane_program_, id_program_;
     VertexStream stream_;
-    std::vector<QuadVertex> quads_;  // scratch, rebuilt each frame
+    std::vector<QuadVertex> quads_;   // scratch, rebuilt each frame
+    std::vector<QuadVertex> frames_;  // the selected cells' of the last drawImage
+    bool crisp_ = false;              // the last drawImage magnified without filtering
 };
 
 }  // namespace landsite

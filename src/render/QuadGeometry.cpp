@@ -9,7 +9,8 @@
 namespace landsite {
 
 void appendQuad(std::vector<QuadVertex>& out, const std::array<glm::vec3, 4>& corner,
-                const std::array<glm::vec2, 4>& uv, const Rgba& color, float strength, std::uint32_t id) {
+                const std::array<glm::vec2, 4>& uv, const Rgba& color, float strength, std::uint32_t id,
+                float frame) {
     static constexpr float local[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
     for (int k : {0, 1, 2, 0, 2, 3}) {
         QuadVertex v{};
@@ -25,6 +26,7 @@ void appendQuad(std::vector<QuadVertex>& out, const std::array<glm::vec3, 4>& co
         v.color[2] = color.b;
         v.color[3] = color.a;
         v.strength = strength;
+        v.frame = frame;
         v.id = id;
         out.push_back(v);
     }
@@ -35,13 +37,14 @@ void buildImageQuads(std::vector<QuadVertex>& out, const ViewModel& model, const
     out.clear();
     const float iw = static_cast<float>(image.image_width);
     const float ih = static_cast<float>(image.image_height);
-    auto rect = [&](float x0, float y0, float x1, float y1, const Rgba& color, float strength, std::uint32_t id) {
+    auto rect = [&](float x0, float y0, float x1, float y1, const Rgba& color, float strength, std::uint32_t id,
+                    float frame) {
         const WindowPoint a = image.toWindow(x0, y0), b = image.toWindow(x1, y1);
         const std::array<glm::vec3, 4> corner = {glm::vec3(a.x, a.y, 0), glm::vec3(b.x, a.y, 0),
                                                  glm::vec3(b.x, b.y, 0), glm::vec3(a.x, b.y, 0)};
         const std::array<glm::vec2, 4> uv = {glm::vec2(x0 / iw, y0 / ih), glm::vec2(x1 / iw, y0 / ih),
                                              glm::vec2(x1 / iw, y1 / ih), glm::vec2(x0 / iw, y1 / ih)};
-        appendQuad(out, corner, uv, color, strength, id);
+        appendQuad(out, corner, uv, color, strength, id, frame);
     };
     // The whole image under the cells, unless they tile it (the binning's cells do): a
     // software GL pays for every pixel drawn twice.
@@ -50,17 +53,15 @@ void buildImageQuads(std::vector<QuadVertex>& out, const ViewModel& model, const
         covered += static_cast<long long>(std::max(cell.pixels.x1 - cell.pixels.x0, 0)) *
                    std::max(cell.pixels.y1 - cell.pixels.y0, 0);
     if (covered != static_cast<long long>(image.image_width) * image.image_height)
-        rect(0, 0, iw, ih, Rgba{}, 0.0f, 0);
+        rect(0, 0, iw, ih, Rgba{}, 0.0f, 0, 0.0f);
     const float tint = std::clamp(view.tint_opacity, 0.0f, 1.0f);
     for (const CellView& cell : model.cells) {
         const auto& p = cell.pixels;
         if (p.x1 <= p.x0 || p.y1 <= p.y0) continue;
         float strength = tint * cell.fill.a;
         if (view.color == ColorMode::TopPicks && cell.pick_rank > 0) strength = std::min(1.0f, strength * 1.5f);
-        const Rgba color = cell.selected ? kSelectedColor : cell.fill;
-        if (cell.selected) strength = std::max(strength, kSelectedStrength);
         rect(static_cast<float>(p.x0), static_cast<float>(p.y0), static_cast<float>(p.x1), static_cast<float>(p.y1),
-             color, strength, static_cast<std::uint32_t>(cell.index + 1));
+             cell.fill, strength, static_cast<std::uint32_t>(cell.index + 1), cell.selected ? kSelectionFramePx : 0.0f);
     }
 }
 

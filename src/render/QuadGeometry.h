@@ -22,14 +22,20 @@ struct QuadVertex {
     float local[2];
     float color[4];
     float strength;
+    float frame;  // 2D: the selection's frame, window pixels wide inside the cell's edge (0: none)
     std::uint32_t id;
 };
 
-inline constexpr float kSelectedStrength = 0.6f;  // the selection shows even with the tint turned off
+inline constexpr float kSelectedStrength = 0.6f;  // 3D: the selection shows even with the tint turned off
+// A selected cell of the 2D view keeps its colour mode's tint, so that the verdict under the
+// selection still reads, and is framed in kSelectedColor this many window pixels wide, whatever
+// the zoom and even with the tint turned off.
+inline constexpr float kSelectionFramePx = 3.0f;
 
 // Appends the two triangles of a quad given its corners in the order (0,0) (1,0) (1,1) (0,1).
 void appendQuad(std::vector<QuadVertex>& out, const std::array<glm::vec3, 4>& corner,
-                const std::array<glm::vec2, 4>& uv, const Rgba& color, float strength, std::uint32_t id);
+                const std::array<glm::vec2, 4>& uv, const Rgba& color, float strength, std::uint32_t id,
+                float frame = 0.0f);
 
 // The 2D view, into `out` (cleared first), in window pixels: each cell's patch of the image with
 // its tint, over the whole image when the cells leave some of it uncovered.

@@ -155,6 +155,8 @@ struct Renderer::Impl {
             points.drawCells(*scene, mvp, view.point_size, model.overlay_cells);
             cells.drawPlanes(model, analysis.cells, patches, model.overlay_cells, false, kReferenceCamera, *scene,
                              mvp, PassOutput::Colours);
+            glDisable(GL_DEPTH_TEST);
+            cells.drawSelectionFrames(*scene, windowProjection(width, height));
         }
         marks.draw2D(model, image, width, height);
         return rings.draw2D(model, image, width, height);

@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "PixelTest.h"
+#include "QuadGeometry.h"
 #include "common/SkipOrFail.h"
 #include "common/TempFolder.h"
 
@@ -139,22 +140,55 @@ TEST_F(OffscreenRender, SetAnalysisRecoloursWithoutANewUploadOnTheSameGrid) {
     EXPECT_FALSE(renderer_->setAnalysis(analyzeScene(scene, options)));
 }
 
-TEST_F(OffscreenRender, SelectedCellIsWhiteIn2D) {
+// A selected cell in 2D keeps its verdict's colour inside a white frame kSelectionFramePx wide.
+TEST_F(OffscreenRender, ASelectedCellIsFramedInWhiteAndKeepsItsVerdictIn2D) {
     const Scene scene = foldScene(false);
     const GridAnalysis analysis = analyzeScene(scene, foldOptions());
     renderer_->setScene(scene, analysis);
     ViewState view;
     view.show_color_bar = false;
     view.overlay3d = false;  // the overlay's points would cover the cell
+    const Picture plain = render(view);
     view.selection = {{2, 1}, {4, 6}};
     const Picture pic = render(view);
+    const Rgb8 white = toRgb8(kSelectedColor);
     for (const CellId& id : view.selection) {
-        const Rgb8 c = pic.at(cellCentreX(id.second), cellCentreY(id.first));
-        EXPECT_TRUE(near(c, toRgb8(kSelectedColor), 2)) << "cell " << id.first << "," << id.second;
+        const int x0 = id.second * 20, y0 = id.first * 20, cx = cellCentreX(id.second), cy = cellCentreY(id.first);
+        const std::string cell = std::to_string(id.first) + "," + std::to_string(id.second);
+        EXPECT_TRUE(near(pic.at(cx, cy), plain.at(cx, cy), 2)) << "cell " << cell << ": its verdict, as unselected";
+        EXPECT_FALSE(near(pic.at(cx, cy), white, 40)) << "cell " << cell;
+        for (int d = 0; d < static_cast<int>(kSelectionFramePx); ++d) {
+            EXPECT_TRUE(near(pic.at(x0 + d, cy), white, 2)) << "cell " << cell << ", left frame " << d;
+            EXPECT_TRUE(near(pic.at(x0 + 19 - d, cy), white, 2)) << "cell " << cell << ", right frame " << d;
+            EXPECT_TRUE(near(pic.at(cx, y0 + d), white, 2)) << "cell " << cell << ", top frame " << d;
+        }
+        // Inside the frame, the cell's darker outline keeps it apart from a light photo.
+        EXPECT_FALSE(near(pic.at(x0 + static_cast<int>(kSelectionFramePx), cy), white, 40)) << "cell " << cell;
     }
-    // A cell not selected keeps its verdict colour.
+    // A cell not selected keeps its verdict colour, and its edge is not white.
     const Rgb8 other = pic.at(cellCentreX(0), cellCentreY(2));
     EXPECT_TRUE(near(other, toRgb8(kSafeColor), 2));
+    EXPECT_FALSE(near(pic.at(1, cellCentreY(2)), white, 40));
+
+    // The overlay of the selected cells' points and planes (on by default) leaves the frames on top.
+    view.overlay3d = true;
+    const Picture overlaid = render(view);
+    int changed = 0;
+    for (int y = 0; y < kH; ++y)
+        for (int x = 0; x < kW; ++x) changed += !near(overlaid.at(x, y), pic.at(x, y), 3);
+    EXPECT_GT(changed, 0) << "the overlay is drawn";
+    for (const CellId& id : view.selection) {
+        const int x0 = id.second * 20, y0 = id.first * 20;
+        int white_frame = 0, frame_pixels = 0;
+        for (int y = y0; y < y0 + 20; ++y)
+            for (int x = x0; x < x0 + 20; ++x) {
+                const int edge = std::min(std::min(x - x0, x0 + 19 - x), std::min(y - y0, y0 + 19 - y));
+                if (edge >= static_cast<int>(kSelectionFramePx)) continue;
+                ++frame_pixels;
+                white_frame += near(overlaid.at(x, y), white, 2);
+            }
+        EXPECT_EQ(white_frame, frame_pixels) << "cell " << id.first << "," << id.second;
+    }
 }
 
 TEST_F(OffscreenRender, TwoDAtImageSizeIsTheImagePixelForPixel) {
@@ -653,9 +687,10 @@ TEST_F(OffscreenRender, OverlayIn2DLiesOnTheSelectedCellsPixelsWhateverThe3DCame
         const Picture overlaid = render(view, w, h);
         const std::vector<std::pair<int, int>> drawn = changedPixels(bare, overlaid, w, h);
         const PixelBox box = cellBox(renderer_->imageRect(w, h, image), 2, 1);
-        const float cell_area = (box.x1 - box.x0) * (box.y1 - box.y0);
-        // The plane covers the cell (its points' extent, half a pixel in from each edge).
-        EXPECT_GT(static_cast<float>(drawn.size()), 0.8f * cell_area) << "zoom " << image.zoom;
+        // The plane covers the cell (its points' extent, half a pixel in from each edge) inside the
+        // selection's frame, which is drawn over it.
+        const float inner_area = (box.x1 - box.x0 - 2 * kSelectionFramePx) * (box.y1 - box.y0 - 2 * kSelectionFramePx);
+        EXPECT_GT(static_cast<float>(drawn.size()), 0.8f * inner_area) << "zoom " << image.zoom;
         // Every drawn pixel is in the cell, give or take one pixel for a 2-pixel point on its edge.
         EXPECT_EQ(outside(drawn, box, 1.0f), 0) << "zoom " << image.zoom << ", cell box (" << box.x0 << ", "
                                                  << box.y0 << ") - (" << box.x1 << ", " << box.y1 << ")";
@@ -686,7 +721,8 @@ TEST_F(OffscreenRender, OverlayOfASteepCellStaysOnItsCell) {
     view.overlay3d = true;
     const std::vector<std::pair<int, int>> drawn = changedPixels(bare, render(view), kW, kH);
     const PixelBox box = cellBox(renderer_->imageRect(kW, kH), 3, 6);
-    EXPECT_GT(drawn.size(), 300u);
+    // Most of the cell inside the selection's frame (14 x 14 pixels), which is drawn over it.
+    EXPECT_GT(drawn.size(), 160u);
     EXPECT_EQ(outside(drawn, box, 4.0f), 0);
 }
 
@@ -735,21 +771,21 @@ TEST_F(OffscreenRender, AZoomedTwoDViewShowsACellLargerAndPicksWhereItIsDrawn) {
     view.show_color_bar = false;
     view.overlay3d = false;
     view.selection = {{2, 3}};
-    // Over the uniform grey image a selected cell is its swatch (shaders/cell2d.frag).
+    // A selected cell is framed in white, kSelectionFramePx window pixels wide at any zoom.
     const Rgb8 selected = toRgb8(kSelectedColor);
-    // The cell's colour inside its one-pixel outline: 18 x 18 at zoom 1.
+    const int frame = static_cast<int>(kSelectionFramePx);
     const ColourRegion fitted = regionOf(render(view), kW, kH, selected);
-    EXPECT_EQ(fitted.count, 18 * 18);
+    EXPECT_EQ(fitted.count, 20 * 20 - (20 - 2 * frame) * (20 - 2 * frame));
     // Three notches about the cell's centre (70, 50): zoom 1.25^3 = 1.95, the cell 39 pixels wide.
     view.image = zoomImageAbout(ImageView{}, renderer_->imageRect(kW, kH), 1.953125f, 70.0f, 50.0f);
     const ColourRegion zoomed = regionOf(render(view), kW, kH, selected);
     const PixelBox box = cellBox(renderer_->imageRect(kW, kH, view.image), 2, 3);
-    const double inner = 20 * 1.953125 - 2;  // less the outline either side
-    EXPECT_NEAR(zoomed.count, inner * inner, 2 * inner);
-    EXPECT_NEAR(zoomed.x0, box.x0 + 1, 1.0);
-    EXPECT_NEAR(zoomed.x1 + 1, box.x1 - 1, 1.0);
-    EXPECT_NEAR(zoomed.y0, box.y0 + 1, 1.0);
-    EXPECT_NEAR(zoomed.y1 + 1, box.y1 - 1, 1.0);
+    const double side = 20 * 1.953125;
+    EXPECT_NEAR(zoomed.count, side * side - (side - 2 * frame) * (side - 2 * frame), 2 * side);
+    EXPECT_NEAR(zoomed.x0, box.x0, 1.0);
+    EXPECT_NEAR(zoomed.x1 + 1, box.x1, 1.0);
+    EXPECT_NEAR(zoomed.y0, box.y0, 1.0);
+    EXPECT_NEAR(zoomed.y1 + 1, box.y1, 1.0);
     // The cell's centre stayed under the cursor, and the picks follow the zoom and a pan.
     EXPECT_NEAR(0.5f * (box.x0 + box.x1), 70.0f, 0.5f);
     view.image = panImage(view.image, renderer_->imageRect(kW, kH), -30.0f, 10.0f);

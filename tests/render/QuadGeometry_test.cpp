@@ -73,19 +73,24 @@ TEST(QuadGeometry, TheWholeImageGoesUnderCellsThatLeaveSomeOfItBare) {
     EXPECT_EQ(out[6].id, 1u);
 }
 
-TEST(QuadGeometry, SelectedCellsTakeTheSelectionColourAtLeastAtItsStrength) {
+TEST(QuadGeometry, ASelectedCellKeepsItsTintAndIsFramed) {
     ViewModel model = twoCells();
     model.cells[1].selected = true;
     ViewState view;
-    view.tint_opacity = 0.0f;  // the tint off: the selection still shows
+    view.tint_opacity = 0.0f;  // the tint off: the frame still shows
     std::vector<QuadVertex> out;
     buildImageQuads(out, model, view, placeImage(4, 2, 4, 2));
     ASSERT_EQ(out.size(), 12u);
-    EXPECT_FLOAT_EQ(out[0].strength, 0.0f);
-    EXPECT_FLOAT_EQ(out[6].strength, kSelectedStrength);
-    EXPECT_FLOAT_EQ(out[6].color[0], kSelectedColor.r);
-    EXPECT_FLOAT_EQ(out[6].color[1], kSelectedColor.g);
-    EXPECT_FLOAT_EQ(out[6].color[2], kSelectedColor.b);
+    EXPECT_FLOAT_EQ(out[0].frame, 0.0f);
+    EXPECT_FLOAT_EQ(out[6].frame, kSelectionFramePx);
+    EXPECT_FLOAT_EQ(out[6].strength, 0.0f);
+    // Its colour is its colour mode's, not the selection's: the verdict under it still reads.
+    EXPECT_FLOAT_EQ(out[6].color[0], model.cells[1].fill.r);
+    EXPECT_FLOAT_EQ(out[6].color[1], model.cells[1].fill.g);
+    EXPECT_FLOAT_EQ(out[6].color[2], model.cells[1].fill.b);
+    view.tint_opacity = 0.5f;
+    buildImageQuads(out, model, view, placeImage(4, 2, 4, 2));
+    EXPECT_FLOAT_EQ(out[6].strength, out[0].strength * model.cells[1].fill.a / model.cells[0].fill.a);
 }
 
 TEST(QuadGeometry, TopPicksTintTheirCellsHalfAsStrongAgain) {
