@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "landsite/app/Selection.h"
+#include "landsite/capture/DeviceError.h"
 #include "landsite/core/Error.h"
 #include "landsite/core/Timing.h"
 #include "landsite/io/DataSet.h"
@@ -192,6 +193,12 @@ bool ViewerSession::setCaptureSource(const CaptureSetup& setup) {
     rig_.reset();
     captured_frames_ = 0;
     capture_times_ = {};
+    capture_setup_ = setup;
+    return openRig();
+}
+
+bool ViewerSession::openRig() {
+    const CaptureSetup& setup = *capture_setup_;
     try {
         setup.stereo.check();
         auto rig = std::make_shared<CaptureRig>(
@@ -216,7 +223,14 @@ void ViewerSession::submitCapture() {
         Captured captured;
         captured.options_version = version;
         auto start = std::chrono::steady_clock::now();
-        std::optional<StereoFrame> frame = rig->source->next();
+        std::optional<StereoFrame> frame;
+        try {
+            frame = rig->source->next();
+        } catch (const DeviceError& e) {
+            captured.source_failed = e.what();
+            captured.rig = rig;
+            return captured;
+        }
         captured.times.capture_ms = millisecondsSince(start);
         if (!frame) return captured;  // the source has ended
         captured.name = frame->name;
@@ -235,6 +249,17 @@ void ViewerSession::submitCapture() {
 
 void ViewerSession::acceptCapture(LatestJobRunner<Captured>::Finished& finished, Changes& changes) {
     std::string why = finished.error;
+    if (finished.value && !finished.value->source_failed.empty()) {
+        // An unplugged camera's handle stays dead (a camera plugged in again is a new device, at
+        // a new address), and a halted or silent one needs its stream set up again: the source is
+        // closed, and the next C or L opens it anew instead of asking the dead one for ever.
+        say("capture failed: " + finished.value->source_failed + (live_ ? " (live mode off)" : "") + "; C or L opens " +
+                capture_setup_->source + " again",
+            true);
+        live_ = false;
+        if (rig_ == finished.value->rig) rig_.reset();
+        return;
+    }
     if (finished.value && !finished.value->scene) why = rig_ ? rig_->source->describe() + " has no more frames" : "ended";
     if (!why.empty()) {
         say("capture failed: " + why + (live_ ? " (live mode off)" : ""), true);
@@ -278,8 +303,9 @@ void ViewerSession::acceptCapture(LatestJobRunner<Captured>::Finished& finished,
 
 void ViewerSession::capture() {
     if (!rig_) {
-        say(capture_unavailable_, true);
-        return;
+        // openRig says why when it does not open.
+        if (!capture_setup_) say(capture_unavailable_, true);
+        if (!capture_setup_ || !openRig()) return;
     }
     submitCapture();
 }
@@ -287,8 +313,8 @@ void ViewerSession::capture() {
 void ViewerSession::setLive(bool on) {
     if (on == live_) return;
     if (on && !rig_) {
-        say(capture_unavailable_, true);
-        return;
+        if (!capture_setup_) say(capture_unavailable_, true);
+        if (!capture_setup_ || !openRig()) return;
     }
     live_ = on;
     live_fitted_ = false;

@@ -2,6 +2,7 @@
 // leaving the scene on show, the home pose fitted on load, saving without overwriting.
 #include "landsite/app/ViewerSession.h"
 
+#include <algorithm>
 #include <fstream>
 #include <thread>
 
@@ -275,6 +276,46 @@ TEST_F(ViewerSessionTest, AReplayedDataSetIsShownThenTheEndOfTheReplayLeavesIt) 
     EXPECT_TRUE(session.messages().back().error);
     EXPECT_NE(session.messages().back().text.find("no more frames"), std::string::npos)
         << session.messages().back().text;
+}
+
+// A source whose frame fails with a DeviceError is closed and opened anew by the next C, as an
+// unplugged camera must be (its handle never works again; UvcCameraViewer_test.cpp unplugs and
+// replugs an emulated one): here a looping replay whose one data set is deleted, then written back.
+TEST_F(ViewerSessionTest, ASourceThatFailsWithADeviceErrorIsClosedAndTheNextCaptureOpensItAgain) {
+    const auto replay = folder.path() / "replay";
+    std::filesystem::create_directory(replay);
+    writeDataSet(test::makeRampScene(), replay / "one.ppm");
+    ViewerSession session(fiveByFive(), folder.path());
+    CaptureSetup setup;
+    setup.source = "replay:" + replay.string();
+    setup.source_options.loop = true;
+    ASSERT_TRUE(session.setCaptureSource(setup));
+    session.capture();
+    settle(session);
+    ASSERT_NE(session.scene(), nullptr);
+    const Scene* shown = session.scene();
+
+    std::filesystem::remove(replay / "one.ppm");
+    session.capture();
+    settle(session);
+    EXPECT_EQ(session.scene(), shown);
+    EXPECT_FALSE(session.hasCaptureSource()) << "the failed source is closed";
+    ASSERT_FALSE(session.messages().empty());
+    const StatusMessage failed = session.messages().back();
+    EXPECT_TRUE(failed.error);
+    EXPECT_NE(failed.text.find("none of its 1 items can be read any more"), std::string::npos) << failed.text;
+    EXPECT_NE(failed.text.find("; C or L opens replay:" + replay.string() + " again"), std::string::npos) << failed.text;
+
+    writeDataSet(test::makeRampScene(), replay / "one.ppm");
+    session.capture();
+    settle(session);
+    EXPECT_TRUE(session.hasCaptureSource());
+    EXPECT_NE(session.scene(), shown) << "a frame from the source opened again";
+    EXPECT_EQ(session.capturedFrames(), 2u) << "the count goes on across the reopening";
+    const auto opened = std::count_if(session.messages().begin(), session.messages().end(),
+                                      [](const StatusMessage& m) { return m.text.rfind("capture source: ", 0) == 0; });
+    EXPECT_EQ(opened, 2) << "opened at the start and again by the third C";
+    EXPECT_FALSE(session.messages().back().error) << session.messages().back().text;
 }
 
 TEST_F(ViewerSessionTest, AnUnavailableSourceKeepsTheSceneAndCaptureRepeatsWhy) {

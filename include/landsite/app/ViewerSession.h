@@ -74,7 +74,10 @@ public:
     // write failed.
     std::optional<std::filesystem::path> save();
     // Opens the capture source (on the calling thread: opening is quick, frames are not). If it
-    // cannot be opened a message says why, the viewer goes on without it and C repeats the reason.
+    // cannot be opened a message says why, the viewer goes on without it, and C or L try to open
+    // it again (a camera plugged in since), saying the reason again when it still does not open.
+    // A source whose frame fails with a DeviceError (a camera unplugged, halted or silent) is
+    // closed, and C or L open it anew likewise: the old one's device handle never recovers.
     // Returns whether it opened.
     bool setCaptureSource(const CaptureSetup& setup);
     bool hasCaptureSource() const { return rig_ != nullptr; }
@@ -91,7 +94,7 @@ public:
     bool live() const { return live_; }
     const GroundMemory& memory() const { return memory_; }
     bool capturing() const { return captures_.busy(); }
-    // Frames shown since the source was set, the stage times of the last one, and the rate of
+    // Frames shown since the source was set (reopening it keeps the count), the stage times of the last one, and the rate of
     // live frames (0 until two have arrived).
     std::uint64_t capturedFrames() const { return captured_frames_; }
     const CaptureTimes& captureTimes() const { return capture_times_; }
@@ -148,7 +151,10 @@ private:
         std::string name;
         CaptureTimes times;
         std::uint64_t options_version = 0;
+        std::string source_failed;  // the DeviceError of the source's next(): it is closed
+        std::shared_ptr<CaptureRig> rig;  // the one it was taken on (rig_ may be a newer one since)
     };
+    bool openRig();  // from capture_setup_; says why not
     void submitCapture();
     void acceptCapture(LatestJobRunner<Captured>::Finished& finished, Changes& changes);
     void showScene(std::shared_ptr<const Scene> scene, std::shared_ptr<const GridAnalysis> analysis,
@@ -176,6 +182,7 @@ private:
 
     // Capture: the rig is shared with the job running on it, so it outlives the session's end.
     std::shared_ptr<CaptureRig> rig_;
+    std::optional<CaptureSetup> capture_setup_;  // what C and L open when there is no rig
     std::string capture_unavailable_ = "no capture source configured (use --source)";
     bool live_ = false;
     bool live_fitted_ = false;  // the first live frame fits the camera, later ones keep the user's view
