@@ -56,8 +56,9 @@ if(LANDSITE_BUILD_TESTS)
   # landsite_add_test(NAME SOURCES ... LIBS ...): a GoogleTest executable whose tests ctest lists
   # one by one. Tests find shared data through LANDSITE_SHARED_DATA (../shared/data by default).
   function(landsite_add_test name)
-    # RUN_UNDER: a program ctest puts before the test binary (umockdev-wrapper).
-    cmake_parse_arguments(T "" "RUN_UNDER" "SOURCES;LIBS" ${ARGN})
+    # RUN_UNDER: a program ctest puts before the test binary (umockdev-wrapper); PROPERTIES: more
+    # test properties for every test of the binary (RESOURCE_LOCK xvfb for the real-window ones).
+    cmake_parse_arguments(T "" "RUN_UNDER" "SOURCES;LIBS;PROPERTIES" ${ARGN})
     add_executable(${name} ${T_SOURCES})
     if(T_RUN_UNDER)
       set_target_properties(${name} PROPERTIES CROSSCOMPILING_EMULATOR ${T_RUN_UNDER})
@@ -69,7 +70,8 @@ if(LANDSITE_BUILD_TESTS)
       LANDSITE_SOURCE_DIR="${LANDSITE_SOURCE_DIR}"
       LANDSITE_BINARY_DIR="${CMAKE_BINARY_DIR}")
     # A test that skips (a tool this machine lacks) is reported as skipped, not as passed.
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+      PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]" ${T_PROPERTIES})
   endfunction()
   foreach(layer IN ITEMS core io analysis synth report stereo capture evaluation render headless app cli)
     if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/tests/${layer}/CMakeLists.txt")

@@ -19,9 +19,13 @@ pkg_check_modules(UMOCKDEV IMPORTED_TARGET umockdev-1.0)
 find_program(UMOCKDEV_WRAPPER umockdev-wrapper)
 if(UMOCKDEV_FOUND AND UMOCKDEV_WRAPPER)
   landsite_add_test(landsite_capture_usb_tests
-    SOURCES UsbDevicesEmulated_test.cpp UvcCameraEmulated_test.cpp EmulatedUvcCamera.cpp
-    LIBS landsite_capture landsite_io PkgConfig::UMOCKDEV opencv_core opencv_imgproc opencv_imgcodecs
-    RUN_UNDER ${UMOCKDEV_WRAPPER})
+    SOURCES UsbDevicesEmulated_test.cpp UvcCameraEmulated_test.cpp UvcCameraViewer_test.cpp EmulatedUvcCamera.cpp
+    LIBS landsite_capture landsite_io PkgConfig::UMOCKDEV nlohmann_json::nlohmann_json opencv_core opencv_imgproc
+         opencv_imgcodecs
+    RUN_UNDER ${UMOCKDEV_WRAPPER}
+    # UvcCameraViewer_test runs the viewer under xvfb-run -a, which can hand two servers started
+    # together the same display: one Xvfb test at a time, as the window tests (tests/app).
+    PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 240)
   add_dependencies(landsite_capture_usb_tests landsite)
 else()
   message(STATUS "umockdev not found: the emulated USB tests are not built (apt-get install umockdev libumockdev-dev)")
