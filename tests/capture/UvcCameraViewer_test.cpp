@@ -356,17 +356,18 @@ TEST(UvcCameraViewer, CTakesAFrameAndLTogglesLiveFrames) {
     EXPECT_GT(camera.framesSent(), last);
 }
 
-// Unplugged while live, then plugged in again (at the next address, as the kernel numbers a
-// device plugged in again): the viewer runs on, says the camera was unplugged, answers its keys,
-// and C takes a frame from the camera that came back.
-TEST(UvcCameraViewer, UnpluggedWhileLiveTheViewerRunsOnAndTakesAFrameOnceReplugged) {
+// Unplugged while live, then plugged in again at `replug_address`: the viewer runs on, says the
+// camera was unplugged, answers its keys, and C takes a frame from the camera that came back.
+void unplugWhileLiveThenReplug(int replug_address) {
     EmulatedUsb usb;
     SKIP_UNLESS_EMULATED(usb);
     SKIP_UNLESS_XVFB();
     ASSERT_TRUE(std::filesystem::exists(kLandsite)) << kLandsite;
-    EmulatedUvcCamera camera(usb.testbed(), stereoCamera(5), stereoPair);
+    std::optional<EmulatedUvcCamera> camera;
+    camera.emplace(usb.testbed(), stereoCamera(5), stereoPair);
     test::TempFolder folder;
-    // Declared after the camera: the viewer (and its libusb) goes before the cameras it talks to.
+    // Declared after the cameras: the viewer (and its libusb) goes before they do, unless the
+    // test unplugs one for good (the same address) while the viewer holds its dead handle.
     std::optional<EmulatedUvcCamera> replugged;
     Viewer viewer(folder.path(), "usb:1d6b:0102");
     const Watchdog watchdog("the viewer on the emulated camera hung (log: " + (folder / "log.txt").string() + ")",
@@ -379,7 +380,7 @@ TEST(UvcCameraViewer, UnpluggedWhileLiveTheViewerRunsOnAndTakesAFrameOnceReplugg
     ASSERT_TRUE(viewer.waitForTitle([](const std::string& t) { return frameInTitle(t) >= 2; },
                                     std::chrono::seconds(30), title))
         << "no live frames; title: " << title << "\n" << viewer.log();
-    camera.unplug();
+    camera->unplug();
     // The live frames stop: a failed capture turns live mode off.
     ASSERT_TRUE(viewer.waitForQuietTitle(std::chrono::milliseconds(1500), std::chrono::seconds(20), title))
         << "live frames go on from an unplugged camera; title: " << title;
@@ -392,7 +393,9 @@ TEST(UvcCameraViewer, UnpluggedWhileLiveTheViewerRunsOnAndTakesAFrameOnceReplugg
         << "the window did not answer F12 after the unplug\n" << viewer.log();
     EXPECT_EQ(frameInTitle(viewer.title()), before) << "a frame from an unplugged camera";
 
-    replugged.emplace(usb.testbed(), stereoCamera(6), stereoPair);
+    // At the same address the node must be answered by the new camera: the old one's handler goes.
+    if (replug_address == 5) camera.reset();
+    replugged.emplace(usb.testbed(), stereoCamera(replug_address), stereoPair);
     viewer.key("c");
     // The camera's source starts counting again: its first frame is frame 1.
     EXPECT_TRUE(viewer.waitForTitle([](const std::string& t) { return frameInTitle(t) == 1; },
@@ -419,6 +422,14 @@ TEST(UvcCameraViewer, UnpluggedWhileLiveTheViewerRunsOnAndTakesAFrameOnceReplugg
     EXPECT_EQ(report["scene"]["height"], 240);
     EXPECT_EQ(report["screenshots"].size(), 1u);
     EXPECT_GE(replugged->framesSent(), 1);
+}
+
+// At the next address, as the kernel numbers a device plugged in again.
+TEST(UvcCameraViewer, UnpluggedWhileLiveTheViewerRunsOnAndTakesAFrameOnceReplugged) { unplugWhileLiveThenReplug(6); }
+
+// At the same address: the node the viewer's dead handle was opened on answers again, for the new camera.
+TEST(UvcCameraViewer, UnpluggedWhileLiveTheViewerTakesAFrameOnceRepluggedAtTheSameAddress) {
+    unplugWhileLiveThenReplug(5);
 }
 
 }  // namespace
