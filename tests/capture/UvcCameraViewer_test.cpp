@@ -8,6 +8,7 @@
 // numbers its frames, the title names the scene on show) and the screenshots F12 writes; the
 // --report-state JSON is written as the window closes, and its messages, in the order said, tell
 // what happened in between.
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -17,7 +18,6 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
-#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -386,7 +386,8 @@ void unplugWhileLiveThenReplug(int replug_address) {
         << "live frames go on from an unplugged camera; title: " << title;
     const int before = frameInTitle(title);
     ASSERT_GE(before, 2);
-    // The viewer is alive and answers: C says again why there is no frame, F12 writes a screenshot.
+    // The viewer is alive and answers: C looks for the camera again (it is not there), F12 writes
+    // a screenshot.
     ASSERT_TRUE(viewer.running()) << viewer.log();
     viewer.key("c F12");
     EXPECT_TRUE(Viewer::poll([&] { return viewer.screenshots() == 1; }, std::chrono::seconds(20)))
