@@ -53,6 +53,13 @@ void addStereoFlags(CLI::App* command, StereoFlags& f, StereoProfile profile) {
     command->add_option("--lr-tolerance", m.lr_tolerance,
                         "left-right consistency check tolerance, pixels; negative: no check")
         ->capture_default_str();
+    command->add_option("--plain-texture", m.plain_texture,
+                        "drop disparities in plain areas: least RMS grey gradient (15 x 15) that counts as "
+                        "texture; 0: off; -1: 1.5 SGBM, off BM")
+        ->capture_default_str();
+    command->add_option("--plain-reach", m.plain_reach,
+                        "with --plain-texture: pixels a disparity may reach into a plain area")
+        ->capture_default_str();
     command->add_flag("--no-pad", f.no_pad, "leave the border columns that OpenCV cannot search unmatched");
 }
 

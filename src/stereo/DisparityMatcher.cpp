@@ -103,6 +103,35 @@ void keepConsistent(cv::Mat& reference, const cv::Mat& other, int direction, dou
     }
 }
 
+// The neighbourhood over which a pixel's texture is judged: wide enough that faint but real
+// texture (a smooth surface of Middlebury's scenes) adds up above camera noise, which a 5 x 5 block
+// did not (docs/accuracy.md, "plain check").
+constexpr int kTextureWindow = 15;
+
+// Per pixel, the RMS of the horizontal grey gradient over the texture window: what a match along
+// the row has to lock on to. Uncorrelated noise of sigma s in each of three colours reads 0.41 s.
+cv::Mat horizontalTexture(const cv::Mat& image) {
+    cv::Mat grey = image;
+    if (grey.channels() == 3) cv::cvtColor(grey, grey, cv::COLOR_BGR2GRAY);
+    cv::Mat gradient;
+    cv::Sobel(grey, gradient, CV_32F, 1, 0, 1, 0.5);  // central difference, halved: a ramp of 1 per pixel reads 1
+    cv::Mat energy;
+    cv::boxFilter(gradient.mul(gradient), energy, CV_32F, cv::Size(kTextureWindow, kTextureWindow));
+    cv::sqrt(energy, energy);
+    return energy;
+}
+
+// Drops the disparities of pixels farther than `reach` from any pixel with `min_texture`: there
+// the disparity is SGBM's smoothness carrying in a neighbour's, not a match. Plain strips
+// narrower than twice the reach (a gap between textured objects, a surface's smooth patch) keep
+// theirs: there what is carried in usually lies on the surfaces around them.
+void dropPlainAreas(cv::Mat& disparity, const cv::Mat& reference, double min_texture, double reach) {
+    const cv::Mat plain = horizontalTexture(reference) < min_texture;  // 255 plain, 0 textured
+    cv::Mat distance;  // to the nearest textured pixel
+    cv::distanceTransform(plain, distance, cv::DIST_L2, cv::DIST_MASK_5);
+    disparity.setTo(NAN, distance > reach);
+}
+
 }  // namespace
 
 const char* toString(MatcherKind kind) { return kind == MatcherKind::Bm ? "bm" : "sgbm"; }
@@ -151,6 +180,11 @@ int MatcherOptions::uniquenessRatio() const {
     return kind == MatcherKind::Bm ? 10 : 5;
 }
 
+double MatcherOptions::plainTexture() const {
+    if (plain_texture >= 0) return plain_texture;
+    return kind == MatcherKind::Bm ? 0.0 : 1.5;
+}
+
 void MatcherOptions::check() const {
     if (num_disparities != 0 && (num_disparities < 16 || num_disparities % 16 != 0 || num_disparities > 1024))
         throw OptionsError("--num-disparities must be a multiple of 16 from 16 to 1024, not " +
@@ -167,6 +201,10 @@ void MatcherOptions::check() const {
     if (speckle_window < 0) throw OptionsError("--speckle-window must not be negative");
     if (speckle_range < 0) throw OptionsError("--speckle-range must not be negative");
     if (std::isnan(lr_tolerance)) throw OptionsError("--lr-tolerance must be a number");
+    if (!std::isfinite(plain_texture) || (plain_texture < 0 && plain_texture != -1))
+        throw OptionsError("--plain-texture must be 0 (off), a positive grey level, or -1 (tuned)");
+    if (!(plain_reach >= 0) || !std::isfinite(plain_reach))
+        throw OptionsError("--plain-reach must be a non-negative number of pixels");
 }
 
 DisparityMatcher::DisparityMatcher(const MatcherOptions& options) : options_(options) {
@@ -221,12 +259,14 @@ cv::Mat DisparityMatcher::compute(const cv::Mat& left_in, const cv::Mat& right_i
         right_disparity = matchRightView(options_, left, right);
     }
 
-    if (reference == ReferenceView::Left) {
-        if (options_.lr_tolerance >= 0) keepConsistent(left_disparity, right_disparity, -1, options_.lr_tolerance);
-        return left_disparity;
-    }
-    if (options_.lr_tolerance >= 0) keepConsistent(right_disparity, left_disparity, +1, options_.lr_tolerance);
-    return right_disparity;
+    const bool left_reference = reference == ReferenceView::Left;
+    cv::Mat& disparity = left_reference ? left_disparity : right_disparity;
+    if (options_.lr_tolerance >= 0)
+        keepConsistent(disparity, left_reference ? right_disparity : left_disparity, left_reference ? -1 : +1,
+                       options_.lr_tolerance);
+    if (options_.plainTexture() > 0)
+        dropPlainAreas(disparity, left_reference ? left : right, options_.plainTexture(), options_.plain_reach);
+    return disparity;
 }
 
 }  // namespace landsite

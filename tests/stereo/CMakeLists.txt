@@ -9,4 +9,5 @@ landsite_add_test(landsite_stereo_tests
     StereoCalibration_test.cpp
     StereoPipeline_test.cpp
     StereoRectifier_test.cpp
+    TexturelessWall_test.cpp
   LIBS landsite_stereo landsite_io opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d)

@@ -146,6 +146,82 @@ TEST(DisparityMatcher, TexturelessBlocksGetNoDisparity) {
     EXPECT_EQ(cv::countNonZero(d == d), 0);  // NaN != NaN: no valid pixel
 }
 
+// Issue 11, item 5: textured objects at disparity 14 over the left columns [0, 120) in front of a
+// plain wall at disparity 4 (grey 140 and camera noise of sigma 1, each view its own) filling the
+// rest. Right columns [106, 116) see what the left view does not (more texture).
+struct PlainWallScene {
+    cv::Mat left, right;
+    int edge = 120, near = 14, far = 4;
+};
+
+PlainWallScene plainWallScene() {
+    PlainWallScene s;
+    const cv::Size size(320, 200);
+    const cv::Mat objects = test::noiseTexture(cv::Size(size.width + 2 * s.near, size.height), 21);
+    cv::Mat wall_left(size, CV_8U), wall_right(size, CV_8U);
+    cv::RNG rng(22);
+    rng.fill(wall_left, cv::RNG::NORMAL, 140, 1);
+    rng.fill(wall_right, cv::RNG::NORMAL, 140, 1);
+    s.left = wall_left;
+    s.right = wall_right;
+    objects.colRange(s.near, s.near + s.edge).copyTo(s.left.colRange(0, s.edge));
+    const int seen_right = s.edge - s.near;  // right columns of the objects
+    objects.colRange(2 * s.near, 2 * s.near + seen_right).copyTo(s.right.colRange(0, seen_right));
+    test::noiseTexture(cv::Size(s.edge - s.far - seen_right, size.height), 23)
+        .copyTo(s.right.colRange(seen_right, s.edge - s.far));
+    return s;
+}
+
+int validIn(const cv::Mat& d, cv::Rect box) { return cv::countNonZero(d(box) == d(box)); }  // NaN != NaN
+
+TEST(DisparityMatcher, APlainWallGetsNoInventedDisparities) {
+    const PlainWallScene s = plainWallScene();
+    MatcherOptions options;
+    options.num_disparities = 32;
+    options.plain_texture = 0;
+    const cv::Mat unchecked = DisparityMatcher(options).compute(s.left, s.right, ReferenceView::Left);
+    options.plain_texture = -1;  // the default
+    const cv::Mat checked = DisparityMatcher(options).compute(s.left, s.right, ReferenceView::Left);
+
+    // The wall beyond the reach (30 px) of the texture window's half (7 px) from the objects.
+    const cv::Rect wall(s.edge + 40, 0, s.left.cols - s.edge - 40, s.left.rows);
+    // Without the check SGBM fills much of the wall, the left-right check agreeing.
+    EXPECT_GT(validIn(unchecked, wall), wall.area() / 5);
+    EXPECT_EQ(validIn(checked, wall), 0);
+    // The objects keep every disparity they had, and have the right one.
+    const cv::Rect objects(0, 0, s.edge, s.left.rows);
+    cv::Mat differs;
+    cv::compare(checked(objects), unchecked(objects), differs, cv::CMP_NE);  // NaN too: NaN != NaN
+    cv::Mat both_nan = (checked(objects) != checked(objects)) & (unchecked(objects) != unchecked(objects));
+    EXPECT_EQ(cv::countNonZero(differs & ~both_nan), 0);
+    EXPECT_GT(shareNear(checked, cv::Rect(20, 10, s.edge - 40, s.left.rows - 20), s.near, 0.5), 0.9);
+}
+
+TEST(DisparityMatcher, ANarrowPlainGapKeepsItsDisparities) {
+    // A textured plane at disparity 9 with a plain band 30 px wide (under twice the reach).
+    auto [left, right] = test::shiftedPair(cv::Size(240, 100), 9, 31);
+    const int a = 100, width = 30;
+    cv::Mat band(left.rows, width, CV_8U);
+    cv::RNG rng(32);
+    rng.fill(band, cv::RNG::NORMAL, 120, 1);
+    band.copyTo(left.colRange(a, a + width));
+    rng.fill(band, cv::RNG::NORMAL, 120, 1);
+    band.copyTo(right.colRange(a - 9, a - 9 + width));
+    MatcherOptions options;
+    options.num_disparities = 16;
+    options.plain_texture = 0;
+    const cv::Mat unchecked = DisparityMatcher(options).compute(left, right, ReferenceView::Left);
+    options.plain_texture = -1;
+    const cv::Mat checked = DisparityMatcher(options).compute(left, right, ReferenceView::Left);
+    const cv::Rect gap(a, 10, width, left.rows - 20);
+    EXPECT_GT(validIn(unchecked, gap), gap.area() / 2);
+    EXPECT_EQ(validIn(checked, gap), validIn(unchecked, gap));
+    // Turned tighter, the same check empties the band's middle.
+    options.plain_reach = 3;
+    const cv::Mat tight = DisparityMatcher(options).compute(left, right, ReferenceView::Left);
+    EXPECT_EQ(validIn(tight, cv::Rect(a + 12, 10, width - 24, left.rows - 20)), 0);
+}
+
 TEST(DisparityMatcher, ColourAndSixteenBitInputs) {
     auto [left, right] = test::shiftedPair(cv::Size(120, 60), 9, 5);
     cv::Mat left3, right3, left16, right16;
@@ -181,6 +257,12 @@ TEST(DisparityMatcher, BadInputsAndOptions) {
     o.uniqueness_ratio = 101;
     EXPECT_THROW(DisparityMatcher{o}, OptionsError);
     EXPECT_EQ(MatcherOptions{}.blockSize(), 3);
+    EXPECT_EQ(MatcherOptions{}.plainTexture(), 1.5);
+    o = {};
+    o.kind = MatcherKind::Bm;
+    EXPECT_EQ(o.plainTexture(), 0.0);  // BM's own texture check
+    o.plain_texture = 2;
+    EXPECT_EQ(o.plainTexture(), 2.0);
     EXPECT_EQ(parseMatcherKind("bm"), MatcherKind::Bm);
     EXPECT_THROW(parseMatcherKind("sad"), OptionsError);
     EXPECT_EQ(parseReferenceView("left"), ReferenceView::Left);
@@ -200,6 +282,9 @@ TEST(DisparityMatcher, OptionErrorsNameTheirFlag) {
         {[](MatcherOptions& o) { o.texture_threshold = -1; }, "--texture"},
         {[](MatcherOptions& o) { o.speckle_range = -1; }, "--speckle-range"},
         {[](MatcherOptions& o) { o.lr_tolerance = std::nan(""); }, "--lr-tolerance"},
+        {[](MatcherOptions& o) { o.plain_texture = -2; }, "--plain-texture"},
+        {[](MatcherOptions& o) { o.plain_texture = std::nan(""); }, "--plain-texture"},
+        {[](MatcherOptions& o) { o.plain_reach = -1; }, "--plain-reach"},
     };
     for (const auto& [change, flag] : bad) {
         MatcherOptions o;

@@ -52,10 +52,22 @@ struct MatcherOptions {
     // num_disparities columns are matched too (OpenCV leaves them empty); matches that fall
     // outside the other image are dropped afterwards.
     bool pad_border = true;
+    // Plain areas: a pixel whose 15 x 15 neighbourhood in the reference view has less horizontal
+    // texture than plain_texture (the RMS grey-level gradient per pixel; uncorrelated camera noise
+    // of sigma s in each colour reads 0.41 s) and that lies more than plain_reach pixels from any
+    // pixel with more gets no disparity. SGBM's smoothness fills such an area (a plain wall) with a
+    // disparity carried in from its textured neighbours, which both views of the left-right check
+    // agree on; BM's own texture check already leaves most of it empty. 0: off; -1: tuned (SGBM 1.5,
+    // BM off), docs/accuracy.md.
+    double plain_texture = -1;
+    // Pixels: how far into a plain area a disparity is kept, so that plain strips narrower than
+    // twice this (a gap between objects, a smooth patch of a surface) keep what SGBM gave them.
+    double plain_reach = 30;
 
     int numDisparities() const { return num_disparities > 0 ? num_disparities : 64; }
     int blockSize() const;
     int uniquenessRatio() const;
+    double plainTexture() const;
     // Throws OptionsError naming the first value out of range.
     void check() const;
 };
