@@ -23,6 +23,7 @@ struct Variant {
     MatcherKind kind;
     SgbmMode mode;
     bool lr_check;
+    double plain_texture = -1;  // the plain-area check (MatcherOptions): tuned, 0 off, or on at this level
 };
 
 StereoOptions optionsFor(const Variant& v) {
@@ -30,6 +31,7 @@ StereoOptions optionsFor(const Variant& v) {
     o.matcher.kind = v.kind;
     o.matcher.sgbm_mode = v.mode;
     o.matcher.lr_tolerance = v.lr_check ? 1.0 : -1.0;
+    o.matcher.plain_texture = v.plain_texture;
     return o;
 }
 
@@ -88,7 +90,10 @@ void captureStereoAnalysis(benchmark::State& state, Variant variant) {
 
 BENCHMARK_CAPTURE(captureStereoAnalysis, bm, Variant{MatcherKind::Bm, SgbmMode::Hh, true})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(captureStereoAnalysis, bm_no_lr, Variant{MatcherKind::Bm, SgbmMode::Hh, false})->Unit(benchmark::kMillisecond)->UseRealTime();
+// capture's default with the plain-area check that BM leaves off: what the check costs a frame.
+BENCHMARK_CAPTURE(captureStereoAnalysis, bm_no_lr_plain, Variant{MatcherKind::Bm, SgbmMode::Hh, false, 1.5})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(captureStereoAnalysis, sgbm_hh, Variant{MatcherKind::Sgbm, SgbmMode::Hh, true})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(captureStereoAnalysis, sgbm_hh_no_plain, Variant{MatcherKind::Sgbm, SgbmMode::Hh, true, 0})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(captureStereoAnalysis, sgbm_3way, Variant{MatcherKind::Sgbm, SgbmMode::ThreeWay, true})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(captureStereoAnalysis, sgbm_3way_no_lr, Variant{MatcherKind::Sgbm, SgbmMode::ThreeWay, false})->Unit(benchmark::kMillisecond)->UseRealTime();
 
