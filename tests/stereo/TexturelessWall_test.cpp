@@ -86,7 +86,7 @@ INSTANTIATE_TEST_SUITE_P(Scenes, MadeWalls,
 // writes each made pair (im0, im1, ground truth, mask) for `landsite stereo`; WALL_GRAIN,
 // WALL_NOISE, WALL_SLANT, WALL_T and WALL_R change the wall's look and the check's settings.
 TEST(TexturelessWall, Measure) {
-    if (!std::getenv("WALL_MEASURE")) GTEST_SKIP();
+    if (!std::getenv("WALL_MEASURE")) GTEST_SKIP() << "a measurement, not a check: WALL_MEASURE=1 prints docs/stereo.md's plain-wall table";
     for (const char* scene : {"Adirondack", "Motorcycle", "Piano", "Recycle"})
         for (const auto side : {test::WallSide::LeftHalf, test::WallSide::RightHalf}) {
             test::WallLook look;
