@@ -20,6 +20,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "TestScene.h"
+#include "common/Shell.h"
 #include "common/SkipOrFail.h"
 #include "landsite/io/DataSet.h"
 #include "landsite/render/ColorMap.h"
@@ -27,18 +28,10 @@
 namespace landsite {
 namespace {
 
+using test::onPath;
+using test::readText;
+
 const std::filesystem::path kLandsite = std::filesystem::path(LANDSITE_BINARY_DIR) / "landsite";
-
-bool onPath(const std::string& program) {
-    return std::system(("command -v " + program + " > /dev/null 2>&1").c_str()) == 0;
-}
-
-std::string readText(const std::filesystem::path& path) {
-    std::ifstream in(path);
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
 
 // Runs a shell command; returns its exit status (or -1 when it did not exit normally).
 int run(const std::string& command) {
@@ -46,13 +39,6 @@ int run(const std::string& command) {
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-// The path in single quotes for sh (the temporary folders' names have no quotes in them).
-std::string quoted(const std::filesystem::path& path) {
-    std::string text = "'";
-    text += path.string();
-    text += '\'';
-    return text;
-}
 
 // The mean colour of a 9 x 9 patch at the image's centre, as (r, g, b).
 cv::Vec3d centreColour(const std::filesystem::path& png) {
@@ -100,10 +86,10 @@ protected:
     // exit status.
     int runDriveScript(const std::filesystem::path& script, const std::filesystem::path& state,
                        const std::string& more_env = "") const {
-        return run("cd " + quoted(folder.path()) + " && LANDSITE=" + quoted(kLandsite) + " SCENE=" + quoted(scene) +
-                   " OUT=" + quoted(out) + " STATE=" + quoted(state) + more_env +
-                   " timeout 150 xvfb-run -a -s '-screen 0 1280x1024x24' sh " + quoted(script) + " > " +
-                   quoted(folder / "log.txt") + " 2>&1");
+        return run("cd " + test::shellQuoted(folder.path()) + " && LANDSITE=" + test::shellQuoted(kLandsite) + " SCENE=" + test::shellQuoted(scene) +
+                   " OUT=" + test::shellQuoted(out) + " STATE=" + test::shellQuoted(state) + more_env +
+                   " timeout 150 xvfb-run -a -s '-screen 0 1280x1024x24' sh " + test::shellQuoted(script) + " > " +
+                   test::shellQuoted(folder / "log.txt") + " 2>&1");
     }
     test::TempFolder folder;
     std::filesystem::path scene, out;
@@ -277,7 +263,7 @@ TEST_F(ViewerWindowTest, ThePanelsVehicleRadiusChangesTheSites) {
         LANDSITE_SKIP_OR_FAIL("xvfb-run, Xvfb or xdotool is not installed: the real-window test cannot run");
     ASSERT_TRUE(std::filesystem::exists(kLandsite)) << kLandsite;
     scene = folder / "field.ppm";
-    ASSERT_EQ(run(quoted(kLandsite) + " synth --scene obstacles --height 2.44 --seed 2 --out " + quoted(scene) +
+    ASSERT_EQ(run(test::shellQuoted(kLandsite) + " synth --scene obstacles --height 2.44 --seed 2 --out " + test::shellQuoted(scene) +
                   " > /dev/null 2>&1"),
               0);
     const char* const kOpenTheField = R"SH("$LANDSITE" view "$SCENE" --size 1000x900 --output-dir "$OUT" --report-state "$STATE" &
@@ -334,7 +320,7 @@ sleep 0.5
 timeout 60 xdotool search --sync --name 'ramp\.ppm$' > /dev/null || { echo "the dropped scene never loaded" >&2; kill $pid; exit 5; }
 xdotool windowfocus "$wid"; sleep 0.3
 )SH" << kQuitAndWait;
-    const int status = runDriveScript(script, state, " DROP=" + quoted(LANDSITE_XDND_DROP) + " OTHER=" + quoted(other));
+    const int status = runDriveScript(script, state, " DROP=" + test::shellQuoted(LANDSITE_XDND_DROP) + " OTHER=" + test::shellQuoted(other));
     const std::string log = readText(folder / "log.txt");
     ASSERT_EQ(status, 0) << log;
     const nlohmann::json report = nlohmann::json::parse(readText(state));
@@ -369,7 +355,7 @@ xdotool type --delay 5 "$BROKEN"; sleep 0.2
 hold Return; sleep 1.5
 xdotool key Escape; sleep 0.3
 )SH" << kQuitAndWait;
-    const int status = runDriveScript(script, state, " BROKEN=" + quoted(broken));
+    const int status = runDriveScript(script, state, " BROKEN=" + test::shellQuoted(broken));
     const std::string log = readText(folder / "log.txt");
     ASSERT_EQ(status, 0) << log;
     const nlohmann::json report = nlohmann::json::parse(readText(state));
@@ -402,7 +388,7 @@ xdotool key Return
 timeout 60 xdotool search --sync --name 'second\.ppm$' > /dev/null || { echo "the second path did not open" >&2; kill $pid; exit 5; }
 xdotool key Escape; sleep 0.3
 )SH" << kQuitAndWait;
-    const int status = runDriveScript(script, state, " SECOND=" + quoted(second));
+    const int status = runDriveScript(script, state, " SECOND=" + test::shellQuoted(second));
     const std::string log = readText(folder / "log.txt");
     ASSERT_EQ(status, 0) << log;
     const nlohmann::json report = nlohmann::json::parse(readText(state));
@@ -413,9 +399,9 @@ TEST_F(ViewerWindowTest, ExitAfterFramesReportsTheStartingState) {
     if (!onPath("xvfb-run") || !onPath("Xvfb"))
         LANDSITE_SKIP_OR_FAIL("xvfb-run or Xvfb is not installed: the real-window test cannot run");
     const auto state = folder / "start.json";
-    const int status = run("timeout 90 xvfb-run -a -s '-screen 0 1280x1024x24' " + quoted(kLandsite) + " view " +
-                           quoted(scene) + " --grid 5x5 --max-slope 30 --size 900x600 --max-points 1234 --exit-after-frames 3" +
-                           " --report-state " + quoted(state) + " > " + quoted(folder / "log.txt") + " 2>&1");
+    const int status = run("timeout 90 xvfb-run -a -s '-screen 0 1280x1024x24' " + test::shellQuoted(kLandsite) + " view " +
+                           test::shellQuoted(scene) + " --grid 5x5 --max-slope 30 --size 900x600 --max-points 1234 --exit-after-frames 3" +
+                           " --report-state " + test::shellQuoted(state) + " > " + test::shellQuoted(folder / "log.txt") + " 2>&1");
     const std::string log = readText(folder / "log.txt");
     ASSERT_EQ(status, 0) << log;
     const nlohmann::json report = nlohmann::json::parse(readText(state));
@@ -444,10 +430,10 @@ TEST_F(ViewerWindowTest, AMissingSourceIsReportedAndSoftwareGlGetsAPointBudget) 
         LANDSITE_SKIP_OR_FAIL("xvfb-run or Xvfb is not installed: the real-window test cannot run");
     const auto state = folder / "source.json";
     const auto missing = folder / "no-such-folder";
-    const int status = run("timeout 90 xvfb-run -a -s '-screen 0 1280x1024x24' " + quoted(kLandsite) + " view " +
-                           quoted(scene) + " --source replay:" + quoted(missing) + " --size 900x600" +
-                           " --exit-after-frames 3 --report-state " + quoted(state) + " > " +
-                           quoted(folder / "log.txt") + " 2>&1");
+    const int status = run("timeout 90 xvfb-run -a -s '-screen 0 1280x1024x24' " + test::shellQuoted(kLandsite) + " view " +
+                           test::shellQuoted(scene) + " --source replay:" + test::shellQuoted(missing) + " --size 900x600" +
+                           " --exit-after-frames 3 --report-state " + test::shellQuoted(state) + " > " +
+                           test::shellQuoted(folder / "log.txt") + " 2>&1");
     const std::string log = readText(folder / "log.txt");
     ASSERT_EQ(status, 0) << log;  // a source that cannot be opened is not fatal
     const nlohmann::json report = nlohmann::json::parse(readText(state));
@@ -474,9 +460,9 @@ TEST_F(ViewerWindowTest, ANamedSceneThatDoesNotOpenEndsWithItsReason) {
     const auto bad = folder / "bad.ppm";
     std::ofstream(bad) << "P6\n#time=1\n#pointcount=x\n";
     const auto state = folder / "bad.json";
-    const int status = run("timeout 90 xvfb-run -a -s '-screen 0 1280x1024x24' " + quoted(kLandsite) + " view " +
-                           quoted(bad) + " --size 600x400 --exit-after-frames 2 --report-state " + quoted(state) +
-                           " > /dev/null 2> " + quoted(folder / "err.txt"));
+    const int status = run("timeout 90 xvfb-run -a -s '-screen 0 1280x1024x24' " + test::shellQuoted(kLandsite) + " view " +
+                           test::shellQuoted(bad) + " --size 600x400 --exit-after-frames 2 --report-state " + test::shellQuoted(state) +
+                           " > /dev/null 2> " + test::shellQuoted(folder / "err.txt"));
     const std::string message = readText(folder / "err.txt");
     EXPECT_EQ(status, 1) << message;
     EXPECT_EQ(message.rfind("landsite: error: could not open " + bad.string(), 0), 0u) << message;
@@ -488,8 +474,8 @@ TEST_F(ViewerWindowTest, ANamedSceneThatDoesNotOpenEndsWithItsReason) {
 TEST_F(ViewerWindowTest, WithoutADisplayItFailsWithOneLine) {
     ASSERT_TRUE(std::filesystem::exists(kLandsite)) << kLandsite;
     const auto err = folder / "err.txt";
-    const int status = run("env -u DISPLAY -u WAYLAND_DISPLAY " + quoted(kLandsite) + " view " + quoted(scene) +
-                           " > /dev/null 2> " + quoted(err));
+    const int status = run("env -u DISPLAY -u WAYLAND_DISPLAY " + test::shellQuoted(kLandsite) + " view " + test::shellQuoted(scene) +
+                           " > /dev/null 2> " + test::shellQuoted(err));
     EXPECT_EQ(status, 1);
     const std::string message = readText(err);
     EXPECT_EQ(message.rfind("landsite: error: no display", 0), 0u) << message;

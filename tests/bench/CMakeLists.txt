@@ -24,6 +24,6 @@ pkg_check_modules(UMOCKDEV IMPORTED_TARGET umockdev-1.0)
 if(TARGET landsite_capture AND UMOCKDEV_FOUND)
   add_executable(landsite_usb_bench UsbBench.cpp ${LANDSITE_SOURCE_DIR}/tests/capture/EmulatedUvcCamera.cpp)
   target_include_directories(landsite_usb_bench PRIVATE ${LANDSITE_SOURCE_DIR}/tests/capture)
-  target_link_libraries(landsite_usb_bench PRIVATE landsite_capture PkgConfig::UMOCKDEV opencv_core
+  target_link_libraries(landsite_usb_bench PRIVATE landsite_capture PkgConfig::UMOCKDEV opencv_core opencv_imgproc
     benchmark::benchmark)
 endif()

@@ -32,7 +32,7 @@ using test::EmulatedUvcCamera;
 using test::UvcCameraMode;
 using test::UvcCameraSpec;
 
-constexpr std::uint32_t k30Fps = 333333;
+using test::k30Fps;
 constexpr int kHeaderBytes = 12;  // the emulated camera's payload header
 
 // A frame's YUYV bytes: a ramp in the luma, neutral chroma. Made once per benchmark, so that the

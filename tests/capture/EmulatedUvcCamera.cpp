@@ -11,6 +11,9 @@
 #include <stdexcept>
 #include <thread>
 
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
 namespace landsite::test {
 namespace {
 
@@ -598,6 +601,23 @@ void EmulatedUvcCamera::discard(UMockdevIoctlClient* client, UMockdevIoctlData* 
         return;
     }
     umockdev_ioctl_client_complete(client, -1, EINVAL);
+}
+
+std::vector<std::uint8_t> texturedStereoYuyv(int k, const UvcCameraMode& mode, int disparity) {
+    const int w = mode.width / 2, h = mode.height;
+    cv::Mat texture(h, w + disparity, CV_8U);
+    cv::RNG rng(0x5eed + static_cast<std::uint64_t>(k));
+    rng.fill(texture, cv::RNG::UNIFORM, 16, 236);
+    cv::GaussianBlur(texture, texture, cv::Size(3, 3), 0.8);
+    std::vector<std::uint8_t> yuyv(static_cast<std::size_t>(mode.width) * h * 2);
+    for (int r = 0; r < h; ++r)
+        for (int c = 0; c < mode.width; ++c) {
+            const int x = c < w ? c : c - w + disparity;
+            const std::size_t at = (static_cast<std::size_t>(r) * mode.width + c) * 2;
+            yuyv[at] = texture.at<std::uint8_t>(r, x);
+            yuyv[at + 1] = 128;
+        }
+    return yuyv;
 }
 
 }  // namespace landsite::test

@@ -24,6 +24,9 @@
 
 namespace landsite::test {
 
+// Frame intervals as UVC counts them, 100 ns units.
+inline constexpr std::uint32_t k30Fps = 333333, k10Fps = 1000000;
+
 struct UvcCameraMode {
     int width = 0, height = 0;        // of the whole frame as sent (both views)
     std::vector<std::uint32_t> intervals;  // frame intervals offered, 100 ns units, first the default
@@ -144,5 +147,10 @@ private:
     std::uint8_t fid_ = 0;
     int frames_sent_ = 0;
 };
+
+// Frame k of a side-by-side YUYV camera (neutral chroma): a grey texture that both views see, the
+// right one `disparity` pixels further along (a point at left column x is at right column
+// x - disparity), so that the stereo pipeline finds one surface at f B / disparity.
+std::vector<std::uint8_t> texturedStereoYuyv(int k, const UvcCameraMode& mode, int disparity);
 
 }  // namespace landsite::test

@@ -22,6 +22,7 @@
 #include "EmulatedUvcCamera.h"
 #include "common/CommandRun.h"
 #include "common/SkipOrFail.h"
+#include "common/Watchdog.h"
 #include "common/TempFolder.h"
 #include "landsite/capture/DeviceError.h"
 #include "landsite/capture/FrameLayout.h"
@@ -37,9 +38,11 @@ using test::EmulatedUsb;
 using test::EmulatedUvcCamera;
 using test::UvcCameraMode;
 using test::UvcCameraSpec;
+using test::Watchdog;
 
 constexpr int kDisparity = 16;             // pixels, the same everywhere in the pair
-constexpr std::uint32_t k30Fps = 333333, k10Fps = 1000000;
+using test::k10Fps;
+using test::k30Fps;
 
 UvcCameraSpec stereoCamera() {
     UvcCameraSpec spec;
@@ -47,23 +50,8 @@ UvcCameraSpec stereoCamera() {
     return spec;
 }
 
-// Frame k: a grey texture seen by both views, the right one kDisparity pixels further along
-// (a point at left column x is at right column x - d), as YUYV with neutral chroma.
 std::vector<std::uint8_t> stereoPair(int k, const UvcCameraMode& mode) {
-    const int w = mode.width / 2, h = mode.height;
-    cv::Mat texture(h, w + kDisparity, CV_8U);
-    cv::RNG rng(0x5eed + static_cast<std::uint64_t>(k));
-    rng.fill(texture, cv::RNG::UNIFORM, 16, 236);
-    cv::GaussianBlur(texture, texture, cv::Size(3, 3), 0.8);
-    std::vector<std::uint8_t> yuyv(static_cast<std::size_t>(mode.width) * h * 2);
-    for (int r = 0; r < h; ++r)
-        for (int c = 0; c < mode.width; ++c) {
-            const int x = c < w ? c : c - w + kDisparity;
-            const std::size_t at = (static_cast<std::size_t>(r) * mode.width + c) * 2;
-            yuyv[at] = texture.at<std::uint8_t>(r, x);
-            yuyv[at + 1] = 128;
-        }
-    return yuyv;
+    return test::texturedStereoYuyv(k, mode, kDisparity);
 }
 
 // What a frame of YUYV bytes is once decoded, by OpenCV alone: the views landsite must give.
@@ -96,29 +84,6 @@ UvcOptions optionsFor(const UvcCameraSpec& spec) {
     return o;
 }
 
-// Ends the test program with `why` if the scope it guards is not left within 10 s: a hang in
-// libusb or libuvc fails the test at once instead of when ctest gives up.
-class Watchdog {
-public:
-    explicit Watchdog(std::string why)
-        : thread_([this, why = std::move(why)] {
-              const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(10);
-              while (!done_ && std::chrono::steady_clock::now() < until)
-                  std::this_thread::sleep_for(std::chrono::milliseconds(20));
-              if (!done_) {
-                  std::fprintf(stderr, "%s\n", why.c_str());
-                  std::_Exit(1);
-              }
-          }) {}
-    ~Watchdog() {
-        done_ = true;
-        thread_.join();
-    }
-
-private:
-    std::atomic<bool> done_{false};
-    std::thread thread_;
-};
 
 #define SKIP_UNLESS_EMULATED(usb) \
     if (!(usb).active()) LANDSITE_SKIP_OR_FAIL("not run under umockdev-wrapper (apt-get install umockdev)")

@@ -35,7 +35,9 @@
 
 #include "EmulatedUsb.h"
 #include "EmulatedUvcCamera.h"
+#include "common/Shell.h"
 #include "common/SkipOrFail.h"
+#include "common/Watchdog.h"
 #include "common/TempFolder.h"
 
 namespace landsite {
@@ -45,67 +47,24 @@ using test::EmulatedUsb;
 using test::EmulatedUvcCamera;
 using test::UvcCameraMode;
 using test::UvcCameraSpec;
+using test::Watchdog;
+using test::commandOutput;
+using test::onPath;
+using test::readText;
+using test::shellQuoted;
 
 using Clock = std::chrono::steady_clock;
 const std::filesystem::path kLandsite = std::filesystem::path(LANDSITE_BINARY_DIR) / "landsite";
 constexpr int kDisparity = 16;
 
-bool onPath(const std::string& program) {
-    return std::system(("command -v " + program + " > /dev/null 2>&1").c_str()) == 0;
-}
-
-std::string readText(const std::filesystem::path& path) {
-    std::ifstream in(path);
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
-
-// The path in single quotes for sh (the temporary folders' names have none). Built with +=: GCC 12
-// warns (-Wrestrict, a false positive) of "'" + string.
-std::string shellQuoted(const std::filesystem::path& path) {
-    std::string text = "'";
-    text += path.string();
-    text += '\'';
-    return text;
-}
-
-// A shell command's standard output, without its last newline.
-std::string output(const std::string& command) {
-    std::string out;
-    FILE* pipe = popen(command.c_str(), "r");
-    if (!pipe) return out;
-    std::array<char, 4096> buffer;
-    std::size_t n;
-    while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) out.append(buffer.data(), n);
-    pclose(pipe);
-    while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
-    return out;
-}
-
-// One 320x240 view pair side by side, as the capture tests send: a texture seen kDisparity
-// pixels apart, so that the stereo pipeline finds a surface and the viewer has a scene.
 std::vector<std::uint8_t> stereoPair(int k, const UvcCameraMode& mode) {
-    const int w = mode.width / 2, h = mode.height;
-    cv::Mat texture(h, w + kDisparity, CV_8U);
-    cv::RNG rng(0x5eed + static_cast<std::uint64_t>(k));
-    rng.fill(texture, cv::RNG::UNIFORM, 16, 236);
-    cv::GaussianBlur(texture, texture, cv::Size(3, 3), 0.8);
-    std::vector<std::uint8_t> yuyv(static_cast<std::size_t>(mode.width) * h * 2);
-    for (int r = 0; r < h; ++r)
-        for (int c = 0; c < mode.width; ++c) {
-            const int x = c < w ? c : c - w + kDisparity;
-            const std::size_t at = (static_cast<std::size_t>(r) * mode.width + c) * 2;
-            yuyv[at] = texture.at<std::uint8_t>(r, x);
-            yuyv[at + 1] = 128;
-        }
-    return yuyv;
+    return test::texturedStereoYuyv(k, mode, kDisparity);
 }
 
 UvcCameraSpec stereoCamera(int address) {
     UvcCameraSpec spec;
     spec.address = address;
-    spec.modes = {{640, 240, {333333}}};
+    spec.modes = {{640, 240, {test::k30Fps}}};
     return spec;
 }
 
@@ -188,17 +147,17 @@ public:
         std::getline(lines, display);
         std::getline(lines, xauthority);
         x_ = "DISPLAY=" + display + (xauthority.empty() ? "" : " XAUTHORITY=" + shellQuoted(xauthority)) + " timeout 60 xdotool ";
-        window_ = output(x_ + "search --sync --name '^landsite' | head -n 1");
+        window_ = commandOutput(x_ + "search --sync --name '^landsite' | head -n 1");
         if (window_.empty()) {
             why = "the viewer's window never showed: " + log();
             return false;
         }
-        output(x_ + "windowfocus " + window_);
+        commandOutput(x_ + "windowfocus " + window_);
         return true;
     }
 
-    void key(const std::string& keys) { output(x_ + "key --delay 100 " + keys); }
-    std::string title() { return output(x_ + "getwindowname " + window_); }
+    void key(const std::string& keys) { commandOutput(x_ + "key --delay 100 " + keys); }
+    std::string title() { return commandOutput(x_ + "getwindowname " + window_); }
 
     // Polls the title until `done` holds of it (true) or `within` passes (false); the last title in `last`.
     bool waitForTitle(const std::function<bool(const std::string&)>& done, Clock::duration within, std::string& last) {
@@ -253,30 +212,6 @@ private:
     std::string x_, window_;
 };
 
-// Ends the test program with `why`, and the viewer's process group with it, if the test has not
-// ended within 120 s: a hang in the viewer, Xvfb or the emulation fails the test at once with a
-// reason instead of when ctest gives up (every wait has its own, shorter deadline).
-class Watchdog {
-public:
-    Watchdog(std::string why, pid_t group)
-        : thread_([this, why = std::move(why), group] {
-              const auto until = Clock::now() + std::chrono::seconds(120);
-              while (!done_ && Clock::now() < until) std::this_thread::sleep_for(std::chrono::milliseconds(50));
-              if (!done_) {
-                  std::fprintf(stderr, "%s\n", why.c_str());
-                  if (group > 0) kill(-group, SIGKILL);
-                  std::_Exit(1);
-              }
-          }) {}
-    ~Watchdog() {
-        done_ = true;
-        thread_.join();
-    }
-
-private:
-    std::atomic<bool> done_{false};
-    std::thread thread_;
-};
 
 // The messages of a report, oldest first, as one text for failure output.
 std::vector<std::string> messagesOf(const nlohmann::json& report) {
@@ -313,7 +248,7 @@ TEST(UvcCameraViewer, CTakesAFrameAndLTogglesLiveFrames) {
     test::TempFolder folder;
     Viewer viewer(folder.path(), "usb:1d6b:0102");
     const Watchdog watchdog("the viewer on the emulated camera hung (log: " + (folder / "log.txt").string() + ")",
-                            viewer.group());
+                            std::chrono::seconds(120), viewer.group());
     std::string why;
     ASSERT_TRUE(viewer.waitForWindow(why)) << why;
 
@@ -371,7 +306,7 @@ void unplugWhileLiveThenReplug(int replug_address) {
     std::optional<EmulatedUvcCamera> replugged;
     Viewer viewer(folder.path(), "usb:1d6b:0102");
     const Watchdog watchdog("the viewer on the emulated camera hung (log: " + (folder / "log.txt").string() + ")",
-                            viewer.group());
+                            std::chrono::seconds(120), viewer.group());
     std::string why;
     ASSERT_TRUE(viewer.waitForWindow(why)) << why;
 
