@@ -81,12 +81,12 @@ INSTANTIATE_TEST_SUITE_P(Scenes, MadeWalls,
                                     (info.param.side == test::WallSide::LeftHalf ? "LeftHalf" : "RightHalf");
                          });
 
-// The table of docs/stereo.md ("Plain walls"): WALL_MEASURE=1 prints stock SGBM, the default
-// matcher without the plain check and with it on every scene and half; WALL_DIR=folder also
+// The table of docs/stereo.md ("Plain walls"), a measurement rather than a check, so disabled (run
+// it with --gtest_also_run_disabled_tests): stock SGBM, the default matcher without the plain
+// check and with it, on every scene and half; WALL_DIR=folder also
 // writes each made pair (im0, im1, ground truth, mask) for `landsite stereo`; WALL_GRAIN,
 // WALL_NOISE, WALL_SLANT, WALL_T and WALL_R change the wall's look and the check's settings.
-TEST(TexturelessWall, Measure) {
-    if (!std::getenv("WALL_MEASURE")) GTEST_SKIP() << "a measurement, not a check: WALL_MEASURE=1 prints docs/stereo.md's plain-wall table";
+TEST(TexturelessWall, DISABLED_Measure) {
     for (const char* scene : {"Adirondack", "Motorcycle", "Piano", "Recycle"})
         for (const auto side : {test::WallSide::LeftHalf, test::WallSide::RightHalf}) {
             test::WallLook look;
