@@ -45,7 +45,9 @@ void main() {
     // Distance to the cell's edge in window pixels, whatever the zoom.
     vec2 to_edge = min(v_local, 1.0 - v_local) / max(fwidth(v_local), vec2(1e-6));
     float edge = min(to_edge.x, to_edge.y);
-    if (edge < v_frame) {
+    // A pixel the quad covers in part is shaded from its centre, outside the quad, where the
+    // distance is negative: only a selected cell's frame is drawn there.
+    if (v_frame > 0.0 && edge < v_frame) {
         o_color = vec4(u_selected, 1.0);
         return;
     }

@@ -1,11 +1,13 @@
 // landsite render SCENE -o OUT.png: the viewer's picture without a display (EGL offscreen), for
 // reports, scripts and tests; --bench times the frames.
 #include <algorithm>
-#include <cmath>
+#include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -79,23 +81,23 @@ std::string formatPose(const CameraPose& p) {
     return text;
 }
 
-void runRender(const RenderArgs& a) {
-    // Everything the user typed is checked before the scene is read or a context is made.
-    const AnalysisOptions options = a.flags.resolve();
-    if (a.output.empty() && a.bench <= 0) throw OptionsError("-o/--output: where should the PNG go?");
-    {
-        const NamedPath inputs[] = {{"scene", a.scene}};
-        const NamedPath outputs[] = {{"-o", a.output}};
-        checkOutputsApart(inputs, outputs);
-        checkOutputs(outputs, a.force);
-    }
+// The picture the flags ask for, all of them checked before the scene is read: the view (but for
+// the 3D camera's home, which the scene gives), the --camera pose and the --size.
+struct RenderPlan {
+    ViewState view;
+    std::optional<std::array<double, 6>> camera;  // X, Y, Z, roll, pitch, yaw
+    int width = 0, height = 0;                     // 0: the image's
+};
+
+RenderPlan planOf(const RenderArgs& a, const AnalysisOptions& options) {
     if (a.bench < 0) throw OptionsError("--bench: expected a number of frames, got " + std::to_string(a.bench));
     if (!(a.point_size >= 1.0f && a.point_size <= 64.0f))
         throw OptionsError("--point-size: expected 1 to 64 pixels");
     if (!(a.tint >= 0.0f && a.tint <= 1.0f)) throw OptionsError("--tint: expected 0 to 1");
     if (a.samples < 0 || a.samples > 16) throw OptionsError("--samples: expected 0 (none) to 16");
     if (a.max_points < 0) throw OptionsError("--max-points: expected 0 (all) or a positive count");
-    ViewState view;
+    RenderPlan plan;
+    ViewState& view = plan.view;
     view.mode = parseView(a.view);
     view.color = parseColor(a.color);
     view.point_size = a.point_size;
@@ -112,25 +114,9 @@ void runRender(const RenderArgs& a) {
                                "x" + std::to_string(options.cols) + " grid (rows and columns count from 0)");
         view.selection.insert({r, c});
     }
-
-    const AnalysisOptions scene_options = a.flags.forDataSet(options, a.scene);
-    const Eigen::Vector3d& up = scene_options.up;  // an unorganised cloud is seen down it
-    const Scene scene = readScene(a.scene, {up.x(), up.y(), up.z()});
-    const GridAnalysis analysis = analyzeScene(scene, scene_options);
-
-    int width = scene.width() > 0 ? scene.width() : 1024, height = scene.height() > 0 ? scene.height() : 768;
-    if (!a.size.empty()) std::tie(width, height) = parseSize(a.size);
-    view.home = fitCameraToScene(scene, static_cast<float>(width) / height);
-    view.camera = view.home;
     if (!a.camera.empty()) {
-        // The pivot stays at the cloud's centre, so angles turn the cloud about itself.
         const std::vector<double> c = parseNumbers(a.camera, "--camera (X,Y,Z,ROLL,PITCH,YAW such as 0,0,4,0,30,0)", 6);
-        view.camera.x = static_cast<float>(c[0]);
-        view.camera.y = static_cast<float>(c[1]);
-        view.camera.z = static_cast<float>(c[2]);
-        view.camera.roll = static_cast<float>(c[3]);
-        view.camera.pitch = static_cast<float>(c[4]);
-        view.camera.yaw = static_cast<float>(c[5]);
+        plan.camera = std::array<double, 6>{c[0], c[1], c[2], c[3], c[4], c[5]};
     }
     view.camera.perspective = !a.ortho;
     if (!(a.zoom >= kMinImageZoom && a.zoom <= kMaxImageZoom))
@@ -146,33 +132,78 @@ void runRender(const RenderArgs& a) {
             throw OptionsError("--pan " + a.pan + " moves the image off the view at zoom " + shortNumber(a.zoom) +
                                " (at most " + shortNumber(kept.pan_x) + "," + shortNumber(kept.pan_y) + " that way)");
     }
+    if (!a.size.empty()) std::tie(plan.width, plan.height) = parseSize(a.size);
+    return plan;
+}
 
-    OffscreenContext context(OffscreenOptions{width, height, a.samples});
+// The 3D camera fitted to the scene, then the --camera pose over it. The pivot stays at the
+// cloud's centre, so angles turn the cloud about itself.
+void placeCamera(RenderPlan& plan, const Scene& scene) {
+    ViewState& view = plan.view;
+    const bool perspective = view.camera.perspective;
+    view.home = fitCameraToScene(scene, static_cast<float>(plan.width) / plan.height);
+    view.camera = view.home;
+    view.camera.perspective = perspective;
+    if (!plan.camera) return;
+    const std::array<double, 6>& c = *plan.camera;
+    view.camera.x = static_cast<float>(c[0]);
+    view.camera.y = static_cast<float>(c[1]);
+    view.camera.z = static_cast<float>(c[2]);
+    view.camera.roll = static_cast<float>(c[3]);
+    view.camera.pitch = static_cast<float>(c[4]);
+    view.camera.yaw = static_cast<float>(c[5]);
+}
+
+// --bench: `frames` more frames, each timed to the GL's end, their mean and max printed.
+void benchFrames(Renderer& renderer, const RenderPlan& plan, int frames, std::size_t points, const std::string& gl) {
+    double total = 0, worst = 0;
+    for (int k = 0; k < frames; ++k) {
+        const auto start = std::chrono::steady_clock::now();
+        renderer.draw(plan.view, plan.width, plan.height);
+        glFinish();  // the frame is done when the GL is, not when the calls return
+        const double ms = millisecondsSince(start);
+        total += ms;
+        worst = std::max(worst, ms);
+    }
+    std::printf("%d frames of %dx%d, %s view, %zu points, on %s: mean %.2f ms, max %.2f ms\n", frames, plan.width,
+                plan.height, toString(plan.view.mode), points, gl.c_str(), total / frames, worst);
+}
+
+void runRender(const RenderArgs& a) {
+    // Everything the user typed is checked before the scene is read or a context is made.
+    const AnalysisOptions options = a.flags.resolve();
+    if (a.output.empty() && a.bench <= 0) throw OptionsError("-o/--output: where should the PNG go?");
+    {
+        const NamedPath inputs[] = {{"scene", a.scene}};
+        const NamedPath outputs[] = {{"-o", a.output}};
+        checkOutputsApart(inputs, outputs);
+        checkOutputs(outputs, a.force);
+    }
+    RenderPlan plan = planOf(a, options);
+
+    const AnalysisOptions scene_options = a.flags.forDataSet(options, a.scene);
+    const Eigen::Vector3d& up = scene_options.up;  // an unorganised cloud is seen down it
+    const Scene scene = readScene(a.scene, {up.x(), up.y(), up.z()});
+    const GridAnalysis analysis = analyzeScene(scene, scene_options);
+    if (plan.width == 0) {
+        plan.width = scene.width() > 0 ? scene.width() : 1024;
+        plan.height = scene.height() > 0 ? scene.height() : 768;
+    }
+    placeCamera(plan, scene);
+
+    OffscreenContext context(OffscreenOptions{plan.width, plan.height, a.samples});
     Renderer renderer(shaderDirOverride());
     renderer.setScene(scene, analysis);
-    renderer.draw(view, width, height);
+    renderer.draw(plan.view, plan.width, plan.height);
     glFinish();
-    if (a.bench > 0) {
-        double total = 0, worst = 0;
-        for (int k = 0; k < a.bench; ++k) {
-            const auto start = std::chrono::steady_clock::now();
-            renderer.draw(view, width, height);
-            glFinish();  // the frame is done when the GL is, not when the calls return
-            const double ms = millisecondsSince(start);
-            total += ms;
-            worst = std::max(worst, ms);
-        }
-        std::printf("%d frames of %dx%d, %s view, %zu points, on %s: mean %.2f ms, max %.2f ms\n", a.bench,
-                    width, height, toString(view.mode), scene.points.size(), context.glRenderer().c_str(),
-                    total / a.bench, worst);
-    }
+    if (a.bench > 0) benchFrames(renderer, plan, a.bench, scene.points.size(), context.glRenderer());
     if (a.output.empty()) return;
     // GL's rows as read, bottom first, encoded in that order: no flipped or widened copy.
     const std::vector<std::uint8_t> rgb = context.readRgb(RowOrder::BottomFirst);
-    writeFileAtomically(a.output, encodePng(rgb.data(), width, height, 3, RowOrder::BottomFirst), a.force);
+    writeFileAtomically(a.output, encodePng(rgb.data(), plan.width, plan.height, 3, RowOrder::BottomFirst), a.force);
     if (a.bench <= 0)
-        std::printf("wrote %s (%dx%d, %s view, %s colours, camera %s%s)\n", a.output.c_str(), width, height,
-                    toString(view.mode), toString(view.color), formatPose(view.camera).c_str(),
+        std::printf("wrote %s (%dx%d, %s view, %s colours, camera %s%s)\n", a.output.c_str(), plan.width, plan.height,
+                    toString(plan.view.mode), toString(plan.view.color), formatPose(plan.view.camera).c_str(),
                     a.ortho ? ", orthographic" : "");
 }
 

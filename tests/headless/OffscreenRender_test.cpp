@@ -149,6 +149,16 @@ TEST_F(OffscreenRender, ASelectedCellIsFramedInWhiteAndKeepsItsVerdictIn2D) {
     view.show_color_bar = false;
     view.overlay3d = false;  // the overlay's points would cover the cell
     const Picture plain = render(view);
+    // Nothing selected, no white anywhere, also where cells' edges fall inside pixels (a scale of
+    // 1.37): there the pixel's centre lies outside a quad that covers part of it.
+    const Picture scaled = render(view, 219, 137);
+    int whitish = 0;
+    for (int y = 0; y < 137; ++y)
+        for (int x = 0; x < 219; ++x) {
+            const Rgb8 c = scaled.at(x, y);
+            whitish += c.r > 150 && c.g > 150 && c.b > 150;
+        }
+    EXPECT_EQ(whitish, 0);
     view.selection = {{2, 1}, {4, 6}};
     const Picture pic = render(view);
     const Rgb8 white = toRgb8(kSelectedColor);
