@@ -61,6 +61,63 @@ std::vector<uvc_frame_format> preferredFormats(const FrameFormat& f) {
             UVC_FRAME_FORMAT_RGB,  UVC_FRAME_FORMAT_BGR,   UVC_FRAME_FORMAT_ANY};
 }
 
+// The stream's control for the first preferred format the camera offers at the asked size (or its
+// default size for that format), checked where libuvc 0.0.6 does not check (DeviceError naming
+// `camera`, its VID:PID, when none suits).
+void negotiateStream(uvc_device_handle_t* handle, uvc_stream_ctrl_t& control, const std::string& camera,
+                     const UvcOptions& options) {
+    std::vector<std::pair<int, int>> sizes;
+    if (options.width > 0) {
+        sizes.emplace_back(options.width, options.height);
+    } else {
+        for (const uvc_format_desc_t* f = uvc_get_format_descs(handle); f; f = f->next)
+            for (const uvc_frame_desc_t* fr = f->frame_descs; fr; fr = fr->next) {
+                const std::pair<int, int> size(fr->wWidth, fr->wHeight);
+                // Each format's default size first, the others after.
+                if (fr->bFrameIndex == f->bDefaultFrameIndex) sizes.insert(sizes.begin(), size);
+                else sizes.push_back(size);
+            }
+    }
+    // The frame size the probe's answer names: libuvc 0.0.6 commits what the camera answers
+    // without comparing it with what was set, and a camera may answer a mode of its own.
+    auto probedSize = [&]() -> std::pair<int, int> {
+        for (const uvc_format_desc_t* f = uvc_get_format_descs(handle); f; f = f->next)
+            for (const uvc_frame_desc_t* fr = f->frame_descs; fr; fr = fr->next)
+                if (f->bFormatIndex == control.bFormatIndex && fr->bFrameIndex == control.bFrameIndex)
+                    return {fr->wWidth, fr->wHeight};
+        return {0, 0};
+    };
+    std::string answered_other;  // "1280x480 with 640x240", when the camera answered another size
+    uvc_error_t negotiated = UVC_ERROR_INVALID_MODE;
+    for (uvc_frame_format format : preferredFormats(options.format)) {
+        for (const auto& [w, h] : sizes) {
+            negotiated = uvc_get_stream_ctrl_format_size(handle, &control, format, w, h, options.fps);
+            if (negotiated == UVC_SUCCESS && options.width > 0 && probedSize() != std::pair(w, h)) {
+                const auto [pw, ph] = probedSize();
+                answered_other = std::to_string(w) + "x" + std::to_string(h) + " with " +
+                                 (pw ? std::to_string(pw) + "x" + std::to_string(ph) : std::string("a mode it does not list"));
+                negotiated = UVC_ERROR_INVALID_MODE;
+            }
+            if (negotiated == UVC_SUCCESS) break;
+        }
+        if (negotiated == UVC_SUCCESS) break;
+    }
+    if (negotiated != UVC_SUCCESS && !answered_other.empty())
+        throw DeviceError("the camera " + camera + " answered " + answered_other +
+                          " when asked for a frame size (its probe names a mode of its own): ask for that size");
+    if (negotiated != UVC_SUCCESS)
+        throw DeviceError("the camera " + camera + " offers no " +
+                          (options.width ? std::to_string(options.width) + "x" + std::to_string(options.height) + " "
+                                         : std::string()) +
+                          "format for the " + toString(options.format.layout) + " layout (libuvc: " +
+                          uvcError(negotiated) + ")");
+    // libuvc 0.0.6 ignores the probe's errors: a camera that STALLs every probe request leaves
+    // the control with no payload size, and libuvc would stream in transfers of 0 bytes.
+    if (control.dwMaxPayloadTransferSize == 0)
+        throw DeviceError("the camera " + camera +
+                          " does not answer the probe of its format (no payload size), so it cannot stream");
+}
+
 }  // namespace
 
 struct UvcFrameSource::Device {
@@ -169,58 +226,7 @@ UvcFrameSource::UvcFrameSource(const UvcOptions& options) : device_(std::make_un
         throw DeviceError("cannot open the camera " + formatUsbId(d.vendor, d.product) + " (libuvc: " + uvcError(e) + ")");
     }
 
-    // Negotiate: the first preferred format the camera offers at the asked size (or its default
-    // size for that format).
-    std::vector<std::pair<int, int>> sizes;
-    if (options_.width > 0) {
-        sizes.emplace_back(options_.width, options_.height);
-    } else {
-        for (const uvc_format_desc_t* f = uvc_get_format_descs(d.handle); f; f = f->next)
-            for (const uvc_frame_desc_t* fr = f->frame_descs; fr; fr = fr->next) {
-                const std::pair<int, int> size(fr->wWidth, fr->wHeight);
-                // Each format's default size first, the others after.
-                if (fr->bFrameIndex == f->bDefaultFrameIndex) sizes.insert(sizes.begin(), size);
-                else sizes.push_back(size);
-            }
-    }
-    // The frame size the probe's answer names: libuvc 0.0.6 commits what the camera answers
-    // without comparing it with what was set, and a camera may answer a mode of its own.
-    auto probedSize = [&]() -> std::pair<int, int> {
-        for (const uvc_format_desc_t* f = uvc_get_format_descs(d.handle); f; f = f->next)
-            for (const uvc_frame_desc_t* fr = f->frame_descs; fr; fr = fr->next)
-                if (f->bFormatIndex == d.control.bFormatIndex && fr->bFrameIndex == d.control.bFrameIndex)
-                    return {fr->wWidth, fr->wHeight};
-        return {0, 0};
-    };
-    std::string answered_other;  // "1280x480 with 640x240", when the camera answered another size
-    uvc_error_t negotiated = UVC_ERROR_INVALID_MODE;
-    for (uvc_frame_format format : preferredFormats(options_.format)) {
-        for (const auto& [w, h] : sizes) {
-            negotiated = uvc_get_stream_ctrl_format_size(d.handle, &d.control, format, w, h, options_.fps);
-            if (negotiated == UVC_SUCCESS && options_.width > 0 && probedSize() != std::pair(w, h)) {
-                const auto [pw, ph] = probedSize();
-                answered_other = std::to_string(w) + "x" + std::to_string(h) + " with " +
-                                 (pw ? std::to_string(pw) + "x" + std::to_string(ph) : std::string("a mode it does not list"));
-                negotiated = UVC_ERROR_INVALID_MODE;
-            }
-            if (negotiated == UVC_SUCCESS) break;
-        }
-        if (negotiated == UVC_SUCCESS) break;
-    }
-    if (negotiated != UVC_SUCCESS && !answered_other.empty())
-        throw DeviceError("the camera " + formatUsbId(d.vendor, d.product) + " answered " + answered_other +
-                          " when asked for a frame size (its probe names a mode of its own): ask for that size");
-    if (negotiated != UVC_SUCCESS)
-        throw DeviceError("the camera " + formatUsbId(d.vendor, d.product) + " offers no " +
-                          (options_.width ? std::to_string(options_.width) + "x" + std::to_string(options_.height) + " "
-                                          : std::string()) +
-                          "format for the " + toString(options_.format.layout) + " layout (libuvc: " +
-                          uvcError(negotiated) + ")");
-    // libuvc 0.0.6 ignores the probe's errors: a camera that STALLs every probe request leaves
-    // the control with no payload size, and libuvc would stream in transfers of 0 bytes.
-    if (d.control.dwMaxPayloadTransferSize == 0)
-        throw DeviceError("the camera " + formatUsbId(d.vendor, d.product) +
-                          " does not answer the probe of its format (no payload size), so it cannot stream");
+    negotiateStream(d.handle, d.control, formatUsbId(d.vendor, d.product), options_);
     e = uvc_stream_open_ctrl(d.handle, &d.stream, &d.control);
     if (e == UVC_SUCCESS) e = uvc_stream_start(d.stream, nullptr, nullptr, 0);  // polled with get_frame
     if (e != UVC_SUCCESS) {
