@@ -301,21 +301,22 @@ void ViewerSession::acceptCapture(LatestJobRunner<Captured>::Finished& finished,
     if (c.options_version != options_version_) submitAnalysis();
 }
 
-void ViewerSession::capture() {
-    if (!rig_) {
-        // openRig says why when it does not open.
-        if (!capture_setup_) say(capture_unavailable_, true);
-        if (!capture_setup_ || !openRig()) return;
+bool ViewerSession::haveRig() {
+    if (rig_) return true;
+    if (!capture_setup_) {
+        say(capture_unavailable_, true);
+        return false;
     }
-    submitCapture();
+    return openRig();  // it says why when it does not open
+}
+
+void ViewerSession::capture() {
+    if (haveRig()) submitCapture();
 }
 
 void ViewerSession::setLive(bool on) {
     if (on == live_) return;
-    if (on && !rig_) {
-        if (!capture_setup_) say(capture_unavailable_, true);
-        if (!capture_setup_ || !openRig()) return;
-    }
+    if (on && !haveRig()) return;
     live_ = on;
     live_fitted_ = false;
     live_fps_ = 0;

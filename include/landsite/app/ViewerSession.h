@@ -155,6 +155,7 @@ private:
         std::shared_ptr<CaptureRig> rig;  // the one it was taken on (rig_ may be a newer one since)
     };
     bool openRig();  // from capture_setup_; says why not
+    bool haveRig();  // the rig, opened now if there is none yet; says why not
     void submitCapture();
     void acceptCapture(LatestJobRunner<Captured>::Finished& finished, Changes& changes);
     void showScene(std::shared_ptr<const Scene> scene, std::shared_ptr<const GridAnalysis> analysis,
