@@ -12,6 +12,7 @@ add_library(landsite_app STATIC
   PanelAnalysisSection.cpp
   PanelFileSection.cpp
   PanelKeyTable.cpp
+  PanelLayer.cpp
   PanelMessages.cpp
   PanelSelectionSection.cpp
   PanelStyle.cpp

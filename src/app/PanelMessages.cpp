@@ -60,11 +60,26 @@ void drawMessages(const ViewerSession& session) {
     }
 }
 
-void drawStatusOverlay(const ViewerSession& session, float view_x, float view_width,
-                       float window_height) {
+StatusOverlay drawStatusOverlay(const ViewerSession& session, float view_x, float view_width,
+                                float window_height) {
     const auto progress = session.loadProgress();
     const StatusLine shown = statusLineShown(progress.has_value(), session.messages(), session.scene() != nullptr,
                                              std::chrono::steady_clock::now());
+    StatusOverlay overlay;
+    ImVec4 colour = kMutedText;
+    if (shown == StatusLine::Progress) {
+        overlay.text = progressLine(*progress);
+        colour = ImVec4(1, 1, 1, 1);
+    } else if (shown == StatusLine::Message) {
+        const StatusMessage& m = session.messages().back();
+        overlay.text = m.text;
+        colour = m.error ? kErrorText : ImVec4(0.9f, 0.92f, 0.95f, 1.0f);
+    } else if (shown == StatusLine::State) {
+        overlay.text = statusBarText(session.scenePath().filename().string(), session.analysis());
+    } else {
+        overlay.text = "Open a data set: type its path in the panel, pick it in the browser, "
+                       "or drop it on the window.  H: keys";
+    }
 
     const float pad = ImGui::GetFontSize();
     ImGui::SetNextWindowPos(ImVec2(view_x + view_width * 0.5f, window_height - pad), ImGuiCond_Always,
@@ -78,22 +93,16 @@ void drawStatusOverlay(const ViewerSession& session, float view_x, float view_wi
     if (ImGui::Begin("##status", nullptr, flags)) {
         // Long lines wrap within the view rather than being cut at its edge.
         ImGui::PushTextWrapPos(std::max(pad, view_width - 3 * pad));
-        if (shown == StatusLine::Progress) {
-            ImGui::TextUnformatted(progressLine(*progress).c_str());
-        } else if (shown == StatusLine::Message) {
-            const StatusMessage& m = session.messages().back();
-            ImGui::TextColored(m.error ? kErrorText : ImVec4(0.9f, 0.92f, 0.95f, 1.0f), "%s", m.text.c_str());
-        } else if (shown == StatusLine::State) {
-            ImGui::TextColored(kMutedText, "%s",
-                               statusBarText(session.scenePath().filename().string(), session.analysis()).c_str());
-        } else {
-            ImGui::TextColored(kMutedText,
-                               "Open a data set: type its path in the panel, pick it in the browser, "
-                               "or drop it on the window.  H: keys");
-        }
+        if (shown == StatusLine::Progress)
+            ImGui::TextUnformatted(overlay.text.c_str());
+        else
+            ImGui::TextColored(colour, "%s", overlay.text.c_str());
         ImGui::PopTextWrapPos();
     }
+    const ImVec2 pos = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
     ImGui::End();
+    overlay.rect = {pos.x, pos.y, pos.x + size.x, pos.y + size.y};
+    return overlay;
 }
 
 }  // namespace landsite::app

@@ -13,6 +13,7 @@
 #include "landsite/app/FolderListing.h"
 #include "landsite/app/InputMap.h"
 #include "landsite/app/ViewerSession.h"
+#include "landsite/render/ColorBarImage.h"
 
 namespace landsite::app {
 
@@ -66,8 +67,13 @@ float progressBarSweep(double seconds);
 void drawHelpOverlay(ViewState& view, float view_x, float view_width, float window_height);
 
 // Over the view: the load progress while one runs, and the newest message for a few seconds
-// (PanelMessages.cpp).
-void drawStatusOverlay(const ViewerSession& session, float view_x, float view_width,
-                       float window_height);
+// (PanelMessages.cpp). Returns what it shows and the window rectangle it covers (window
+// coordinates).
+struct StatusOverlay {
+    std::string text;
+    WindowRect rect;
+};
+StatusOverlay drawStatusOverlay(const ViewerSession& session, float view_x, float view_width,
+                                float window_height);
 
 }  // namespace landsite::app

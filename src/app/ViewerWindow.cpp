@@ -26,6 +26,8 @@ namespace landsite::app {
 namespace {
 
 constexpr double kFrameCapSeconds = 1.0 / 60.0;
+constexpr std::chrono::milliseconds kStatsPeriod{500};
+constexpr std::size_t kFrameIntervalsKept = 4096;
 
 std::string glfwErrorText() {
     const char* description = nullptr;
@@ -66,7 +68,11 @@ ViewerWindow::ViewerWindow(const ViewerOptions& options)
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
     glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
-    glfwWindowHint(GLFW_SAMPLES, 0);  // the view is multisampled offscreen; ImGui needs none
+    // The view is drawn offscreen, multisampled and with its own depth; the window's own buffer
+    // holds only copies and ImGui, which need neither.
+    glfwWindowHint(GLFW_SAMPLES, 0);
+    glfwWindowHint(GLFW_DEPTH_BITS, 0);
+    glfwWindowHint(GLFW_STENCIL_BITS, 0);
     glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
     window_.reset(glfwCreateWindow(options.width, options.height, "landsite", nullptr, nullptr));
     if (!window_)
@@ -196,32 +202,48 @@ void ViewerWindow::drawFrame() {
     latchTappedKeys();
     ImGui::NewFrame();
     releaseTappedKeys();
-    const PanelRequests requests =
-        drawPanel(session_, panel_, FrameStats{frame_ms_, fps_}, static_cast<float>(l.window_h));
+    // The timing figures change twice a second: readable, and the panel is not drawn again on
+    // every frame for a new last digit (PanelLayer keeps it while it does not change).
+    if (start - stats_shown_at_ >= kStatsPeriod) {
+        shown_stats_ = FrameStats{frame_ms_, fps_};
+        stats_shown_at_ = start;
+    }
+    const PanelRequests requests = drawPanel(session_, panel_, shown_stats_, static_cast<float>(l.window_h));
     if (requests.reset_view) applyAction(session_.view(), ViewAction::ResetView, steps(), session_.analysis());
     if (requests.capture) session_.capture();
     if (requests.screenshot) screenshot_requested_ = true;
     l = layout();  // the panel may have been resized or hidden
     drawHelpOverlay(session_.view(), l.view_x, l.view_w, static_cast<float>(l.window_h));
-    drawStatusOverlay(session_, l.view_x, l.view_w, static_cast<float>(l.window_h));
+    const StatusOverlay status = drawStatusOverlay(session_, l.view_x, l.view_w, static_cast<float>(l.window_h));
+    // ImGui fits the status bar to a new text a frame later; an idle window would show the old
+    // size, cutting the text, for up to half a second: the next frames are drawn at once.
+    if (status.text != last_status_text_) settle_frames_ = std::max(settle_frames_, 2);
+    last_status_text_ = status.text;
+    // The status bar, in the view's pixels: the legend keeps out of it.
+    const WindowRect& bar = status.rect;
+    const WindowRect covered[] = {
+        {(bar.x0 - l.view_x) * l.scale_x, bar.y0 * l.scale_y, (bar.x1 - l.view_x) * l.scale_x, bar.y1 * l.scale_y}};
     ImGui::Render();
 
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    glViewport(0, 0, l.fb_w, l.fb_h);
-    glClearColor(kBackground[0], kBackground[1], kBackground[2], 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    // No clear of the window: the view's copy covers all but the panel's strip, which
+    // panel_layer_ fills.
     target_.bind(l.view_px_w, l.view_px_h);
     glViewport(0, 0, l.view_px_w, l.view_px_h);
-    renderer_->draw(session_.view(), l.view_px_w, l.view_px_h);
+    renderer_->draw(session_.view(), l.view_px_w, l.view_px_h, covered);
     target_.blitToWindow(l.view_px_x, 0);
     glViewport(0, 0, l.fb_w, l.fb_h);
     if (screenshot_requested_) saveScreenshot(l);
-    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    panel_layer_.draw(*ImGui::GetDrawData(), l.view_px_x, l.fb_h, kBackground);
 
     updateTitle();
     const double work_ms = millisecondsSince(start);
     frame_ms_ = frames_ == 0 ? work_ms : 0.9 * frame_ms_ + 0.1 * work_ms;
     if (since_last > 0) fps_ = frames_ == 0 ? 1.0 / since_last : 0.9 * fps_ + 0.1 / since_last;
+    if (frames_ > 0 && !session_.loading()) {
+        if (frame_intervals_ms_.size() >= kFrameIntervalsKept)  // an open viewer runs for hours
+            frame_intervals_ms_.erase(frame_intervals_ms_.begin(), frame_intervals_ms_.begin() + kFrameIntervalsKept / 2);
+        frame_intervals_ms_.push_back(since_last * 1e3);
+    }
     glfwSwapBuffers(window_.get());
     ++frames_;
     if (settle_frames_ > 0) --settle_frames_;
@@ -302,8 +324,18 @@ void ViewerWindow::writeReport() const {
     report["capture_ms"] = {{"capture", t.capture_ms}, {"rectify", t.rectify_ms}, {"match", t.match_ms},
                             {"reproject", t.reproject_ms}, {"analyse", t.analyse_ms}};
     report["frames"] = frames_;
+    report["panel_layer"] = {{"redraws", panel_layer_.redraws()}, {"reuses", panel_layer_.reuses()}};
     report["frame_ms"] = frame_ms_;  // CPU time per frame, smoothed (the GPU's share is not in it)
     report["fps"] = fps_;
+    // The median time from one frame to the next since the scene was on show: what a benchmark
+    // reads (scripts/bench-window.sh), steadier than the smoothed figures above.
+    std::vector<double> intervals = frame_intervals_ms_;
+    if (intervals.empty()) {
+        report["frame_interval_ms"] = nullptr;
+    } else {
+        std::nth_element(intervals.begin(), intervals.begin() + intervals.size() / 2, intervals.end());
+        report["frame_interval_ms"] = {{"median", intervals[intervals.size() / 2]}, {"frames", intervals.size()}};
+    }
     report["screenshots"] = screenshots_;
     report["saved"] = saved_;
     nlohmann::json messages = nlohmann::json::array();

@@ -13,6 +13,7 @@
 #include <GLFW/glfw3.h>
 
 #include "OffscreenTarget.h"
+#include "PanelLayer.h"
 #include "ViewerPanel.h"
 #include "landsite/app/InputMap.h"
 #include "landsite/app/ViewerOptions.h"
@@ -93,6 +94,7 @@ private:
     std::unique_ptr<ImGuiScope> imgui_;
     std::unique_ptr<Renderer> renderer_;
     OffscreenTarget target_;
+    PanelLayer panel_layer_;
     ViewerSession session_;
     PanelState panel_;
 
@@ -123,7 +125,11 @@ private:
     long counted_frames_ = 0;   // drawn since the first load finished (for exit_after_frames)
     double frame_ms_ = 0;       // smoothed CPU time per frame
     double fps_ = 0;
+    std::vector<double> frame_intervals_ms_;  // each frame's time since the last, once loaded
     Clock::time_point last_frame_ = Clock::now();
+    std::string last_status_text_;  // what the status bar showed in the last frame
+    FrameStats shown_stats_;  // what the panel's timing shows, renewed twice a second
+    Clock::time_point stats_shown_at_{};
 };
 
 }  // namespace landsite::app

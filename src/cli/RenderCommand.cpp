@@ -155,18 +155,24 @@ void placeCamera(RenderPlan& plan, const Scene& scene) {
 }
 
 // --bench: `frames` more frames, each timed to the GL's end, their mean and max printed.
-void benchFrames(Renderer& renderer, const RenderPlan& plan, int frames, std::size_t points, const std::string& gl) {
-    double total = 0, worst = 0;
+void benchFrames(OffscreenContext& context, Renderer& renderer, const RenderPlan& plan, int frames, std::size_t points) {
+    // Two figures a frame: the drawing (done when the GL is, not when the calls return), and the
+    // multisampled picture resolved into one that can be read or shown, which a window's frame
+    // also does (docs/performance.md compares the two with the window's).
+    double total = 0, worst = 0, resolved = 0;
     for (int k = 0; k < frames; ++k) {
         const auto start = std::chrono::steady_clock::now();
         renderer.draw(plan.view, plan.width, plan.height);
-        glFinish();  // the frame is done when the GL is, not when the calls return
+        glFinish();
         const double ms = millisecondsSince(start);
+        context.resolveAndFinish();
+        resolved += millisecondsSince(start);
         total += ms;
         worst = std::max(worst, ms);
     }
-    std::printf("%d frames of %dx%d, %s view, %zu points, on %s: mean %.2f ms, max %.2f ms\n", frames, plan.width,
-                plan.height, toString(plan.view.mode), points, gl.c_str(), total / frames, worst);
+    std::printf("%d frames of %dx%d, %s view, %zu points, on %s: mean %.2f ms, max %.2f ms; resolved: mean %.2f ms\n",
+                frames, plan.width, plan.height, toString(plan.view.mode), points, context.glRenderer().c_str(),
+                total / frames, worst, resolved / frames);
 }
 
 void runRender(const RenderArgs& a) {
@@ -196,7 +202,7 @@ void runRender(const RenderArgs& a) {
     renderer.setScene(scene, analysis);
     renderer.draw(plan.view, plan.width, plan.height);
     glFinish();
-    if (a.bench > 0) benchFrames(renderer, plan, a.bench, scene.points.size(), context.glRenderer());
+    if (a.bench > 0) benchFrames(context, renderer, plan, a.bench, scene.points.size());
     if (a.output.empty()) return;
     // GL's rows as read, bottom first, encoded in that order: no flipped or widened copy.
     const std::vector<std::uint8_t> rgb = context.readRgb(RowOrder::BottomFirst);

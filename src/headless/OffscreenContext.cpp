@@ -127,6 +127,13 @@ void OffscreenContext::resize(int width, int height) {
 
 unsigned OffscreenContext::framebuffer() const { return framebuffer_.drawFramebuffer(); }
 
+void OffscreenContext::resolveAndFinish() {
+    bind();
+    framebuffer_.resolve();
+    glFinish();
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.drawFramebuffer());
+}
+
 std::vector<std::uint8_t> OffscreenContext::readRgb(RowOrder order) {
     bind();
     glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_.resolve());

@@ -182,7 +182,7 @@ struct Renderer::Impl {
         return rings.draw3D(model, mvp, width, height);
     }
 
-    void draw(const ViewState& view, int width, int height) {
+    void draw(const ViewState& view, int width, int height, std::span<const WindowRect> covered) {
         resetDrawState(width, height);
         glClearColor(kBackground[0], kBackground[1], kBackground[2], 1.0f);
         glClearDepth(1.0);
@@ -196,8 +196,10 @@ struct Renderer::Impl {
         if (view.show_color_bar) {
             const ImagePlacement image = imagePlacement(view.image, width, height);
             const float ring_margin = static_cast<float>(rank_labels.labelHeight() + rank_labels.labelWidth());
-            color_bar.draw(model.bar, width, height,
-                           colorBarAvoidRects(model, view, ring_windows, ring_margin, flat ? &image : nullptr), window);
+            std::vector<WindowRect> avoid =
+                colorBarAvoidRects(model, view, ring_windows, ring_margin, flat ? &image : nullptr);
+            avoid.insert(avoid.end(), covered.begin(), covered.end());
+            color_bar.draw(model.bar, width, height, avoid, window);
         }
         glDisable(GL_DEPTH_TEST);
     }
@@ -255,7 +257,9 @@ bool Renderer::setAnalysis(const GridAnalysis& analysis) {
     return true;
 }
 
-void Renderer::draw(const ViewState& view, int width, int height) { impl_->draw(view, width, height); }
+void Renderer::draw(const ViewState& view, int width, int height, std::span<const WindowRect> covered) {
+    impl_->draw(view, width, height, covered);
+}
 
 std::optional<CellId> Renderer::pick(const ViewState& view, int width, int height, int x, int y) {
     return impl_->pick(view, width, height, x, y);

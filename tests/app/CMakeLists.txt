@@ -7,6 +7,7 @@ landsite_add_test(landsite_app_tests
     PanelAnalysisSection_test.cpp
     PanelFileSection_test.cpp
     PanelKeyTable_test.cpp
+    PanelLayer_test.cpp
     PanelMessages_test.cpp
     PanelSelectionSection_test.cpp
     PanelStyle_test.cpp
@@ -21,7 +22,7 @@ landsite_add_test(landsite_app_tests
     ViewerOptions_test.cpp
     ViewerPanel_test.cpp
     ViewerSession_test.cpp
-  LIBS landsite_app landsite_io opencv_core opencv_imgcodecs)
+  LIBS landsite_app landsite_headless landsite_io opencv_core opencv_imgcodecs)
 # The panel's files are private to app (src/app); their tests draw them in a headless ImGui
 # context (HeadlessImGui.h), so they see app's own headers and ImGui's.
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)

@@ -56,10 +56,19 @@ TEST(PanelMessages, TheProgressLineNamesTheFileItsSizeAndTheTime) {
 
 TEST(PanelMessages, AnEmptyWindowShowsTheHintOverTheView) {
     test::PanelUnderTest ui;
-    ui.imgui.frame([&] { drawStatusOverlay(ui.session, 360, 640, 700); });
+    StatusOverlay shown;
+    for (int frame = 0; frame < 2; ++frame)  // the second, with the size fitted to the text
+        ui.imgui.frame([&] { shown = drawStatusOverlay(ui.session, 360, 640, 700); });
     const ImGuiWindow* window = test::HeadlessImGui::drawnWindow("##status");
     ASSERT_NE(window, nullptr);
     EXPECT_LE(window->Pos.y + window->Size.y, 700.0f);
+    EXPECT_EQ(shown.text.rfind("Open a data set", 0), 0u) << shown.text;
+    // The rectangle it reports, which the legend keeps out of, is the window's, inside the view.
+    EXPECT_EQ(shown.rect.x0, window->Pos.x);
+    EXPECT_EQ(shown.rect.y1, window->Pos.y + window->Size.y);
+    EXPECT_GE(shown.rect.x0, 360.0f);
+    EXPECT_LE(shown.rect.x1, 1000.0f);
+    EXPECT_GT(shown.rect.y1 - shown.rect.y0, 10.0f);
 }
 
 // Issue 10, item 6: what the persistent status line says of an open scene.

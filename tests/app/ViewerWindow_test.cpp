@@ -425,6 +425,27 @@ TEST_F(ViewerWindowTest, ExitAfterFramesReportsTheStartingState) {
     EXPECT_EQ(report["title"], "landsite \xE2\x80\x94 ramp.ppm");
 }
 
+// Issue 10, item 8: the panel is drawn by ImGui only when it changes; on other frames its pixels
+// are copied from the last drawing (PanelLayer), which on a software GL saves a sixth of a 2D frame.
+TEST_F(ViewerWindowTest, ThePanelIsDrawnAgainOnlyWhenItChanges) {
+    if (!onPath("xvfb-run") || !onPath("Xvfb"))
+        LANDSITE_SKIP_OR_FAIL("xvfb-run or Xvfb is not installed: the real-window test cannot run");
+    const auto state = folder / "panel.json";
+    const int status = run("timeout 90 xvfb-run -a -s '-screen 0 1280x1024x24' " + test::shellQuoted(kLandsite) + " view " +
+                           test::shellQuoted(scene) + " --size 900x600 --no-vsync --exit-after-frames 40" +
+                           " --report-state " + test::shellQuoted(state) + " > " + test::shellQuoted(folder / "log.txt") + " 2>&1");
+    ASSERT_EQ(status, 0) << readText(folder / "log.txt");
+    const nlohmann::json report = nlohmann::json::parse(readText(state));
+    const int frames = report["frames"].get<int>();
+    const int redraws = report["panel_layer"]["redraws"].get<int>();
+    const int reuses = report["panel_layer"]["reuses"].get<int>();
+    ASSERT_GE(frames, 40);
+    EXPECT_GE(redraws, 1);
+    // Loading and the first analysis change the panel; 40 frames of a still scene do not.
+    EXPECT_GE(reuses, frames / 2) << redraws << " redraws in " << frames << " frames";
+    EXPECT_LE(redraws + reuses, frames);
+}
+
 TEST_F(ViewerWindowTest, AMissingSourceIsReportedAndSoftwareGlGetsAPointBudget) {
     if (!onPath("xvfb-run") || !onPath("Xvfb"))
         LANDSITE_SKIP_OR_FAIL("xvfb-run or Xvfb is not installed: the real-window test cannot run");

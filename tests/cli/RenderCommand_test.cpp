@@ -2,6 +2,7 @@
 // zoomed in, camera pixels as sharp squares, and one-line errors for a zoom or pan out of range.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <string>
 
@@ -50,13 +51,36 @@ TEST(RenderCommand, ZoomedInEachCameraPixelIsASharpSquare) {
 TEST(RenderCommand, AZoomOrPanOutOfRangeIsRefusedOnOneLine) {
     landsite::test::TempFolder folder;
     const std::string out = (folder / "r.png").string();
-    for (const std::string& args : {"--zoom 40", "--zoom 0.5", "--zoom 2 --pan 3,0", "--pan 0.1", "--pan a,b"}) {
+    for (const char* args : {"--zoom 40", "--zoom 0.5", "--zoom 2 --pan 3,0", "--pan 0.1", "--pan a,b"}) {
         const CommandRun run = landsite("render " + kScene + " " + args + " -o " + out);
         EXPECT_EQ(run.status, 1) << args << "\n" << run.out;
         EXPECT_EQ(run.out.rfind("landsite: error: --", 0), 0u) << args << "\n" << run.out;
         EXPECT_EQ(run.out.find('\n'), run.out.size() - 1) << args << "\n" << run.out;
         EXPECT_FALSE(std::filesystem::exists(out)) << args;
     }
+}
+
+
+// The benchmark's two figures a frame: the drawing, and the drawing with the multisampled picture
+// resolved, which is what a window's frame must also do (scripts/bench-window.sh compares both).
+TEST(RenderCommand, BenchPrintsTheDrawnAndTheResolvedFrame) {
+    landsite::test::TempFolder folder;
+    const CommandRun run = landsite("render " + kScene + " --bench 3 -o " + (folder / "b.png").string());
+    ASSERT_EQ(run.status, 0) << run.out;
+    double drawn = -1, worst = -1, resolved = -1;
+    const std::size_t at = run.out.find("on ");
+    ASSERT_NE(at, std::string::npos) << run.out;
+    const std::size_t colon = run.out.find(": mean ", at);
+    ASSERT_NE(colon, std::string::npos) << run.out;
+    ASSERT_EQ(std::sscanf(run.out.c_str() + colon, ": mean %lf ms, max %lf ms; resolved: mean %lf ms", &drawn, &worst,
+                          &resolved),
+              3)
+        << run.out;
+    EXPECT_EQ(run.out.rfind("3 frames of 320x240, 2d view", 0), 0u) << run.out;
+    EXPECT_GT(drawn, 0.0);
+    EXPECT_GE(worst, drawn);
+    EXPECT_GE(resolved, drawn) << "the resolve comes after the drawing, in the same frame";
+    EXPECT_TRUE(std::filesystem::exists(folder / "b.png"));
 }
 
 }  // namespace

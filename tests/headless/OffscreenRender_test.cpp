@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <utility>
+#include <span>
 #include <vector>
 
 #include <epoxy/gl.h>
@@ -90,9 +91,9 @@ protected:
         renderer_ = std::make_unique<Renderer>();
     }
 
-    Picture render(const ViewState& view, int width = kW, int height = kH) {
+    Picture render(const ViewState& view, int width = kW, int height = kH, std::span<const WindowRect> covered = {}) {
         context_->resize(width, height);
-        renderer_->draw(view, width, height);
+        renderer_->draw(view, width, height, covered);
         return Picture(context_->readRgb(), width, height);
     }
 
@@ -253,11 +254,10 @@ TEST_F(OffscreenRender, ColorBarEndsHaveTheMapsEndColours) {
     EXPECT_TRUE(near(pic.at(x, place.y + bar.threshold_y), {255, 255, 255}, 1));
 }
 
-TEST_F(OffscreenRender, TopPicksShowAndTheColourBarKeepsOffThem) {
-    const Scene scene = foldScene(false);
+// The fold scene's analysis with its one site in the top-right cell, where the bar would go; with
+// no ground map the highlight is that cell alone.
+GridAnalysis withTopRightPick(const Scene& scene) {
     GridAnalysis analysis = analyzeScene(scene, foldOptions());
-    // The best site in the top-right cell, where the bar would go; with no ground map the
-    // highlight is that cell alone.
     LandingSite best;
     best.rank = 1;
     best.row = 0;
@@ -266,6 +266,12 @@ TEST_F(OffscreenRender, TopPicksShowAndTheColourBarKeepsOffThem) {
     best.ground = analysis.ground.toGround(best.centroid);
     analysis.sites = {best};
     analysis.map = GroundMap();
+    return analysis;
+}
+
+TEST_F(OffscreenRender, TopPicksShowAndTheColourBarKeepsOffThem) {
+    const Scene scene = foldScene(false);
+    const GridAnalysis analysis = withTopRightPick(scene);
     renderer_->setScene(scene, analysis);
     ViewState view;
     view.color = ColorMode::TopPicks;
@@ -280,6 +286,27 @@ TEST_F(OffscreenRender, TopPicksShowAndTheColourBarKeepsOffThem) {
     const Rgb8 dimmed = toRgb8(kDimmedColor);
     EXPECT_LT(corner.g, dimmed.g - 20) << "no panel in the bottom-right corner";
     EXPECT_LT(bar.image.height + 2 * kColorBarMargin, h);
+}
+
+// Issue 10: the viewer's status bar lies over the bottom of the view; the legend, pushed off the
+// top-right corner by the pick, went under it to the bottom-right. Told what is covered, it takes
+// the top-left corner instead.
+TEST_F(OffscreenRender, TheColourBarKeepsOutOfWhatTheCallerCovers) {
+    const Scene scene = foldScene(false);
+    renderer_->setScene(scene, withTopRightPick(scene));
+    ViewState view;
+    view.color = ColorMode::TopPicks;
+    const int w = 3 * kW, h = 3 * kH;
+    const Rgb8 dimmed = toRgb8(kDimmedColor);
+    const Rgb8 top_left_before = render(view, w, h).at(kColorBarMargin + 2, kColorBarMargin + 2);
+    const WindowRect status_bar[] = {{0.0f, h - 40.0f, static_cast<float>(w), static_cast<float>(h)}};
+    const Picture pic = render(view, w, h, status_bar);
+    // The bar's panel darkens the top-left corner now, and no longer the bottom-right.
+    const Rgb8 top_left = pic.at(kColorBarMargin + 2, kColorBarMargin + 2);
+    const Rgb8 bottom_right = pic.at(w - kColorBarMargin - 2, h - kColorBarMargin - 2);
+    EXPECT_TRUE(near(top_left_before, dimmed, 2)) << "the top-left cell is dimmed when nothing is covered";
+    EXPECT_LT(top_left.g, dimmed.g - 20) << "no panel in the top-left corner";
+    EXPECT_TRUE(near(bottom_right, dimmed, 2)) << "the bar is still under the status bar";
 }
 
 // The site of the ring tests: on the flat ground 3 m below the camera, at image point (40, 60)

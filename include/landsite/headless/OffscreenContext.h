@@ -39,6 +39,10 @@ public:
     int height() const { return height_; }
     unsigned framebuffer() const;  // the GL name of the framebuffer to draw into
 
+    // Resolves the multisampled picture into the buffer it is read from, as readRgb does (and as
+    // a window's copy of a view does), and waits for the GL: what a finished frame costs beyond
+    // its drawing. Leaves the drawing framebuffer bound.
+    void resolveAndFinish();
     // Waits for the GL and reads the picture back as 8-bit RGB, top row first (as a PNG) or, with
     // BottomFirst, as GL holds it, for an encoder that takes that order (no flipped copy).
     std::vector<std::uint8_t> readRgb(RowOrder order = RowOrder::TopFirst);

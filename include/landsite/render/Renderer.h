@@ -7,9 +7,11 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <span>
 
 #include "landsite/analysis/GridAnalysis.h"
 #include "landsite/core/Scene.h"
+#include "landsite/render/ColorBarImage.h"
 #include "landsite/render/ImageView.h"
 #include "landsite/render/ViewState.h"
 
@@ -37,8 +39,10 @@ public:
     bool setAnalysis(const GridAnalysis& analysis);
 
     // Draws `view` into the framebuffer bound now, over the viewport (0, 0, width, height).
-    // Without a scene it clears to the background colour.
-    void draw(const ViewState& view, int width, int height);
+    // Without a scene it clears to the background colour. `covered`: rectangles of the viewport
+    // (pixels, origin top left) that the caller draws over afterwards, such as the viewer's
+    // status bar; the legend keeps out of them where a corner allows.
+    void draw(const ViewState& view, int width, int height, std::span<const WindowRect> covered = {});
 
     // The cell under window pixel (x, y) (origin top left, as GLFW's cursor) in the view that
     // draw(view, width, height) shows, found by drawing cell ids into an offscreen R32UI buffer
