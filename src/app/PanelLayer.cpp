@@ -41,27 +41,30 @@ void fillStrip(int strip_px, int fb_h, const float background[3]) {
 
 }  // namespace
 
-DrawListSplit splitAtStrip(const ImDrawData& data, float strip_width) {
+DrawListSplit splitAtStrip(const ImDrawData& data, int strip_px) {
     // By the vertices, not the commands' clip rectangles: a window's background and border are
-    // clipped to the whole display. Pixels are sampled at their centres, so a triangle that
-    // ends half a pixel past the strip (the anti-aliased fringe of the panel's border, whose
-    // alpha is 0 there) covers none of the view's pixels.
+    // clipped to the whole display. In framebuffer pixels, which are sampled at their centres: a
+    // triangle that ends half a pixel past the strip (the anti-aliased fringe of the panel's
+    // edge, whose alpha is 0 there) covers none of the view's pixels.
     constexpr float kHalfPixel = 0.5f + 1e-3f;  // and float's rounding of the fringe's offset
+    const float scale = data.FramebufferScale.x > 0 ? data.FramebufferScale.x : 1.0f;
+    const float strip = static_cast<float>(strip_px);
     DrawListSplit split;
     bool rest_reaches_strip = false;  // a list of the rest, drawn so far, has pixels in the strip
     for (int k = 0; k < data.CmdListsCount; ++k) {
         ImDrawList* list = data.CmdLists[k];
         float left = std::numeric_limits<float>::infinity(), right = -left;
         for (const ImDrawVert& v : list->VtxBuffer) {
-            left = std::min(left, v.pos.x - data.DisplayPos.x);
-            right = std::max(right, v.pos.x - data.DisplayPos.x);
+            const float x = (v.pos.x - data.DisplayPos.x) * scale;
+            left = std::min(left, x);
+            right = std::max(right, x);
         }
-        if (strip_width > 0 && right <= strip_width + kHalfPixel) {
+        if (strip_px > 0 && right <= strip + kHalfPixel) {
             split.strip.push_back(list);
             if (rest_reaches_strip) split.cacheable = false;
         } else {
             split.rest.push_back(list);
-            rest_reaches_strip = rest_reaches_strip || left < strip_width - kHalfPixel;
+            rest_reaches_strip = rest_reaches_strip || left < strip - kHalfPixel;
         }
     }
     return split;
@@ -91,7 +94,7 @@ void PanelLayer::draw(const ImDrawData& data, int strip_px, int fb_h, const floa
     GLint destination = 0;
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &destination);
     const float scale = data.FramebufferScale.x > 0 ? data.FramebufferScale.x : 1.0f;
-    DrawListSplit split = splitAtStrip(data, strip_px / scale);
+    DrawListSplit split = splitAtStrip(data, strip_px);
     if (strip_px <= 0 || !split.cacheable) {
         valid_ = false;
         if (strip_px > 0) fillStrip(strip_px, fb_h, background);

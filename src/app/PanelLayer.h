@@ -15,8 +15,8 @@
 
 namespace landsite::app {
 
-// A frame's draw lists, in ImGui's order (back to front), split at the strip [0, strip_width)
-// of the display: those whose every command is clipped inside it, and the rest. `cacheable` is
+// A frame's draw lists, in ImGui's order (back to front), split at the strip of the
+// framebuffer's first strip_px columns: those that draw nothing outside it, and the rest. `cacheable` is
 // false when a list of the rest is drawn before one of the strip's and reaches into the strip
 // (its pixels there would then be under the strip's, which a copy of the strip drawn first
 // cannot give); the frame is then drawn directly.
@@ -24,7 +24,7 @@ struct DrawListSplit {
     std::vector<ImDrawList*> strip, rest;
     bool cacheable = true;
 };
-DrawListSplit splitAtStrip(const ImDrawData& data, float strip_width);
+DrawListSplit splitAtStrip(const ImDrawData& data, int strip_px);
 
 // Everything that decides the strip's pixels, as bytes to compare with the last frame's: the
 // display's size and scale, and each list's vertices, indices and commands.

@@ -59,7 +59,7 @@ TEST(SplitAtStrip, ThePanelGoesToTheStripAndAnOverlayOverTheViewDoesNot) {
     for (int frame = 0; frame < 2; ++frame) imgui.frame([] { panelAndOverlay("panel", "overlay"); });
     const ImDrawData& data = *ImGui::GetDrawData();
     ASSERT_EQ(data.CmdListsCount, 2);
-    const DrawListSplit split = splitAtStrip(data, kStrip);
+    const DrawListSplit split = splitAtStrip(data, static_cast<int>(kStrip));
     ASSERT_EQ(split.strip.size(), 1u);
     ASSERT_EQ(split.rest.size(), 1u);
     EXPECT_EQ(listIndex(data, split.strip[0]), 0);
@@ -85,7 +85,7 @@ TEST(SplitAtStrip, AWindowReachingIntoTheStripIsNotCachedWhenTheStripIsDrawnOver
     imgui.frame(draw);
     const ImDrawData& data = *ImGui::GetDrawData();
     ASSERT_EQ(data.CmdListsCount, 2);
-    const DrawListSplit split = splitAtStrip(data, kStrip);
+    const DrawListSplit split = splitAtStrip(data, static_cast<int>(kStrip));
     ASSERT_EQ(split.rest.size(), 1u);
     ASSERT_EQ(listIndex(data, split.rest[0]), 0);  // "behind", first
     EXPECT_FALSE(split.cacheable);
@@ -95,7 +95,7 @@ TEST(SplitAtStrip, AWindowReachingIntoTheStripIsNotCachedWhenTheStripIsDrawnOver
         ImGui::SetWindowFocus("behind");
     });
     imgui.frame(draw);
-    const DrawListSplit over = splitAtStrip(*ImGui::GetDrawData(), kStrip);
+    const DrawListSplit over = splitAtStrip(*ImGui::GetDrawData(), static_cast<int>(kStrip));
     EXPECT_EQ(listIndex(*ImGui::GetDrawData(), over.rest[0]), 1);
     EXPECT_TRUE(over.cacheable);
 }
@@ -104,7 +104,7 @@ TEST(DrawSignature, IsTheSameForTheSameFrameAndChangesWithItsText) {
     StyledImGui imgui(kWidth, kHeight);
     auto signature = [&](const std::string& text) {
         imgui.frame([&] { panelAndOverlay(text, "overlay"); });
-        const DrawListSplit split = splitAtStrip(*ImGui::GetDrawData(), kStrip);
+        const DrawListSplit split = splitAtStrip(*ImGui::GetDrawData(), static_cast<int>(kStrip));
         std::vector<unsigned char> bytes;
         drawSignature(*ImGui::GetDrawData(), split.strip, bytes);
         return bytes;
@@ -137,11 +137,18 @@ protected:
         context_.reset();
     }
 
+    // A framebuffer `scale` pixels to ImGui's unit, as on a high-density display.
+    void useScale(int scale) {
+        scale_ = scale;
+        context_->resize(static_cast<int>(kWidth) * scale, static_cast<int>(kHeight) * scale);
+        ImGui::GetIO().DisplayFramebufferScale = ImVec2(static_cast<float>(scale), static_cast<float>(scale));
+    }
+
     // The view's stand-in: a colour over the whole framebuffer, as the view's copy leaves it
     // before ImGui draws (the strip holds the last frame's view, which the layer must cover).
     void viewColour(float r, float g, float b) {
         context_->bind();
-        glViewport(0, 0, static_cast<int>(kWidth), static_cast<int>(kHeight));
+        glViewport(0, 0, static_cast<int>(kWidth) * scale_, static_cast<int>(kHeight) * scale_);
         glClearColor(r, g, b, 1.0f);
         glClear(GL_COLOR_BUFFER_BIT);
     }
@@ -151,11 +158,12 @@ protected:
         imgui_->frame([&] { panelAndOverlay(panel_text, overlay_text); });
         viewColour(0.8f, 0.3f, 0.1f);
         if (layered) {
-            layer_->draw(*ImGui::GetDrawData(), static_cast<int>(kStrip), static_cast<int>(kHeight), kBackground);
+            layer_->draw(*ImGui::GetDrawData(), static_cast<int>(kStrip) * scale_, static_cast<int>(kHeight) * scale_,
+                         kBackground);
         } else {
             // What the window did before the layer: the strip cleared, then everything drawn.
             glEnable(GL_SCISSOR_TEST);
-            glScissor(0, 0, static_cast<int>(kStrip), static_cast<int>(kHeight));
+            glScissor(0, 0, static_cast<int>(kStrip) * scale_, static_cast<int>(kHeight) * scale_);
             glClearColor(kBackground[0], kBackground[1], kBackground[2], 1.0f);
             glClear(GL_COLOR_BUFFER_BIT);
             glDisable(GL_SCISSOR_TEST);
@@ -167,6 +175,7 @@ protected:
     std::unique_ptr<OffscreenContext> context_;
     std::unique_ptr<StyledImGui> imgui_;
     bool backend_ = false;
+    int scale_ = 1;
     std::unique_ptr<PanelLayer> layer_ = std::make_unique<PanelLayer>();
 };
 
@@ -203,6 +212,21 @@ TEST_F(PanelLayerPixels, DrawsWhatImGuiDrawsAndRedrawsOnlyWhenThePanelChanges) {
     EXPECT_EQ(layer_->redraws(), 2);
     EXPECT_GT(differingPixels(changed_direct, overlay_direct), 0);
     EXPECT_EQ(differingPixels(changed, changed_direct), 0);
+}
+
+// Two framebuffer pixels to ImGui's unit: the strip is twice as many pixels, and the panel's
+// copy still lands pixel for pixel where ImGui draws it.
+TEST_F(PanelLayerPixels, IsTheSameOnAHighDensityDisplay) {
+    useScale(2);
+    frame("Frame 12.5 ms", "overlay 1", false);
+    const std::vector<std::uint8_t> direct = frame("Frame 12.5 ms", "overlay 1", false);
+    ASSERT_EQ(direct.size(), static_cast<std::size_t>(kWidth * 2 * kHeight * 2 * 3));
+    const std::vector<std::uint8_t> first = frame("Frame 12.5 ms", "overlay 1", true);
+    const std::vector<std::uint8_t> again = frame("Frame 12.5 ms", "overlay 1", true);
+    EXPECT_EQ(layer_->redraws(), 1);
+    EXPECT_EQ(layer_->reuses(), 1);
+    EXPECT_EQ(differingPixels(first, direct), 0);
+    EXPECT_EQ(differingPixels(again, direct), 0);
 }
 
 }  // namespace
