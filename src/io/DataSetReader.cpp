@@ -1,8 +1,10 @@
-// Reads the thesis's data set (Cloud::Open) from a memory buffer. The whole file is read at once
-// and parsed in place with fast_float / std::from_chars, not iostreams (the thesis's ifstream
-// reader took 3.2 s for its 214,971-point file, Table 2). Every check that bounds an allocation
-// runs before the allocation, so a hostile file cannot make us allocate more than a small multiple
-// of its length.
+// Reads the thesis's data set (Cloud::Open), parsed in place with fast_float / std::from_chars,
+// not iostreams (the thesis's ifstream reader took 3.2 s for its 214,971-point file, Table 2). A
+// file is read through one buffer of 1 MiB that is reused, not into a fresh buffer of its whole
+// size: on this project's machines first touching fresh memory costs about as much as parsing
+// what is written in it (docs/performance.md). Every check that bounds an allocation runs before
+// the allocation, so a hostile file cannot make us allocate more than a small multiple of its
+// length.
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -40,6 +42,7 @@ constexpr long long kMaxMaxval = 65535;
 // than the file has left is rejected before anything is allocated for it.
 constexpr std::size_t kMinPointLineBytes = 19;
 constexpr int kFieldsPerPoint = 9;
+constexpr std::size_t kReadChunkBytes = std::size_t{1} << 20;
 constexpr std::array<const char*, kFieldsPerPoint> kFieldNames = {
     "x", "y", "z", "r", "g", "b", "i (pixel row)", "j (pixel column)", "d (disparity)"};
 
@@ -84,19 +87,106 @@ bool parseWholeInt(std::string_view token, Int& value) {
            end == token.data() + token.size();
 }
 
+// The part of the input at hand, [pos, end): all of it for a buffer in memory; for a file, a
+// window of it in a reused buffer, slid along (and grown, for a line longer than the buffer) as
+// the parser asks for more. Pointers into the window stay valid until the next ensure() or
+// findNewline().
+class InputWindow {
+public:
+    InputWindow(const char* data, std::size_t size) : pos(data), end(data + size), end_of_input_(true) {}
+    InputWindow(int fd, std::size_t file_size, std::size_t chunk_bytes, const std::string& name)
+        : fd_(fd), file_left_(file_size), chunk_(std::max<std::size_t>(chunk_bytes, 1)), name_(name) {
+        const std::size_t capacity = std::min(chunk_, std::max<std::size_t>(file_size, 1));
+        buffer_ = std::make_unique_for_overwrite<char[]>(capacity);
+        capacity_ = capacity;
+        pos = end = buffer_.get();
+        end_of_input_ = file_size == 0;
+    }
+
+    // At least n bytes from pos, or all that are left: whether there are n.
+    bool ensure(std::size_t n) {
+        if (static_cast<std::size_t>(end - pos) >= n) return true;
+        fill(n);
+        return static_cast<std::size_t>(end - pos) >= n;
+    }
+    bool atEnd() { return !ensure(1); }
+
+    // The first '\n' from pos, read on until there is one; null when the input has none left.
+    const char* findNewline() {
+        std::size_t scanned = 0;
+        for (;;) {
+            const auto* newline = static_cast<const char*>(std::memchr(pos + scanned, '\n', end - pos - scanned));
+            if (newline) return newline;
+            scanned = static_cast<std::size_t>(end - pos);
+            if (end_of_input_) return nullptr;
+            fill(scanned + chunk_);
+        }
+    }
+
+    // The bytes from pos to the end of the input (those not read yet included).
+    std::size_t remaining() const { return static_cast<std::size_t>(end - pos) + file_left_; }
+
+    const char* pos;
+    const char* end;
+
+private:
+    // Slides what is at hand to the buffer's start, grows the buffer if `wanted` bytes would not
+    // fit, and reads until there are `wanted` or the file ends.
+    void fill(std::size_t wanted) {
+        if (end_of_input_) return;
+        const auto have = static_cast<std::size_t>(end - pos);
+        wanted = std::min(wanted, have + file_left_);
+        if (wanted > capacity_) {
+            const std::size_t capacity = std::min(std::max(wanted, 2 * capacity_), have + file_left_);
+            auto bigger = std::make_unique_for_overwrite<char[]>(capacity);
+            std::memcpy(bigger.get(), pos, have);
+            buffer_ = std::move(bigger);
+            capacity_ = capacity;
+        } else if (pos != buffer_.get()) {
+            std::memmove(buffer_.get(), pos, have);
+        }
+        pos = buffer_.get();
+        end = pos + have;
+        char* free = buffer_.get() + have;
+        // Read as much as fits (at most what fstat said the file holds), at least `wanted`.
+        while (file_left_ > 0 && static_cast<std::size_t>(end - pos) < capacity_) {
+            const std::size_t room = std::min(capacity_ - static_cast<std::size_t>(end - pos), file_left_);
+            const ssize_t got = ::read(fd_, free, room);
+            if (got < 0 && errno == EINTR) continue;
+            if (got < 0) throw InputError(name_ + ": cannot read: " + std::strerror(errno));
+            if (got == 0) {  // the file shrank while we read it: parse what is there
+                file_left_ = 0;
+                break;
+            }
+            free += got;
+            end += got;
+            file_left_ -= static_cast<std::size_t>(got);
+            if (static_cast<std::size_t>(end - pos) >= wanted) break;
+        }
+        end_of_input_ = file_left_ == 0;
+    }
+
+    int fd_ = -1;
+    std::size_t file_left_ = 0;  // bytes of the file not read yet
+    std::size_t chunk_ = 0;
+    std::size_t capacity_ = 0;
+    std::unique_ptr<char[]> buffer_;
+    bool end_of_input_ = false;
+    std::string name_;
+};
+
 class DataSetParser {
 public:
-    DataSetParser(const char* data, std::size_t size, const std::string& name)
-        : begin_(data), pos_(data), end_(data + size), name_(name) {}
+    DataSetParser(InputWindow& input, const std::string& name) : in_(input), name_(name) {}
 
     Scene parse() {
-        if (begin_ == end_) failFile("empty file, expected a P6 data set");
+        if (in_.atEnd()) failFile("empty file, expected a P6 data set");
         Scene scene;
         readMagic();
         scene.timestamp = readKeyLine({"time"}, "'#time=<seconds>'");
         const long long count = readKeyLine({"point", "count"}, "'#pointcount=<number of points>'");
         if (count < 0) fail(line_, "point count " + std::to_string(count) + " is negative");
-        const auto left = static_cast<std::size_t>(end_ - pos_);
+        const std::size_t left = in_.remaining();
         if (static_cast<unsigned long long>(count) > left / kMinPointLineBytes) {
             fail(line_, "point count " + std::to_string(count) + " cannot be right: the " +
                             std::to_string(left) + " bytes left in the file hold at most " +
@@ -120,30 +210,32 @@ private:
     // The next header line without its LF or CRLF. `expected` says what should be there, for the
     // message when the file stops short.
     std::string_view nextLine(const std::string& expected) {
-        if (pos_ == end_) {
+        if (in_.atEnd()) {
             failFile("truncated header: the file ends after line " + std::to_string(line_) +
                      ", expected " + expected);
         }
         ++line_;
-        const auto* newline = static_cast<const char*>(std::memchr(pos_, '\n', end_ - pos_));
+        const char* newline = in_.findNewline();
         if (newline == nullptr) {
             fail(line_, "truncated header: the file ends inside this line, expected " + expected +
                             " ending in a newline");
         }
-        std::string_view line(pos_, newline - pos_);
-        pos_ = newline + 1;
+        std::string_view line(in_.pos, newline - in_.pos);
+        in_.pos = newline + 1;
         if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
         return line;
     }
 
     void readMagic() {
-        if (end_ - begin_ >= 2 && begin_[0] == 'P' && begin_[1] == '3') {
+        in_.ensure(8);
+        const char* begin = in_.pos;
+        const std::ptrdiff_t size = in_.end - begin;
+        if (size >= 2 && begin[0] == 'P' && begin[1] == '3') {
             failFile("a plain (ASCII) PPM, P3; a data set is a binary PPM, P6");
         }
-        if (end_ - begin_ < 2 || begin_[0] != 'P' || begin_[1] != '6') {
+        if (size < 2 || begin[0] != 'P' || begin[1] != '6') {
             failFile("not a P6 data set: it starts with " +
-                     quotedInput(std::string_view(begin_, std::min<std::ptrdiff_t>(end_ - begin_, 8))) +
-                     ", not 'P6'");
+                     quotedInput(std::string_view(begin, std::min<std::ptrdiff_t>(size, 8))) + ", not 'P6'");
         }
         const std::string_view line = nextLine("'P6'");
         if (trimBlanks(line) != "P6") {
@@ -182,14 +274,13 @@ private:
     void readPoints(std::size_t count, std::vector<Point>& points) {
         points.resize(count);
         for (std::size_t k = 0; k < count; ++k) {
-            if (pos_ == end_ || *pos_ != '#') {
+            if (in_.atEnd() || *in_.pos != '#') {
                 const std::string what = "point count is " + std::to_string(count) + " but only " +
                                          std::to_string(k) + " point lines follow";
-                if (pos_ == end_) failFile(what + " before the file ends");
-                // Show what is there instead, without reading past it.
-                const auto* newline =
-                    static_cast<const char*>(std::memchr(pos_, '\n', end_ - pos_));
-                const std::string_view there(pos_, (newline ? newline : end_) - pos_);
+                if (in_.atEnd()) failFile(what + " before the file ends");
+                // Show what is there instead.
+                const char* newline = in_.findNewline();
+                const std::string_view there(in_.pos, (newline ? newline : in_.end) - in_.pos);
                 fail(line_ + 1, what + "; this line is " + quotedInput(there));
             }
             const std::string_view line = nextLine("a point line");
@@ -197,7 +288,7 @@ private:
                 explainBadPointLine(line.substr(1));
             }
         }
-        if (pos_ != end_ && *pos_ == '#') {
+        if (!in_.atEnd() && *in_.pos == '#') {
             fail(line_ + 1, "point count is " + std::to_string(count) +
                                 " but more point lines follow (a comment here is taken as one)");
         }
@@ -271,29 +362,27 @@ private:
 
     // A positive decimal header number (width, height, maxval) after any whitespace.
     long long readHeaderNumber(const char* what) {
-        while (pos_ != end_ && isPpmSpace(*pos_)) {
-            if (*pos_ == '\n') ++line_;
-            ++pos_;
+        while (!in_.atEnd() && isPpmSpace(*in_.pos)) {
+            if (*in_.pos == '\n') ++line_;
+            ++in_.pos;
         }
-        if (pos_ == end_) {
+        if (in_.atEnd()) {
             failFile("truncated header: the file ends after line " + std::to_string(line_) +
                      ", expected the image " + what);
         }
-        const char* start = pos_;
-        while (pos_ != end_ && isDigit(*pos_)) ++pos_;
-        const auto digits = static_cast<std::size_t>(pos_ - start);
-        if (digits > 9) {  // more than any limit below, and more than a long long could hold
-            fail(line_ + 1, std::string("the image ") + what + " " +
-                                quotedInput(std::string_view(start, digits)) + " is far too large");
+        // The number's characters are collected as they are read: the window may slide under them.
+        std::string digits;
+        while (!in_.atEnd() && isDigit(*in_.pos)) digits.push_back(*in_.pos++);
+        if (digits.size() > 9) {  // more than any limit below, and more than a long long could hold
+            fail(line_ + 1, std::string("the image ") + what + " " + quotedInput(digits) + " is far too large");
         }
         long long value = 0;
-        for (const char* p = start; p != pos_; ++p) value = value * 10 + (*p - '0');
-        if (pos_ == start || (pos_ != end_ && !isPpmSpace(*pos_))) {
-            const char* stop = pos_;
-            while (stop != end_ && !isPpmSpace(*stop)) ++stop;
-            fail(line_ + 1, std::string("expected the image ") + what +
-                                " (a positive integer), got " +
-                                quotedInput(std::string_view(start, stop - start)));
+        for (const char c : digits) value = value * 10 + (c - '0');
+        if (digits.empty() || (!in_.atEnd() && !isPpmSpace(*in_.pos))) {
+            std::string token = digits;
+            while (!in_.atEnd() && !isPpmSpace(*in_.pos)) token.push_back(*in_.pos++);
+            fail(line_ + 1, std::string("expected the image ") + what + " (a positive integer), got " +
+                                quotedInput(token));
         }
         return value;
     }
@@ -320,13 +409,17 @@ private:
                                    (bytesPerSample == 1 ? " byte" : " bytes");
         // Netpbm puts exactly one whitespace byte after maxval. A CRLF file has two there; which
         // one it is follows from the size, as the pixel data must end the file.
-        if (pos_ == end_)
+        if (in_.atEnd())
             failFile("pixel data missing: expected " + std::to_string(expected) + " bytes (" +
                      layout + ")");
-        const std::size_t afterOne = static_cast<std::size_t>(end_ - pos_) - 1;
-        const char* pixels = pos_ + 1;
-        if (*pos_ == '\r' && afterOne >= 1 && pos_[1] == '\n' && afterOne - 1 == expected) ++pixels;
-        const auto present = static_cast<std::size_t>(end_ - pixels);
+        in_.ensure(2);
+        const std::size_t afterOne = in_.remaining() - 1;
+        std::size_t skip = 1;
+        if (*in_.pos == '\r' && afterOne >= 1 && in_.pos[1] == '\n' && afterOne - 1 == expected) ++skip;
+        std::size_t present = in_.remaining() - skip;
+        // All of the pixel data at hand (a file that shrank while we read it gives less).
+        if (present == expected && !in_.ensure(skip + expected))
+            present = static_cast<std::size_t>(in_.end - in_.pos) - skip;
         if (present < expected) {
             failFile("pixel data is short: expected " + std::to_string(expected) + " bytes (" +
                      layout + "), found " + std::to_string(present));
@@ -337,7 +430,7 @@ private:
         }
 
         image = Image(static_cast<int>(width), static_cast<int>(height), static_cast<int>(maxval));
-        const auto* bytes = reinterpret_cast<const unsigned char*>(pixels);
+        const auto* bytes = reinterpret_cast<const unsigned char*>(in_.pos + skip);
         std::uint16_t largest = 0;
         if (bytesPerSample == 1) {
             for (std::size_t k = 0; k < samples; ++k) {
@@ -376,9 +469,7 @@ private:
         }
     }
 
-    const char* begin_;
-    const char* pos_;
-    const char* end_;
+    InputWindow& in_;
     const std::string& name_;
     long long line_ = 0;  // lines read so far
     long long firstPointLine_ = 0;
@@ -395,10 +486,13 @@ struct FileDescriptor {
 }  // namespace
 
 Scene parseDataSet(const char* data, std::size_t size, const std::string& name) {
-    return DataSetParser(data, size, name).parse();
+    InputWindow input(data, size);
+    return DataSetParser(input, name).parse();
 }
 
-Scene readDataSet(const std::filesystem::path& path) {
+namespace detail {
+
+Scene readDataSet(const std::filesystem::path& path, std::size_t chunk_bytes) {
     const std::string name = path.string();
     requireRegularFile(path, "a data set file");
     // Non-blocking, and checked again once open, should the path have become something else since
@@ -408,18 +502,12 @@ Scene readDataSet(const std::filesystem::path& path) {
     struct stat info {};
     if (::fstat(file.fd, &info) != 0) throw InputError(name + ": cannot read: " + std::strerror(errno));
     if (!S_ISREG(info.st_mode)) throw InputError(name + ": is no longer a regular file");
-
-    const auto size = static_cast<std::size_t>(info.st_size);
-    auto buffer = std::make_unique_for_overwrite<char[]>(size > 0 ? size : 1);
-    std::size_t done = 0;
-    while (done < size) {
-        const ssize_t got = ::read(file.fd, buffer.get() + done, size - done);
-        if (got < 0 && errno == EINTR) continue;
-        if (got < 0) throw InputError(name + ": cannot read: " + std::strerror(errno));
-        if (got == 0) break;  // the file shrank while we read it: parse what is there
-        done += static_cast<std::size_t>(got);
-    }
-    return parseDataSet(buffer.get(), done, name);
+    InputWindow input(file.fd, static_cast<std::size_t>(info.st_size), chunk_bytes, name);
+    return DataSetParser(input, name).parse();
 }
+
+}  // namespace detail
+
+Scene readDataSet(const std::filesystem::path& path) { return detail::readDataSet(path, kReadChunkBytes); }
 
 }  // namespace landsite

@@ -409,6 +409,49 @@ INSTANTIATE_TEST_SUITE_P(BadInputs, ParseDataSetRejects, testing::ValuesIn(kBadI
                              return info.param.label;
                          });
 
+// readDataSet reads a file through one reused buffer, sliding it along; a line, a header number
+// or the pixel data may then straddle two reads. Read through buffers from one byte up, every
+// file must give what parsing it whole in memory gives: the same scene to the bit, or the same
+// message. The files: every bad input above, and every prefix of three good data sets (8-bit,
+// 16-bit, CRLF), which stop inside each line, number and pixel in turn.
+TEST(ReadDataSet, ThroughAnyBufferSizeGivesWhatParsingInMemoryGives) {
+    TempFolder folder;
+    const std::filesystem::path path = folder / "chunks.ppm";
+    std::vector<std::string> files;
+    for (const BadInput& input : kBadInputs) files.push_back(input.bytes);
+    std::string crlf;
+    for (const char c : formatDataSet(randomScene(7, 3, 2, 255, 4))) {
+        if (c == '\n' && crlf.size() < 120) crlf += '\r';  // the header's lines, not the pixels
+        crlf += c;
+    }
+    for (const std::string& good : {formatDataSet(randomScene(5, 3, 2, 255, 5)),
+                                    formatDataSet(randomScene(6, 2, 2, 65535, 3)), crlf})
+        for (std::size_t size = 0; size <= good.size(); ++size) files.push_back(good.substr(0, size));
+    int scenes = 0, errors = 0;
+    for (const std::string& bytes : files) {
+        writeFile(path, bytes);
+        std::string expected_error;
+        Scene expected;
+        try {
+            expected = parseDataSet(bytes.data(), bytes.size(), path.string());
+        } catch (const InputError& e) {
+            expected_error = e.what();
+        }
+        (expected_error.empty() ? scenes : errors) += 1;
+        for (const std::size_t chunk : {1, 2, 3, 5, 16, 64, 1 << 20}) {
+            try {
+                const Scene got = detail::readDataSet(path, chunk);
+                ASSERT_EQ(expected_error, "") << "chunk " << chunk << ", " << bytes.size() << " bytes";
+                expectSameScene(expected, got);
+            } catch (const InputError& e) {
+                ASSERT_EQ(e.what(), expected_error) << "chunk " << chunk << ", " << bytes.size() << " bytes";
+            }
+        }
+    }
+    EXPECT_EQ(scenes, 3) << "each good data set parses only whole";
+    EXPECT_GT(errors, 300);
+}
+
 TEST(ParseDataSet, AcceptsAnEmptyCloud) {
     const Scene scene = parse(dataSet("", 0));
     EXPECT_TRUE(scene.points.empty());

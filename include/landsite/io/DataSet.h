@@ -11,6 +11,7 @@
 //
 // The reader also takes the spelling of Cloud::Open's comment ("# time = ", "# point count = ",
 // "# x y z ..."), CRLF line ends and maxval up to 65535. docs/dataset-format.md has the details.
+#include <cstddef>
 #include <filesystem>
 #include <string>
 
@@ -24,6 +25,12 @@ Scene readDataSet(const std::filesystem::path& path);
 
 // Parses a data set held in memory; `name` is used in error messages.
 Scene parseDataSet(const char* data, std::size_t size, const std::string& name);
+
+namespace detail {
+// readDataSet through a buffer of `chunk_bytes` (1 MiB in readDataSet): tests read with small ones
+// to meet every way a line or the pixel data can straddle two reads.
+Scene readDataSet(const std::filesystem::path& path, std::size_t chunk_bytes);
+}  // namespace detail
 
 // The bytes Cloud::Save writes for a scene.
 std::string formatDataSet(const Scene& scene);
