@@ -114,6 +114,9 @@ public:
         }
         ::close(log);
         if (pid_ > 0) setpgid(pid_, pid_);  // also here, so that a kill cannot come before the child's own
+        // A viewer that hangs is killed with its Xvfb, and the test with it, saying where its log is.
+        watchdog_.emplace("the viewer on the emulated camera hung (log: " + (folder / "log.txt").string() + ")",
+                          std::chrono::seconds(120), pid_);
     }
     ~Viewer() {
         if (running()) {
@@ -210,6 +213,7 @@ private:
     pid_t pid_ = -1;
     std::optional<int> status_;
     std::string x_, window_;
+    std::optional<Watchdog> watchdog_;  // watches until the viewer is gone, the destructor's kill included
 };
 
 
@@ -247,8 +251,6 @@ TEST(UvcCameraViewer, CTakesAFrameAndLTogglesLiveFrames) {
     EmulatedUvcCamera camera(usb.testbed(), stereoCamera(5), stereoPair);
     test::TempFolder folder;
     Viewer viewer(folder.path(), "usb:1d6b:0102");
-    const Watchdog watchdog("the viewer on the emulated camera hung (log: " + (folder / "log.txt").string() + ")",
-                            std::chrono::seconds(120), viewer.group());
     std::string why;
     ASSERT_TRUE(viewer.waitForWindow(why)) << why;
 
@@ -305,8 +307,6 @@ void unplugWhileLiveThenReplug(int replug_address) {
     // test unplugs one for good (the same address) while the viewer holds its dead handle.
     std::optional<EmulatedUvcCamera> replugged;
     Viewer viewer(folder.path(), "usb:1d6b:0102");
-    const Watchdog watchdog("the viewer on the emulated camera hung (log: " + (folder / "log.txt").string() + ")",
-                            std::chrono::seconds(120), viewer.group());
     std::string why;
     ASSERT_TRUE(viewer.waitForWindow(why)) << why;
 

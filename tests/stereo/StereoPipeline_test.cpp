@@ -14,21 +14,9 @@
 namespace landsite {
 namespace {
 
-struct Middlebury {
-    cv::Mat left, right, truth, mask;
-    StereoCalibration calibration;
-};
+using test::MiddleburyScene;
 
-Middlebury loadMiddlebury(const std::string& scene) {
-    const auto dir = test::middlebury(scene);
-    Middlebury m;
-    m.left = readImageFile(dir / "im0.png");
-    m.right = readImageFile(dir / "im1.png");
-    m.truth = readPfm(dir / "disp0GT.pfm");
-    m.mask = readGreyImageFile(dir / "mask0nocc.png");
-    m.calibration = readStereoCalibration(dir / "calib.txt");
-    return m;
-}
+MiddleburyScene loadMiddlebury(const std::string& scene) { return test::loadMiddlebury(test::middlebury(scene)); }
 
 // Bounds measured with the default matcher (docs/accuracy.md, "Stereo against Middlebury ground
 // truth": Adirondack bad-2 10.9%, bad-1 13.7%, within-5% 90.2%; Motorcycle 7.8%, 9.9%, 92.8%) with
@@ -45,7 +33,7 @@ class MiddleburyBounds : public ::testing::TestWithParam<Bound> {};
 TEST_P(MiddleburyBounds, LeftReferenceAgainstGroundTruth) {
     const Bound b = GetParam();
     LANDSITE_REQUIRE_DATA(test::middlebury(b.scene));
-    const Middlebury m = loadMiddlebury(b.scene);
+    const MiddleburyScene m = loadMiddlebury(b.scene);
     StereoOptions options;
     options.reference = ReferenceView::Left;  // disp0GT is the left view's
     const StereoPipeline pipeline(m.calibration, options);
@@ -71,7 +59,7 @@ INSTANTIATE_TEST_SUITE_P(Scenes, MiddleburyBounds,
 
 TEST(StereoPipeline, RightReferenceIndexesTheRightImage) {
     LANDSITE_REQUIRE_DATA(test::middlebury("Adirondack"));
-    const Middlebury m = loadMiddlebury("Adirondack");
+    const MiddleburyScene m = loadMiddlebury("Adirondack");
     const StereoPipeline pipeline(m.calibration, StereoOptions{});  // right reference by default
     const StereoResult r = pipeline.process(m.left, m.right, 0);
     // The truth seen from the right: left pixel (i, j) with disparity t is right pixel (i, j - t).
@@ -101,7 +89,7 @@ TEST(StereoPipeline, RightReferenceIndexesTheRightImage) {
 
 TEST(StereoPipeline, DepthLimitIsApplied) {
     LANDSITE_REQUIRE_DATA(test::middlebury("Piano"));
-    const Middlebury m = loadMiddlebury("Piano");
+    const MiddleburyScene m = loadMiddlebury("Piano");
     StereoOptions options;
     options.max_depth = 2.5;
     options.matcher.kind = MatcherKind::Bm;

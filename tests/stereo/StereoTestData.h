@@ -8,11 +8,32 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "landsite/stereo/ImageFile.h"
+#include "landsite/stereo/Pfm.h"
+#include "landsite/stereo/StereoCalibration.h"
+
 namespace landsite::test {
 
 inline std::filesystem::path sharedData() { return std::filesystem::path(LANDSITE_SOURCE_DIR) / ".." / "shared" / "data"; }
 
 inline std::filesystem::path middlebury(const std::string& scene) { return sharedData() / "middlebury" / scene; }
+
+// A Middlebury scene as its folder holds it: the two views, the left view's true disparity, the
+// mask of its pixels the right view also sees, and the calibration.
+struct MiddleburyScene {
+    cv::Mat left, right, truth, mask;  // BGR, BGR, CV_32F, 8-bit (255 seen by both, 128 occluded, 0 unknown)
+    StereoCalibration calibration;
+};
+
+inline MiddleburyScene loadMiddlebury(const std::filesystem::path& dir) {
+    MiddleburyScene m;
+    m.left = readImageFile(dir / "im0.png");
+    m.right = readImageFile(dir / "im1.png");
+    m.truth = readPfm(dir / "disp0GT.pfm");
+    m.mask = readGreyImageFile(dir / "mask0nocc.png");
+    m.calibration = readStereoCalibration(dir / "calib.txt");
+    return m;
+}
 
 // Skips the test (saying why) when the shared data is not on this machine.
 #define LANDSITE_REQUIRE_DATA(path)                                                        \

@@ -17,17 +17,14 @@
 
 #include <opencv2/core.hpp>
 
-#include "landsite/stereo/ImageFile.h"
-#include "landsite/stereo/Pfm.h"
-#include "landsite/stereo/StereoCalibration.h"
+#include "StereoTestData.h"
 
 namespace landsite::test {
 
-struct WallScene {
-    cv::Mat left, right, truth, mask;  // BGR, BGR, CV_32F (the left view's), 8-bit (255 / 128 / 0)
-    cv::Mat wall;                      // 8-bit, 255 on the left view's wall pixels
-    float wall_disparity = 0;          // where the wall meets the other half
-    StereoCalibration calibration;
+// The scene with its wall: the views, truth and mask are the wall's.
+struct WallScene : MiddleburyScene {
+    cv::Mat wall;              // 8-bit, 255 on the left view's wall pixels
+    float wall_disparity = 0;  // where the wall meets the other half
 };
 
 enum class WallSide { LeftHalf, RightHalf };
@@ -46,11 +43,7 @@ struct WallLook {
 
 inline WallScene plainWallScene(const std::filesystem::path& dir, WallSide side, const WallLook& look = {}) {
     WallScene s;
-    s.left = readImageFile(dir / "im0.png");
-    s.right = readImageFile(dir / "im1.png");
-    s.truth = readPfm(dir / "disp0GT.pfm");
-    s.mask = readGreyImageFile(dir / "mask0nocc.png");
-    s.calibration = readStereoCalibration(dir / "calib.txt");
+    static_cast<MiddleburyScene&>(s) = loadMiddlebury(dir);
     const int rows = s.left.rows, cols = s.left.cols, half = cols / 2;
     s.wall = cv::Mat(s.left.size(), CV_8U, cv::Scalar(0));
     if (side == WallSide::LeftHalf) s.wall.colRange(0, half).setTo(255);
