@@ -37,21 +37,27 @@ struct ColumnSums {
 };
 
 // A cell is in view when its four corners, at its mean height (the ground plane's where unknown),
-// project inside the image (pixel centres 0 .. size - 1).
+// project inside the image (pixel centres 0 .. size - 1). GroundFrame::fromGround and
+// PinholeModel::project, in their arithmetic order, on locals: every cell of the map comes here.
 void markInView(ElevationMap& map, const GroundFrame& frame, const PinholeModel& camera, int width, int height) {
     const double half = 0.5 * map.resolution_m;
+    const Eigen::Vector3d o = frame.origin, au = frame.axis_u, av = frame.axis_v, up = frame.up;
+    const double fx = camera.fx, fy = camera.fy, cx = camera.cx, cy = camera.cy;
+    const double max_i = height - 0.5, max_j = width - 0.5;
+    auto seen = [&](double gu, double gv, double h) {
+        double p[3];
+        for (int i = 0; i < 3; ++i) p[i] = ((o[i] + gu * au[i]) + gv * av[i]) + h * up[i];
+        if (!(p[2] > 0)) return false;
+        const double pi = fy * p[1] / p[2] + cy, pj = fx * p[0] / p[2] + cx;
+        return pi >= -0.5 && pj >= -0.5 && pi <= max_i && pj <= max_j;
+    };
     for (int y = 0; y < map.height; ++y)
         for (int x = 0; x < map.width; ++x) {
             const std::size_t k = map.index(x, y);
             const double h = map.known(k) ? map.mean_m[k] : 0.0;
             const Eigen::Vector2d c = map.centre(x, y);
-            bool inside = true;
-            for (const Eigen::Vector2d& d : {Eigen::Vector2d(-half, -half), Eigen::Vector2d(half, -half),
-                                             Eigen::Vector2d(half, half), Eigen::Vector2d(-half, half)}) {
-                const auto pixel = camera.project(frame.fromGround(c + d, h));
-                inside = inside && pixel && pixel->x() >= -0.5 && pixel->y() >= -0.5 && pixel->x() <= height - 0.5 &&
-                         pixel->y() <= width - 0.5;
-            }
+            const bool inside = seen(c.x() - half, c.y() - half, h) && seen(c.x() + half, c.y() - half, h) &&
+                                seen(c.x() + half, c.y() + half, h) && seen(c.x() - half, c.y() + half, h);
             map.in_view[k] = inside ? 1 : 0;
         }
 }
@@ -198,18 +204,38 @@ void accumulateColumns(const Scene& scene, const GroundFrame& frame, const Depth
     const double noise_scale = noise.disparity_sigma_px / noise.focal_baseline_pxm;
     const double inv_scale2 = 1.0 / (noise_scale * noise_scale);
     std::size_t used = 0;
-    map.point_cell.assign(n, -1);
+    map.point_cell.resize(n);
+    // The frame in locals: the stores to the sums could alias its doubles, and the compiler would
+    // load it again for every point. The arithmetic is GroundFrame's and rasterIndexAt's, in their
+    // order, so every point lands where they put it.
+    const double ox = frame.origin.x(), oy = frame.origin.y(), oz = frame.origin.z();
+    const double aux = frame.axis_u.x(), auy = frame.axis_u.y(), auz = frame.axis_u.z();
+    const double avx = frame.axis_v.x(), avy = frame.axis_v.y(), avz = frame.axis_v.z();
+    const double upx = frame.up.x(), upy = frame.up.y(), upz = frame.up.z(), offset = frame.offset;
+    const double u0 = origin.x(), v0 = origin.y(), max_height = options.max_height_m;
+    const double width = map.width, height_cells = map.height;
+    const std::ptrdiff_t row_cells = map.width;
+    std::int32_t* point_cell = map.point_cell.data();
+    ColumnSums* columns = sums.data();
     for (std::size_t index = 0; index < n; ++index) {
         const Point& p = scene.points[index];
-        if (!usable(p)) continue;
-        const Eigen::Vector3d x(p.x, p.y, p.z);
-        const std::ptrdiff_t k = rasterIndexAt(origin, inv_res, map.width, map.height, frame.toGround(x));
-        map.point_cell[index] = static_cast<std::int32_t>(k);
-        const double height = frame.heightOf(x);
-        if (k < 0 || !(height <= options.max_height_m)) continue;
-        ColumnSums& s = sums[static_cast<std::size_t>(k)];
+        if (!usable(p)) {
+            point_cell[index] = -1;
+            continue;
+        }
+        const double px = p.x, py = p.y, pz = p.z;
+        const double dx = px - ox, dy = py - oy, dz = pz - oz;
+        const double gu = (aux * dx + auy * dy) + auz * dz, gv = (avx * dx + avy * dy) + avz * dz;
+        const double cu = (gu - u0) * inv_res + 0.5, cv = (gv - v0) * inv_res + 0.5;
+        std::ptrdiff_t k = -1;
+        if (cu >= 0 && cv >= 0 && cu < width && cv < height_cells)
+            k = static_cast<std::ptrdiff_t>(static_cast<int>(cv)) * row_cells + static_cast<int>(cu);
+        point_cell[index] = static_cast<std::int32_t>(k);
+        const double height = ((upx * px + upy * py) + upz * pz) - offset;
+        if (k < 0 || !(height <= max_height)) continue;
+        ColumnSums& s = columns[k];
         // w = 1 / sigma_z^2 with sigma_z = z^2 sigma_d / (f B).
-        const double z2 = static_cast<double>(p.z) * p.z;
+        const double z2 = pz * pz;
         const double weight = inv_scale2 / (z2 * z2);
         const float hf = static_cast<float>(height);
         s.lo = std::min(s.lo, hf);

@@ -53,6 +53,24 @@ Moments windowSum(const std::vector<Moments>& table, int w, int x0, int y0, int 
     return s;
 }
 
+// Summed-area table of 0/1 flags, (width + 1) x (height + 1), and the count over a window.
+void summedCounts(const std::vector<std::uint8_t>& flags, int w, int h, std::vector<std::uint32_t>& table) {
+    table.assign(static_cast<std::size_t>(w + 1) * (h + 1), 0);
+    for (int y = 0; y < h; ++y) {
+        std::uint32_t row = 0;
+        for (int x = 0; x < w; ++x) {
+            row += flags[static_cast<std::size_t>(y) * w + x];
+            table[static_cast<std::size_t>(y + 1) * (w + 1) + (x + 1)] =
+                table[static_cast<std::size_t>(y) * (w + 1) + (x + 1)] + row;
+        }
+    }
+}
+
+std::uint32_t windowCount(const std::vector<std::uint32_t>& table, int w, int x0, int y0, int x1, int y1) {
+    auto at = [&](int x, int y) { return table[static_cast<std::size_t>(y) * (w + 1) + x]; };
+    return at(x1 + 1, y1 + 1) - at(x0, y1 + 1) - at(x1 + 1, y0) + at(x0, y0);
+}
+
 struct WindowPlane {
     bool ok = false;
     double height = 0, height_var = 0;  // at the centre
@@ -67,23 +85,25 @@ WindowPlane fitWindow(const Moments& s, double cx, double cy, double min_cells) 
     WindowPlane p;
     const double n = s[0];
     if (n < std::max(min_cells, 6.0)) return p;
-    const double mx = s[1] / n, my = s[2] / n, mh = s[6] / n;
-    const double cxx = s[3] / n - mx * mx, cxy = s[4] / n - mx * my, cyy = s[5] / n - my * my;
-    const double cxh = s[7] / n - mx * mh, cyh = s[8] / n - my * mh, chh = s[9] / n - mh * mh;
+    // Every plane of every pass comes through here: one division for n and one for det.
+    const double inv_n = 1.0 / n;
+    const double mx = s[1] * inv_n, my = s[2] * inv_n, mh = s[6] * inv_n;
+    const double cxx = s[3] * inv_n - mx * mx, cxy = s[4] * inv_n - mx * my, cyy = s[5] * inv_n - my * my;
+    const double cxh = s[7] * inv_n - mx * mh, cyh = s[8] * inv_n - my * mh, chh = s[9] * inv_n - mh * mh;
     const double det = cxx * cyy - cxy * cxy;
     if (!(det > 1e-9)) return p;
-    p.gx = (cyy * cxh - cxy * cyh) / det;
-    p.gy = (cxx * cyh - cxy * cxh) / det;
+    const double inv_det = 1.0 / det;
+    p.gx = (cyy * cxh - cxy * cyh) * inv_det;
+    p.gy = (cxx * cyh - cxy * cxh) * inv_det;
     const double rss = std::max(0.0, n * (chh - p.gx * cxh - p.gy * cyh));
     const double s2 = rss / std::max(1.0, n - 3);
-    p.rms = std::sqrt(rss / n);
+    p.rms = std::sqrt(rss * inv_n);
     // cov(g) = s^2 (n C)^-1.
-    Eigen::Matrix2d inv;
-    inv << cyy, -cxy, -cxy, cxx;
-    p.gradient_cov = (s2 / (n * det)) * inv;
-    const Eigen::Vector2d d(cx - mx, cy - my);
-    p.height = mh + p.gx * d.x() + p.gy * d.y();
-    p.height_var = s2 / n + d.dot(p.gradient_cov * d);
+    const double scale = s2 * inv_n * inv_det;
+    p.gradient_cov << scale * cyy, -scale * cxy, -scale * cxy, scale * cxx;
+    const double dx = cx - mx, dy = cy - my;
+    p.height = mh + p.gx * dx + p.gy * dy;
+    p.height_var = s2 * inv_n + scale * (cyy * dx * dx - 2 * cxy * dx * dy + cxx * dy * dy);
     p.ok = true;
     return p;
 }
@@ -203,21 +223,28 @@ std::vector<WindowPlane> robustPlanes(const ElevationMap& map, int k, double min
     for (double limit = obstacle; limit > uneven; limit *= 0.5) limits.push_back(limit);
     limits.push_back(uneven);
     limits.push_back(uneven);  // once more at the last limit: the plane has moved since
-    // A pass that changes no cell's side leaves the next fit as it is: it is not made again.
-    bool refit = true;
-    for (std::size_t pass = 0;; ++pass) {
-        if (refit) {
-            summedMoments(map, inlier, table);
-            for (int y = 0; y < h; ++y)
-                for (int x = 0; x < w; ++x) {
-                    const int x0 = std::max(0, x - k), x1 = std::min(w - 1, x + k);
-                    const int y0 = std::max(0, y - k), y1 = std::min(h - 1, y + k);
-                    planes[map.index(x, y)] = fitWindow(windowSum(table, w, x0, y0, x1, y1), x, y, min_cells);
-                }
-        }
-        if (pass == limits.size()) break;
-        refit = false;
+    // Only the planes whose square holds a cell that changed side are fitted again: the others'
+    // sums are those of the last fit (a few hundred cells change in the first pass, a handful
+    // later, out of thousands). `changed` counts, in a summed-area table, the cells that did.
+    std::vector<std::uint8_t> flipped(n, 0);
+    std::vector<std::uint32_t> changed;
+    auto fitAll = [&](bool only_changed) {
+        summedMoments(map, inlier, table);
+        if (only_changed) summedCounts(flipped, w, h, changed);
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                const int x0 = std::max(0, x - k), x1 = std::min(w - 1, x + k);
+                const int y0 = std::max(0, y - k), y1 = std::min(h - 1, y + k);
+                if (only_changed && windowCount(changed, w, x0, y0, x1, y1) == 0) continue;
+                planes[map.index(x, y)] = fitWindow(windowSum(table, w, x0, y0, x1, y1), x, y, min_cells);
+            }
+    };
+    fitAll(false);
+    for (std::size_t pass = 0; pass < limits.size(); ++pass) {
+        // A pass that changes no cell's side leaves every plane as it is.
+        bool any = false;
         for (std::size_t c = 0; c < n; ++c) {
+            flipped[c] = 0;
             if (!map.known(c)) continue;
             std::uint8_t side = 1;
             if (planes[c].ok) {
@@ -226,9 +253,11 @@ std::vector<WindowPlane> robustPlanes(const ElevationMap& map, int k, double min
                     std::sqrt(double(map.mean_sigma_m[c]) * map.mean_sigma_m[c] + planes[c].height_var);
                 side = std::abs(e) <= std::max(limits[pass], 3.0 * sigma) ? 1 : 0;
             }
-            refit = refit || side != inlier[c];
+            flipped[c] = side != inlier[c];
+            any = any || flipped[c];
             inlier[c] = side;
         }
+        if (any) fitAll(true);
     }
     return planes;
 }
@@ -279,6 +308,18 @@ double noiseScaleOf(const ElevationMap& map, const std::vector<std::uint8_t>& in
 std::vector<double> judgeMapCells(const ElevationMap& map, const AnalysisOptions& options, FootprintMap& out) {
     const double obstacle = options.max_obstacle_m, uneven = 0.5 * options.max_step_m;
     std::vector<double> log_clear(map.size(), kLogImpossible);
+    // The top test's quantile depends on the column's count alone: computed once per count (up to
+    // a count no column of a camera's cloud nears; beyond it, every time).
+    constexpr std::uint32_t kQuantilesKept = 4096;
+    std::vector<double> top_quantile;
+    auto topQuantile = [&](std::uint32_t count) {
+        const std::uint32_t n = std::max<std::uint32_t>(1, count);
+        if (n >= kQuantilesKept) return secondHighestQuantile(n, kColumnFalseAlarm);
+        if (n >= top_quantile.size()) top_quantile.resize(n + 1, std::numeric_limits<double>::quiet_NaN());
+        double& q = top_quantile[n];
+        if (std::isnan(q)) q = secondHighestQuantile(n, kColumnFalseAlarm);
+        return q;
+    };
     for (std::size_t at = 0; at < map.size(); ++at) {
         std::uint8_t reasons = 0;
         if (!out.has_plane[at]) reasons |= kMapNoPlane;
@@ -294,8 +335,7 @@ std::vector<double> judgeMapCells(const ElevationMap& map, const AnalysisOptions
         // never decides (the second highest is judged), and noise passes the test with
         // probability at most kColumnFalseAlarm.
         const double top = map.second_m[at] - base;
-        const double top_noise =
-            map.point_sigma_m[at] * secondHighestQuantile(std::max<std::uint32_t>(1, map.count[at]), kColumnFalseAlarm);
+        const double top_noise = map.point_sigma_m[at] * topQuantile(map.count[at]);
         // A surface rising across the cell (a barrel's flank) spreads its heights beyond the
         // noise: uniform over the cell, its highest part stands sqrt(3) of that excess spread
         // above the mean, which must stay under the limit too. Only an excess beyond twice the

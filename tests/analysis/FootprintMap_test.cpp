@@ -2,8 +2,12 @@
 // deviations and their noise, obstructions and the margin, p_safe, and the sites' own check.
 #include "landsite/analysis/FootprintMap.h"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <vector>
+
+#include <Eigen/Dense>
 
 #include <gtest/gtest.h>
 
@@ -163,6 +167,91 @@ TEST(FootprintMap, PSafeFallsAsTheNoiseGrows) {
     EXPECT_LT(noisy, quiet);
     EXPECT_LT(noisier, noisy);
     EXPECT_LT(noisier, 0.9f);
+}
+
+// The robust fit refits only the planes whose square holds a cell that changed side; this fits
+// every square on every pass, directly (least squares on the square's kept cells, no summed-area
+// tables), and must give the same planes. The map has what makes cells change side at each limit:
+// a box over max_obstacle, a bump between max_step / 2 and max_step, a slight tilt and noise.
+TEST(FootprintMap, TheRobustPlanesAreThoseOfRefittingEverySquareOnEveryPass) {
+    std::mt19937 rng(11);
+    auto ground = [](double u, double v) {
+        double h = 0.02 * u - 0.01 * v;
+        if (std::abs(u - 0.6) < 0.2 && std::abs(v - 0.3) < 0.15) h += 0.2;
+        if (std::hypot(u + 0.8, v + 0.5) < 0.12) h += 0.04;
+        return h;
+    };
+    const ElevationMap m = makeMap(80, 70, 0.05, ground, 0.02, 30, &rng);
+    const AnalysisOptions o = vehicle();
+    const FootprintMap f = evaluateFootprints(m, o);
+    const int k = f.window, w = m.width, h = m.height;
+    ASSERT_EQ(k, 10);
+    const double min_cells = 0.25 * (2 * k + 1) * (2 * k + 1);
+
+    struct Plane {
+        bool ok = false;
+        double height = 0, var = 0, gx = 0, gy = 0;
+    };
+    auto fit = [&](const std::vector<std::uint8_t>& use, int cx, int cy) {
+        Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
+        Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+        std::vector<Eigen::Vector4d> rows;  // 1, dx, dy, h
+        for (int y = std::max(0, cy - k); y <= std::min(h - 1, cy + k); ++y)
+            for (int x = std::max(0, cx - k); x <= std::min(w - 1, cx + k); ++x)
+                if (use[m.index(x, y)]) rows.emplace_back(1.0, x - cx, y - cy, m.mean_m[m.index(x, y)]);
+        Plane p;
+        const double n = static_cast<double>(rows.size());
+        if (n < std::max(min_cells, 6.0)) return p;
+        for (const Eigen::Vector4d& r : rows) {
+            normal += r.head<3>() * r.head<3>().transpose();
+            rhs += r.head<3>() * r[3];
+        }
+        const Eigen::Vector3d beta = normal.ldlt().solve(rhs);
+        double rss = 0;
+        for (const Eigen::Vector4d& r : rows) rss += std::pow(r[3] - r.head<3>().dot(beta), 2);
+        const double s2 = rss / std::max(1.0, n - 3);
+        p.ok = true;
+        p.height = beta[0];
+        p.gx = beta[1];
+        p.gy = beta[2];
+        p.var = s2 * normal.inverse()(0, 0);
+        return p;
+    };
+    std::vector<std::uint8_t> inlier(m.size());
+    for (std::size_t c = 0; c < m.size(); ++c) inlier[c] = m.known(c) ? 1 : 0;
+    std::vector<Plane> planes(m.size());
+    auto fitEvery = [&] {
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) planes[m.index(x, y)] = fit(inlier, x, y);
+    };
+    fitEvery();
+    int flips = 0;
+    for (const double limit : {o.max_obstacle_m, 0.5 * o.max_obstacle_m, 0.5 * o.max_step_m, 0.5 * o.max_step_m}) {
+        for (std::size_t c = 0; c < m.size(); ++c) {
+            if (!m.known(c)) continue;
+            std::uint8_t side = 1;  // a cell without a plane is kept
+            if (planes[c].ok) {
+                const double e = m.mean_m[c] - planes[c].height;
+                const double sigma = std::sqrt(double(m.mean_sigma_m[c]) * m.mean_sigma_m[c] + planes[c].var);
+                side = std::abs(e) <= std::max(limit, 3.0 * sigma) ? 1 : 0;
+            }
+            flips += side != inlier[c];
+            inlier[c] = side;
+        }
+        fitEvery();
+    }
+    EXPECT_GT(flips, 50);  // the passes did move cells: the box's and the bump's
+    int compared = 0;
+    for (std::size_t c = 0; c < m.size(); ++c) {
+        ASSERT_EQ(f.has_plane[c] != 0, planes[c].ok) << c;
+        if (!planes[c].ok) continue;
+        ++compared;
+        EXPECT_NEAR(f.plane_height_m[c], planes[c].height, 1e-5) << c;
+        EXPECT_NEAR(f.plane_sigma_m[c], std::sqrt(planes[c].var), 1e-5) << c;
+        EXPECT_NEAR(f.gradient_u[c], planes[c].gx / m.resolution_m, 1e-4) << c;
+        EXPECT_NEAR(f.gradient_v[c], planes[c].gy / m.resolution_m, 1e-4) << c;
+    }
+    EXPECT_EQ(compared, static_cast<int>(m.size()));
 }
 
 }  // namespace

@@ -16,6 +16,8 @@
 #include <benchmark/benchmark.h>
 
 #include "landsite/analysis/GridAnalysis.h"
+#include "landsite/analysis/ElevationMap.h"
+#include "landsite/analysis/FootprintMap.h"
 #include "landsite/analysis/GridBinning.h"
 #include "landsite/core/Units.h"
 
@@ -157,6 +159,53 @@ void BM_GridBinning(benchmark::State& state) {
     }
 }
 BENCHMARK(BM_GridBinning)->ArgNames({"points", "grid"})->Args({214971, 30})->Args({214971, 120})->Unit(benchmark::kMillisecond);
+
+// The landing decision's stages alone, on the ground frame, noise and map the whole analysis
+// found: the elevation map's pass over the points, and the footprints over the map's cells.
+struct MapStage {
+    AnalysisOptions options;
+    GridAnalysis analysis;
+    DepthNoise noise;
+    ElevationMapOptions map_options;
+};
+
+const MapStage& mapStageOf(int point_count) {
+    static std::map<int, MapStage> stages;
+    auto it = stages.find(point_count);
+    if (it == stages.end()) {
+        MapStage stage;
+        stage.analysis = analyzeScene(sceneOf(point_count), stage.options);
+        stage.noise = stage.analysis.elevation.noise;
+        stage.map_options.resolution_m = stage.analysis.elevation.resolution_m;
+        stage.map_options.max_height_m = stage.analysis.ground.camera_height_m;
+        it = stages.emplace(point_count, std::move(stage)).first;
+    }
+    return it->second;
+}
+
+void BM_ElevationMap(benchmark::State& state) {
+    const int points = static_cast<int>(state.range(0));
+    const Scene& scene = sceneOf(points);
+    const MapStage& stage = mapStageOf(points);
+    ElevationMap map;
+    for (auto _ : state) {
+        buildElevationMap(scene, stage.analysis.ground, stage.noise, stage.map_options, map, stage.analysis.camera);
+        benchmark::DoNotOptimize(map.mean_m.data());
+    }
+    state.counters["map_cells"] = static_cast<double>(map.size());
+}
+BENCHMARK(BM_ElevationMap)->ArgNames({"points"})->Arg(214971)->Unit(benchmark::kMillisecond);
+
+void BM_Footprints(benchmark::State& state) {
+    const MapStage& stage = mapStageOf(static_cast<int>(state.range(0)));
+    FootprintMap footprints;
+    for (auto _ : state) {
+        evaluateFootprints(stage.analysis.elevation, stage.options, footprints);
+        benchmark::DoNotOptimize(footprints.p_safe.data());
+    }
+    state.counters["map_cells"] = static_cast<double>(footprints.size());
+}
+BENCHMARK(BM_Footprints)->ArgNames({"points"})->Arg(214971)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace landsite

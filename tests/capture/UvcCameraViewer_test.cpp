@@ -150,12 +150,14 @@ public:
         std::getline(lines, display);
         std::getline(lines, xauthority);
         x_ = "DISPLAY=" + display + (xauthority.empty() ? "" : " XAUTHORITY=" + shellQuoted(xauthority)) + " timeout 60 xdotool ";
-        window_ = commandOutput(x_ + "search --sync --name '^landsite' | head -n 1");
+        // Mapped, and focused before the first key: under load a window found by its name alone
+        // may not be mapped yet, and a key sent then is lost (a test waited 30 s for live frames).
+        window_ = commandOutput(x_ + "search --sync --onlyvisible --name '^landsite' | head -n 1");
         if (window_.empty()) {
             why = "the viewer's window never showed: " + log();
             return false;
         }
-        commandOutput(x_ + "windowfocus " + window_);
+        commandOutput(x_ + "windowfocus --sync " + window_);
         return true;
     }
 
