@@ -1,9 +1,11 @@
 #include "landsite/core/MemoryBudget.h"
 
+#include <sys/mman.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <thread>
@@ -63,6 +65,20 @@ void requireMemory(std::size_t bytes, const std::string& what) {
     if (room && bytes > *room)
         throw InputError(what + " needs about " + formatBytes(bytes) + " of memory, but " + formatBytes(*room) +
                          " is available");
+}
+
+void adviseHugePages(void* data, std::size_t bytes) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    constexpr std::uintptr_t kHugePage = std::uintptr_t{2} << 20;
+    const std::uintptr_t begin = reinterpret_cast<std::uintptr_t>(data);
+    const std::uintptr_t first = (begin + kHugePage - 1) & ~(kHugePage - 1);
+    const std::uintptr_t last = (begin + bytes) & ~(kHugePage - 1);
+    // Advice only: where the kernel has no huge pages to give, the memory is as it was.
+    if (data && last > first) madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+#else
+    (void)data;
+    (void)bytes;
+#endif
 }
 
 }  // namespace landsite

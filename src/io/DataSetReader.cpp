@@ -29,6 +29,7 @@
 #endif
 
 #include "landsite/core/Error.h"
+#include "landsite/core/MemoryBudget.h"
 #include "landsite/io/InputFile.h"
 #include "landsite/io/InputText.h"
 #include "landsite/io/DataSet.h"
@@ -272,6 +273,12 @@ private:
     }
 
     void readPoints(std::size_t count, std::vector<Point>& points) {
+        // The points are the largest fresh memory a one-shot command touches (7.7 MB for 214,971).
+        if (points.capacity() < count) {
+            points = std::vector<Point>();
+            points.reserve(count);
+            adviseHugePages(points.data(), count * sizeof(Point));
+        }
         points.resize(count);
         for (std::size_t k = 0; k < count; ++k) {
             if (in_.atEnd() || *in_.pos != '#') {

@@ -19,4 +19,10 @@ std::string formatBytes(std::size_t bytes);
 // is more than allocatableBytes().
 void requireMemory(std::size_t bytes, const std::string& what);
 
+// Asks the kernel to back the 2 MiB-aligned part of [data, data + bytes) with transparent huge
+// pages, before the memory is first touched: on a VM whose page faults are dear, 8 MB of fresh
+// memory first touched in 4 KiB pages took 8 ms, in huge pages 2.7 ms. Linux with THP in
+// "madvise" (or "always") mode; elsewhere, or for less than one aligned huge page, nothing.
+void adviseHugePages(void* data, std::size_t bytes);
+
 }  // namespace landsite
