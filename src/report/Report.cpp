@@ -1,6 +1,8 @@
 #include "landsite/report/Report.h"
 
 #include <algorithm>
+#include <charconv>
+#include <initializer_list>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -302,26 +304,154 @@ json makeReport(const Scene& scene, const GridAnalysis& analysis, const ReportTi
     return report;
 }
 
+namespace {
+
+// The text of cellJson(c).dump(2), each line after the first indented by `pad` more, written
+// straight from the cell: building a JSON tree of every cell and dumping it took 15 ms of the
+// one-shot `analyze --json` for 900 cells. Keys in the tree's (sorted) order, numbers through
+// the library's own shortest round-trip conversion, so the text is the same byte for byte
+// (Report.TheCellsWrittenDirectlyAreTheDumpedCellsByteForByte).
+class CellText {
+public:
+    CellText(std::string& out, const char* pad) : out_(out), pad_(pad) {}
+
+    void write(const CellResult& c) {
+        const bool p = c.has_plane;
+        out_ += '{';
+        p ? vector("centroid", {c.centroid.x(), c.centroid.y(), c.centroid.z()}) : null("centroid");
+        integer("col", c.col);
+        p ? optional("kurtosis", c.kurtosis) : null("kurtosis");
+        p ? number("max_residual_m", c.max_residual_m) : null("max_residual_m");
+        p ? optional("neighbor_deg", c.neighbor_deg) : null("neighbor_deg");
+        p ? vector("normal", {c.normal.x(), c.normal.y(), c.normal.z()}) : null("normal");
+        p ? number("obstacle_height_m", c.obstacle_height_m) : null("obstacle_height_m");
+        p ? boolean("obstruction", c.obstruction) : null("obstruction");
+        integers("pixels", {c.pixels.x0, c.pixels.y0, c.pixels.x1, c.pixels.y1});
+        integer("points", c.points);
+        strings("reasons", reasonNames(c.reasons));
+        p ? number("relief_m", c.relief_m) : null("relief_m");
+        p ? number("rms_m", c.rms_m) : null("rms_m");
+        p ? number("roughness_m", c.roughness_m) : null("roughness_m");
+        integer("row", c.row);
+        p ? vector("size_m", {c.size_m.x(), c.size_m.y()}) : null("size_m");
+        p ? number("slope_deg", c.slope_deg) : null("slope_deg");
+        p ? number("slope_sigma_deg", c.slope_sigma_deg) : null("slope_sigma_deg");
+        p ? number("step_m", c.step_m) : null("step_m");
+        string("verdict", toString(c.verdict));
+        newline(0);
+        out_ += '}';
+        first_ = true;
+    }
+
+private:
+    void newline(int depth) {
+        out_ += '\n';
+        out_ += pad_;
+        out_.append(static_cast<std::size_t>(2 * depth), ' ');
+    }
+    // The comma after the member before, a new line, the key.
+    void key(const char* name) {
+        if (!first_) out_ += ',';
+        first_ = false;
+        newline(1);
+        out_ += '"';
+        out_ += name;
+        out_ += "\": ";
+    }
+    void appendNumber(double v) {
+        if (!std::isfinite(v)) {
+            out_ += "null";
+            return;
+        }
+        char text[64];
+        out_.append(text, nlohmann::detail::to_chars(text, text + sizeof text, v));
+    }
+    void appendInteger(long long v) {
+        char text[24];
+        out_.append(text, std::to_chars(text, text + sizeof text, v).ptr);
+    }
+    // The names of verdicts and reasons are plain ASCII words: nothing to escape.
+    void appendString(const std::string& v) {
+        out_ += '"';
+        out_ += v;
+        out_ += '"';
+    }
+    // An array of `n` values, each written by append(k) on a line of its own; [] when empty.
+    template <class Append>
+    void array(const char* name, std::size_t n, Append append) {
+        key(name);
+        if (n == 0) {
+            out_ += "[]";
+            return;
+        }
+        out_ += '[';
+        for (std::size_t k = 0; k < n; ++k) {
+            if (k) out_ += ',';
+            newline(2);
+            append(k);
+        }
+        newline(1);
+        out_ += ']';
+    }
+    void null(const char* name) {
+        key(name);
+        out_ += "null";
+    }
+    void number(const char* name, double v) {
+        key(name);
+        appendNumber(v);
+    }
+    void optional(const char* name, const std::optional<double>& v) { v ? number(name, *v) : null(name); }
+    void integer(const char* name, long long v) {
+        key(name);
+        appendInteger(v);
+    }
+    void boolean(const char* name, bool v) {
+        key(name);
+        out_ += v ? "true" : "false";
+    }
+    void string(const char* name, const std::string& v) {
+        key(name);
+        appendString(v);
+    }
+    void vector(const char* name, std::initializer_list<double> values) {
+        array(name, values.size(), [&](std::size_t k) { appendNumber(values.begin()[k]); });
+    }
+    void integers(const char* name, std::initializer_list<int> values) {
+        array(name, values.size(), [&](std::size_t k) { appendInteger(values.begin()[k]); });
+    }
+    void strings(const char* name, const std::vector<std::string>& values) {
+        array(name, values.size(), [&](std::size_t k) { appendString(values[k]); });
+    }
+
+    std::string& out_;
+    const char* pad_;
+    bool first_ = true;
+};
+
+}  // namespace
+
 void writeReportJson(std::ostream& out, const Scene& scene, const GridAnalysis& analysis,
                      const ReportTiming& timing, const std::string& scene_path) {
     const std::string rest = formatJson(reportWithoutCells(scene, analysis, timing, scene_path));
     // An object's keys are written in sorted order and "cells" sorts before every other key, so
-    // the cells come first, each dumped on its own and indented to its depth, and the rest
+    // the cells come first, each written on its own and indented to its depth, and the rest
     // follows as formatJson writes it: the text is formatJson(makeReport(...)) byte for byte.
     out << "{\n  \"cells\": [";
+    std::string text;
+    CellText cells(text, "    ");
     bool first = true;
     for (const CellResult& c : analysis.cells) {
-        std::string cell = cellJson(c).dump(2, ' ', false, json::error_handler_t::replace);
-        std::string indented;
-        indented.reserve(cell.size() + cell.size() / 8);
-        for (const char ch : cell) {
-            indented += ch;
-            if (ch == '\n') indented += "    ";
-        }
-        out << (first ? "\n    " : ",\n    ") << indented;
+        text += first ? "\n    " : ",\n    ";
+        cells.write(c);
         first = false;
+        // Out in pieces of about 64 KiB: a 1000 x 1000 grid's cells are gigabytes of text.
+        if (text.size() > (64u << 10)) {
+            out << text;
+            text.clear();
+        }
     }
-    out << (first ? "]," : "\n  ],") << rest.substr(1);  // rest without its "{"
+    out << text << (first ? "]," : "\n  ],") << rest.substr(1);  // rest without its "{"
 }
 
 void writeCellsCsv(std::ostream& out, const GridAnalysis& analysis) {

@@ -160,6 +160,54 @@ TEST(Report, TheStreamedReportIsTheWholeReportByteForByte) {
     EXPECT_EQ(nlohmann::json::parse(none.str())["cells"].size(), 0u);
 }
 
+// The cells are written straight from the analysis, not through a JSON tree: the text must still
+// be what the tree dumps, for every kind of figure the library formats its own way (integral
+// values, negative zero, tiny and huge magnitudes, NaN and infinity, missing optionals), every
+// verdict and every combination of reasons.
+TEST(Report, TheCellsWrittenDirectlyAreTheDumpedCellsByteForByte) {
+    GridAnalysis a = twoByTwo();
+    const double awkward[] = {0.0, -0.0, 1.0, -2.0, 0.1, 1.0 / 3.0, 1e-5, 1.5e-7, 123456789.0, 1e15, 1e16, 2.5e21,
+                              -7.25e-300, 4.9e-324, std::numeric_limits<double>::quiet_NaN(),
+                              std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+    const int n = static_cast<int>(std::size(awkward));
+    a.cells.clear();
+    for (int k = 0; k < 200; ++k) {
+        CellResult c;
+        c.row = k / 20;
+        c.col = k % 20;
+        c.points = k * 37 - 5;
+        c.pixels = {k, -k, 1000000 + k, 7};
+        c.verdict = static_cast<Verdict>(k % 3);
+        c.reasons = static_cast<std::uint32_t>(k * 2654435761u) & 0x3ff;
+        c.has_plane = k % 7 != 3;
+        auto v = [&](int i) { return awkward[(k + i) % n]; };
+        c.normal = {v(0), v(1), v(2)};
+        c.centroid = {v(3), v(4), v(5)};
+        c.slope_deg = v(6);
+        c.slope_sigma_deg = v(7);
+        if (k % 5 != 1) c.neighbor_deg = v(8);
+        if (k % 4 != 2) c.kurtosis = v(9);
+        c.rms_m = v(10);
+        c.max_residual_m = v(11);
+        c.roughness_m = v(12);
+        c.relief_m = v(13);
+        c.step_m = v(14);
+        c.obstacle_height_m = v(15);
+        c.obstruction = k % 2 == 0;
+        c.size_m = {v(16), v(0) * 3};
+        a.cells.push_back(c);
+    }
+    const Scene scene = smallScene();
+    std::ostringstream streamed;
+    writeReportJson(streamed, scene, a, {}, "s.ppm");
+    const std::string whole = formatJson(makeReport(scene, a, {}, "s.ppm"));
+    ASSERT_EQ(streamed.str().size(), whole.size());
+    EXPECT_EQ(streamed.str(), whole);
+    EXPECT_NE(whole.find("-0.0"), std::string::npos);
+    EXPECT_NE(whole.find("1e-05"), std::string::npos);
+    EXPECT_NE(whole.find("\"neighbor_deg\": null"), std::string::npos);
+}
+
 TEST(Report, CsvHasAHeaderAndOneLinePerCell) {
     std::ostringstream written;
     writeCellsCsv(written, twoByTwo());
