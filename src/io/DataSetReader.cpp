@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -22,6 +23,7 @@
 #include <string>
 #include <string_view>
 #include <system_error>
+#include <type_traits>
 #include <vector>
 
 #if LANDSITE_HAVE_FAST_FLOAT
@@ -57,7 +59,56 @@ bool isDigit(char c) { return c >= '0' && c <= '9'; }
 // The header's fields are set apart by blanks alone: a '\r' or '\f' inside a line is no separator.
 std::string_view trimBlanks(std::string_view s) { return trimmed(s, " \t"); }
 
+// The numbers a point line is made of, "-1.4785559" or "82": an optional minus, up to nine
+// digits, and an optional point followed by at most ten of them. The units of its last digit and
+// the power of ten are exact doubles, so their quotient q is the number correctly rounded to
+// double, within half a unit of q's last bit. Float keeps the top 24 of q's 53 bits and rounds
+// by the other 29; unless those are exactly half their range, no number within half a unit of q
+// rounds otherwise, so the float is the one any correct parser gives. Parsing 1.3 million of these
+// in general was a quarter of a one-shot command. Anything else (an exponent, more digits, a
+// leading '+' or '.', a tie) returns false, untouched.
+bool parseShortDecimal(const char* first, const char* last, float& value, const char*& end) {
+    static constexpr double kPowersOfTen[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10};
+    constexpr std::uint64_t kDroppedBits = (std::uint64_t{1} << 29) - 1, kHalfOfThem = std::uint64_t{1} << 28;
+    const char* p = first;
+    const bool negative = p != last && *p == '-';
+    if (negative) ++p;
+    std::uint64_t units = 0;
+    int digits = 0, decimals = 0;
+    for (; p != last && isDigit(*p) && digits <= 9; ++p, ++digits) units = units * 10 + std::uint64_t(*p - '0');
+    if (digits == 0) return false;
+    if (p != last && *p == '.') {
+        ++p;
+        for (; p != last && isDigit(*p) && digits <= 9; ++p, ++digits, ++decimals)
+            units = units * 10 + std::uint64_t(*p - '0');
+        if (decimals == 0) return false;
+    }
+    if (digits > 9 || decimals > 10) return false;
+    if (p != last && (isDigit(*p) || *p == '.' || *p == 'e' || *p == 'E')) return false;
+    const double q = static_cast<double>(units) / kPowersOfTen[decimals];
+    if ((std::bit_cast<std::uint64_t>(q) & kDroppedBits) == kHalfOfThem) return false;
+    value = static_cast<float>(negative ? -q : q);
+    end = p;
+    return true;
+}
+
+// Whole numbers of up to nine digits with an optional minus, as std::from_chars reads them;
+// false (untouched) for anything else.
+bool parseShortInt(const char* first, const char* last, std::int32_t& value, const char*& end) {
+    const char* p = first;
+    const bool negative = p != last && *p == '-';
+    if (negative) ++p;
+    std::int32_t magnitude = 0;
+    int digits = 0;
+    for (; p != last && isDigit(*p) && digits < 9; ++p, ++digits) magnitude = magnitude * 10 + (*p - '0');
+    if (digits == 0 || (p != last && isDigit(*p))) return false;
+    value = negative ? -magnitude : magnitude;
+    end = p;
+    return true;
+}
+
 bool parseFloat(const char* first, const char* last, float& value, const char*& end) {
+    if (parseShortDecimal(first, last, value, end)) return true;
 #if LANDSITE_HAVE_FAST_FLOAT
     const auto result = fast_float::from_chars(first, last, value);
 #else
@@ -75,6 +126,8 @@ bool parseFloat(const char* first, const char* last, float& value, const char*& 
 
 template <typename Int>
 bool parseInt(const char* first, const char* last, Int& value, const char*& end) {
+    if constexpr (std::is_same_v<Int, std::int32_t>)
+        if (parseShortInt(first, last, value, end)) return true;
     const auto result = std::from_chars(first, last, value);
     end = result.ptr;
     return result.ec == std::errc{};

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <bit>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
@@ -408,6 +410,86 @@ INSTANTIATE_TEST_SUITE_P(BadInputs, ParseDataSetRejects, testing::ValuesIn(kBadI
                          [](const testing::TestParamInfo<BadInput>& info) {
                              return info.param.label;
                          });
+
+// The reader takes short decimals ("-1.4785559", "82") and short integers by a quick path of its
+// own. Every number a point line may hold must still read as a correct parser reads it (the
+// standard library's from_chars), to the bit: digits either side of the limits of the quick
+// path (nine digits, ten decimals), numbers halfway between two floats, leading zeros, minus
+// zero, exponents.
+TEST(ParseDataSet, EveryPointNumberReadsAsFromCharsReadsIt) {
+    std::mt19937 random(2024);
+    auto digits = [&](int n) {
+        std::string d;
+        for (int k = 0; k < n; ++k) d += static_cast<char>('0' + random() % 10);
+        return d;
+    };
+    auto decimal = [&] {
+        std::string t = random() % 3 == 0 ? "-" : "";
+        t += digits(1 + static_cast<int>(random() % 9));
+        if (random() % 4 != 0) t += "." + digits(1 + static_cast<int>(random() % 12));
+        if (random() % 10 == 0) t += "e" + std::string(random() % 2 ? "-" : "") + digits(1);
+        return t;
+    };
+    auto integer = [&] {
+        const std::int64_t v = static_cast<std::int64_t>(random() % 2000000001u) - 1000000000;
+        return random() % 8 == 0 ? std::to_string(v % 1000) : std::to_string(v);
+    };
+    const std::vector<std::string> edges = {"0", "-0", "0.0", "-0.0", "16777216", "16777217", "1677721.7",
+                                            "0.0000000001", "0.00000000001", "1.6777216", "007.50", "123456789",
+                                            "1234567890", "9.999999999", "0.1", "3.4e38", "1.5e-7", "-8388608.5",
+                                            "8388609.5", "33554435", "33554437", "999999999", "2.4501784",
+                                            "0.000000001", "1.0000000596", "123456789.5"};
+    constexpr int kPoints = 20000;
+    std::string lines;
+    std::vector<std::array<std::string, 9>> tokens(kPoints);
+    for (int k = 0; k < kPoints; ++k) {
+        for (int f = 0; f < 6; ++f)
+            tokens[k][f] = k < static_cast<int>(edges.size()) && f == 0 ? edges[k] : decimal();
+        // The pixel must lie in the 1 x 1 image; the disparity may be any 32-bit integer.
+        static const std::string kZeros[] = {"0", "-0", "00", "000000000", "0000000000"};
+        tokens[k][6] = kZeros[random() % 5];
+        tokens[k][7] = kZeros[random() % 5];
+        static const std::string kExtremes[] = {"-0", "0", "-2147483648", "2147483647", "999999999", "-1000000000"};
+        tokens[k][8] = k < 6 ? kExtremes[k] : integer();
+        lines += '#';
+        for (int f = 0; f < 9; ++f) lines += (f ? " " : "") + tokens[k][f];
+        lines += '\n';
+    }
+    Scene empty;
+    empty.image = Image(1, 1, 255);
+    const std::string header = formatDataSet(empty);
+    const std::string count = "#pointcount=0\n";
+    const std::size_t at = header.find(count);
+    ASSERT_NE(at, std::string::npos) << header;
+    const std::string text = header.substr(0, at) + "#pointcount=" + std::to_string(kPoints) + "\n" + lines +
+                             header.substr(at + count.size());
+    const Scene scene = parseDataSet(text.data(), text.size(), "numbers.ppm");
+    ASSERT_EQ(scene.points.size(), static_cast<std::size_t>(kPoints));
+    int mismatches = 0;
+    for (int k = 0; k < kPoints && mismatches < 10; ++k) {
+        const Point& p = scene.points[k];
+        const float got[] = {p.x, p.y, p.z, p.r, p.g, p.b};
+        for (int f = 0; f < 6; ++f) {
+            float want = 0;
+            const std::string& t = tokens[k][f];
+            std::from_chars(t.data(), t.data() + t.size(), want);
+            if (std::bit_cast<std::uint32_t>(got[f]) != std::bit_cast<std::uint32_t>(want)) {
+                ADD_FAILURE() << "'" << t << "' read as " << got[f] << ", from_chars gives " << want;
+                ++mismatches;
+            }
+        }
+        const std::int32_t got_int[] = {p.i, p.j, p.d};
+        for (int f = 6; f < 9; ++f) {
+            std::int32_t want = 0;
+            const std::string& t = tokens[k][f];
+            std::from_chars(t.data(), t.data() + t.size(), want);
+            if (got_int[f - 6] != want) {
+                ADD_FAILURE() << "'" << t << "' read as " << got_int[f - 6];
+                ++mismatches;
+            }
+        }
+    }
+}
 
 // readDataSet reads a file through one reused buffer, sliding it along; a line, a header number
 // or the pixel data may then straddle two reads. Read through buffers from one byte up, every
