@@ -168,8 +168,10 @@ void setAxes(GroundFrame& frame) {
 
 Vector3d upTowardCamera(std::span<const CellResult> cells, const Vector3d& up) {
     double along = 0;
+    // A cell holding a point that is not a number has no centroid: summed, it would make the
+    // whole sum NaN and turn the vertical away from the camera, and the ground with it.
     for (const CellResult& c : cells)
-        if (c.points > 0) along += up.dot(c.centroid) * c.points;
+        if (c.points > 0 && c.centroid.allFinite()) along += up.dot(c.centroid) * c.points;
     return along > 0 ? Vector3d(-up) : up;
 }
 

@@ -3,6 +3,7 @@
 #include "landsite/analysis/ElevationMap.h"
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -205,6 +206,57 @@ TEST(ElevationMap, AnalysisGivesSitesOnFlatGroundAndNoneUnderATable) {
         const double beyond = std::max(std::abs(s.ground.x()), std::abs(s.ground.y())) - 0.46;
         EXPECT_GT(beyond, o.vehicle_radius_m + o.margin_m - 0.07) << s.ground.transpose();
     }
+}
+
+// The map's pass over the points and its in-view test do GroundFrame's and PinholeModel's
+// arithmetic on copies of their numbers, for speed: every point must land in the cell indexAt
+// gives for its ground point, and every cell's in_view must be what projecting its corners gives.
+// A tilted view, so that no axis of the frame is an axis of the camera, with points the map must
+// leave out (not finite, behind the camera, above it).
+TEST(ElevationMap, ThePassOverThePointsAgreesWithTheFrameAndTheCamera) {
+    std::mt19937 rng(12);
+    Scene scene = test::emptyScene(kCam);
+    test::addPlane(scene, kCam, test::tiltedNormal(Vector3d(0, 0, 1), 20.0, 35.0), 3.0, kWholeImage, 2e-4, rng);
+    Point bad;
+    bad.x = std::numeric_limits<float>::quiet_NaN();
+    scene.points.insert(scene.points.begin() + 100, bad);
+    bad.x = 0.1f;
+    bad.z = -1.0f;
+    scene.points.insert(scene.points.begin() + 200, bad);
+    AnalysisOptions o;
+    o.up = test::tiltedNormal(Vector3d(0, 0, 1), 20.0, 35.0);  // the ground is level: its normal is the vertical
+    const GridAnalysis a = analyzeScene(scene, o);
+    ASSERT_TRUE(a.ground.valid);
+    const ElevationMap& m = a.elevation;
+    ASSERT_GT(m.size(), 0u);
+    ASSERT_EQ(m.point_cell.size(), scene.points.size());
+    std::size_t used = 0;
+    for (std::size_t k = 0; k < scene.points.size(); ++k) {
+        const Point& p = scene.points[k];
+        const bool usable = std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && p.z > 0;
+        const Vector3d x(p.x, p.y, p.z);
+        const std::ptrdiff_t cell = usable ? m.indexAt(a.ground.toGround(x)) : -1;
+        ASSERT_EQ(m.point_cell[k], cell) << "point " << k;
+        used += cell >= 0 && a.ground.heightOf(x) <= a.ground.camera_height_m;
+    }
+    EXPECT_EQ(m.points_used, used);
+    EXPECT_GT(used, scene.points.size() * 9 / 10);
+    int inside = 0;
+    for (int y = 0; y < m.height; ++y)
+        for (int x = 0; x < m.width; ++x) {
+            const std::size_t k = m.index(x, y);
+            const double h = m.known(k) ? m.mean_m[k] : 0.0, half = 0.5 * m.resolution_m;
+            bool seen = true;
+            for (const Vector2d d : {Vector2d(-half, -half), Vector2d(half, -half), Vector2d(half, half), Vector2d(-half, half)}) {
+                const auto pixel = a.camera.project(a.ground.fromGround(m.centre(x, y) + d, h));
+                seen = seen && pixel && pixel->x() >= -0.5 && pixel->y() >= -0.5 && pixel->x() <= kCam.height - 0.5 &&
+                       pixel->y() <= kCam.width - 0.5;
+            }
+            ASSERT_EQ(m.in_view[k] != 0, seen) << "cell " << x << ", " << y;
+            inside += seen;
+        }
+    EXPECT_GT(inside, 100);
+    EXPECT_LT(inside, static_cast<int>(m.size()));  // the view's edge cuts the map
 }
 
 }  // namespace

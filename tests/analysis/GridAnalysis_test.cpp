@@ -472,6 +472,17 @@ TEST(GridAnalysis, ANanPointSpoilsItsCellOnly) {
         EXPECT_EQ(a.cell(3, 4).reasons, static_cast<std::uint32_t>(kNoPlane)) << toString(method);
         EXPECT_EQ(a.count(Verdict::Safe), 12 * 16 - 1) << toString(method);
     }
+    // Nor does it spoil the ground and the sites: the spoilt cell's centroid, summed with the
+    // others to orient the vertical, once turned it away from the camera, and no site was left.
+    const GridAnalysis clean = analyzeScene(groundScene(1e-4), coarse());
+    const GridAnalysis spoilt = analyzeScene(scene, coarse());
+    ASSERT_TRUE(clean.ground.valid);
+    ASSERT_TRUE(spoilt.ground.valid);
+    EXPECT_NEAR(spoilt.ground.camera_height_m, clean.ground.camera_height_m, 1e-3);
+    ASSERT_FALSE(clean.sites.empty());
+    ASSERT_EQ(spoilt.sites.size(), clean.sites.size());
+    for (std::size_t k = 0; k < clean.sites.size(); ++k)
+        EXPECT_LT((spoilt.sites[k].ground - clean.sites[k].ground).norm(), 1e-6) << k;
 }
 
 TEST(GridAnalysis, OptionsAreChecked) {
