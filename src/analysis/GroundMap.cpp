@@ -103,7 +103,7 @@ std::optional<RasterExtent> rasterExtentOf(std::span<const CellResult> cells, co
     Eigen::Vector2d hi = -lo;
     std::vector<double> sizes;
     for (const CellResult& c : cells) {
-        if (c.points == 0) continue;
+        if (c.points == 0 || !c.centroid.allFinite()) continue;  // a point that is not a number: no centroid
         const Eigen::Vector2d g = frame.toGround(c.centroid);
         lo = lo.cwiseMin(g);
         hi = hi.cwiseMax(g);

@@ -483,6 +483,10 @@ TEST(GridAnalysis, ANanPointSpoilsItsCellOnly) {
     ASSERT_EQ(spoilt.sites.size(), clean.sites.size());
     for (std::size_t k = 0; k < clean.sites.size(); ++k)
         EXPECT_LT((spoilt.sites[k].ground - clean.sites[k].ground).norm(), 1e-6) << k;
+    // The cells' ground raster spans what the clean scene's does.
+    EXPECT_EQ(spoilt.map.width, clean.map.width);
+    EXPECT_EQ(spoilt.map.height, clean.map.height);
+    EXPECT_LT((spoilt.map.origin - clean.map.origin).norm(), 1e-6);
 }
 
 TEST(GridAnalysis, OptionsAreChecked) {
