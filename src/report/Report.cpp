@@ -20,37 +20,135 @@ json vec3(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()});
 
 // JSON has no NaN or infinity: a figure that is not finite is reported as null.
 json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
-json optionalNumber(const std::optional<double>& v) { return v ? number(*v) : json(nullptr); }
+
+// A cell of the report as JSON text indented by 2, each line after the first by `pad` more:
+// the one place the cell's fields are named. The streamed report writes it straight from the
+// cell (building a JSON tree of every cell and dumping it took 15 ms of the one-shot `analyze
+// --json` for 900 cells); cellJson parses it. Keys in the order a JSON tree dumps them (sorted),
+// numbers through the library's own shortest round-trip conversion, so the text is what the
+// parsed tree dumps, byte for byte (Report.TheCellsWrittenDirectlyAreTheDumpedCellsByteForByte).
+class CellText {
+public:
+    CellText(std::string& out, const char* pad) : out_(out), pad_(pad) {}
+
+    void write(const CellResult& c) {
+        const bool p = c.has_plane;
+        out_ += '{';
+        p ? vector("centroid", {c.centroid.x(), c.centroid.y(), c.centroid.z()}) : null("centroid");
+        integer("col", c.col);
+        p ? optional("kurtosis", c.kurtosis) : null("kurtosis");
+        p ? number("max_residual_m", c.max_residual_m) : null("max_residual_m");
+        p ? optional("neighbor_deg", c.neighbor_deg) : null("neighbor_deg");
+        p ? vector("normal", {c.normal.x(), c.normal.y(), c.normal.z()}) : null("normal");
+        p ? number("obstacle_height_m", c.obstacle_height_m) : null("obstacle_height_m");
+        p ? boolean("obstruction", c.obstruction) : null("obstruction");
+        integers("pixels", {c.pixels.x0, c.pixels.y0, c.pixels.x1, c.pixels.y1});
+        integer("points", c.points);
+        strings("reasons", reasonNames(c.reasons));
+        p ? number("relief_m", c.relief_m) : null("relief_m");
+        p ? number("rms_m", c.rms_m) : null("rms_m");
+        p ? number("roughness_m", c.roughness_m) : null("roughness_m");
+        integer("row", c.row);
+        p ? vector("size_m", {c.size_m.x(), c.size_m.y()}) : null("size_m");
+        p ? number("slope_deg", c.slope_deg) : null("slope_deg");
+        p ? number("slope_sigma_deg", c.slope_sigma_deg) : null("slope_sigma_deg");
+        p ? number("step_m", c.step_m) : null("step_m");
+        string("verdict", toString(c.verdict));
+        newline(0);
+        out_ += '}';
+        first_ = true;
+    }
+
+private:
+    void newline(int depth) {
+        out_ += '\n';
+        out_ += pad_;
+        out_.append(static_cast<std::size_t>(2 * depth), ' ');
+    }
+    // The comma after the member before, a new line, the key.
+    void key(const char* name) {
+        if (!first_) out_ += ',';
+        first_ = false;
+        newline(1);
+        out_ += '"';
+        out_ += name;
+        out_ += "\": ";
+    }
+    void appendNumber(double v) {
+        if (!std::isfinite(v)) {
+            out_ += "null";
+            return;
+        }
+        char text[64];
+        out_.append(text, nlohmann::detail::to_chars(text, text + sizeof text, v));
+    }
+    void appendInteger(long long v) {
+        char text[24];
+        out_.append(text, std::to_chars(text, text + sizeof text, v).ptr);
+    }
+    // The names of verdicts and reasons are plain ASCII words: nothing to escape.
+    void appendString(const std::string& v) {
+        out_ += '"';
+        out_ += v;
+        out_ += '"';
+    }
+    // An array of `n` values, each written by append(k) on a line of its own; [] when empty.
+    template <class Append>
+    void array(const char* name, std::size_t n, Append append) {
+        key(name);
+        if (n == 0) {
+            out_ += "[]";
+            return;
+        }
+        out_ += '[';
+        for (std::size_t k = 0; k < n; ++k) {
+            if (k) out_ += ',';
+            newline(2);
+            append(k);
+        }
+        newline(1);
+        out_ += ']';
+    }
+    void null(const char* name) {
+        key(name);
+        out_ += "null";
+    }
+    void number(const char* name, double v) {
+        key(name);
+        appendNumber(v);
+    }
+    void optional(const char* name, const std::optional<double>& v) { v ? number(name, *v) : null(name); }
+    void integer(const char* name, long long v) {
+        key(name);
+        appendInteger(v);
+    }
+    void boolean(const char* name, bool v) {
+        key(name);
+        out_ += v ? "true" : "false";
+    }
+    void string(const char* name, const std::string& v) {
+        key(name);
+        appendString(v);
+    }
+    void vector(const char* name, std::initializer_list<double> values) {
+        array(name, values.size(), [&](std::size_t k) { appendNumber(values.begin()[k]); });
+    }
+    void integers(const char* name, std::initializer_list<int> values) {
+        array(name, values.size(), [&](std::size_t k) { appendInteger(values.begin()[k]); });
+    }
+    void strings(const char* name, const std::vector<std::string>& values) {
+        array(name, values.size(), [&](std::size_t k) { appendString(values[k]); });
+    }
+
+    std::string& out_;
+    const char* pad_;
+    bool first_ = true;
+};
 
 json cellJson(const CellResult& c) {
-    json j = {{"row", c.row},
-              {"col", c.col},
-              {"points", c.points},
-              {"verdict", toString(c.verdict)},
-              {"reasons", reasonNames(c.reasons)},
-              {"pixels", json::array({c.pixels.x0, c.pixels.y0, c.pixels.x1, c.pixels.y1})}};
-    if (c.has_plane) {
-        j["slope_deg"] = number(c.slope_deg);
-        j["slope_sigma_deg"] = number(c.slope_sigma_deg);
-        j["neighbor_deg"] = optionalNumber(c.neighbor_deg);
-        j["kurtosis"] = optionalNumber(c.kurtosis);
-        j["rms_m"] = number(c.rms_m);
-        j["max_residual_m"] = number(c.max_residual_m);
-        j["roughness_m"] = number(c.roughness_m);
-        j["relief_m"] = number(c.relief_m);
-        j["step_m"] = number(c.step_m);
-        j["obstacle_height_m"] = number(c.obstacle_height_m);
-        j["obstruction"] = c.obstruction;
-        j["normal"] = vec3(c.normal);
-        j["centroid"] = vec3(c.centroid);
-        j["size_m"] = json::array({c.size_m.x(), c.size_m.y()});
-    } else {
-        for (const char* key : {"slope_deg", "slope_sigma_deg", "neighbor_deg", "kurtosis", "rms_m",
-                                "max_residual_m", "roughness_m", "relief_m", "step_m", "obstacle_height_m", "obstruction",
-                                "normal", "centroid", "size_m"})
-            j[key] = nullptr;
-    }
-    return j;
+    std::string text;
+    CellText(text, "").write(c);
+    return json::parse(text);
 }
 
 json frameJson(const GroundFrame& g) {
@@ -303,133 +401,6 @@ json makeReport(const Scene& scene, const GridAnalysis& analysis, const ReportTi
     report["cells"] = std::move(cells);
     return report;
 }
-
-namespace {
-
-// The text of cellJson(c).dump(2), each line after the first indented by `pad` more, written
-// straight from the cell: building a JSON tree of every cell and dumping it took 15 ms of the
-// one-shot `analyze --json` for 900 cells. Keys in the tree's (sorted) order, numbers through
-// the library's own shortest round-trip conversion, so the text is the same byte for byte
-// (Report.TheCellsWrittenDirectlyAreTheDumpedCellsByteForByte).
-class CellText {
-public:
-    CellText(std::string& out, const char* pad) : out_(out), pad_(pad) {}
-
-    void write(const CellResult& c) {
-        const bool p = c.has_plane;
-        out_ += '{';
-        p ? vector("centroid", {c.centroid.x(), c.centroid.y(), c.centroid.z()}) : null("centroid");
-        integer("col", c.col);
-        p ? optional("kurtosis", c.kurtosis) : null("kurtosis");
-        p ? number("max_residual_m", c.max_residual_m) : null("max_residual_m");
-        p ? optional("neighbor_deg", c.neighbor_deg) : null("neighbor_deg");
-        p ? vector("normal", {c.normal.x(), c.normal.y(), c.normal.z()}) : null("normal");
-        p ? number("obstacle_height_m", c.obstacle_height_m) : null("obstacle_height_m");
-        p ? boolean("obstruction", c.obstruction) : null("obstruction");
-        integers("pixels", {c.pixels.x0, c.pixels.y0, c.pixels.x1, c.pixels.y1});
-        integer("points", c.points);
-        strings("reasons", reasonNames(c.reasons));
-        p ? number("relief_m", c.relief_m) : null("relief_m");
-        p ? number("rms_m", c.rms_m) : null("rms_m");
-        p ? number("roughness_m", c.roughness_m) : null("roughness_m");
-        integer("row", c.row);
-        p ? vector("size_m", {c.size_m.x(), c.size_m.y()}) : null("size_m");
-        p ? number("slope_deg", c.slope_deg) : null("slope_deg");
-        p ? number("slope_sigma_deg", c.slope_sigma_deg) : null("slope_sigma_deg");
-        p ? number("step_m", c.step_m) : null("step_m");
-        string("verdict", toString(c.verdict));
-        newline(0);
-        out_ += '}';
-        first_ = true;
-    }
-
-private:
-    void newline(int depth) {
-        out_ += '\n';
-        out_ += pad_;
-        out_.append(static_cast<std::size_t>(2 * depth), ' ');
-    }
-    // The comma after the member before, a new line, the key.
-    void key(const char* name) {
-        if (!first_) out_ += ',';
-        first_ = false;
-        newline(1);
-        out_ += '"';
-        out_ += name;
-        out_ += "\": ";
-    }
-    void appendNumber(double v) {
-        if (!std::isfinite(v)) {
-            out_ += "null";
-            return;
-        }
-        char text[64];
-        out_.append(text, nlohmann::detail::to_chars(text, text + sizeof text, v));
-    }
-    void appendInteger(long long v) {
-        char text[24];
-        out_.append(text, std::to_chars(text, text + sizeof text, v).ptr);
-    }
-    // The names of verdicts and reasons are plain ASCII words: nothing to escape.
-    void appendString(const std::string& v) {
-        out_ += '"';
-        out_ += v;
-        out_ += '"';
-    }
-    // An array of `n` values, each written by append(k) on a line of its own; [] when empty.
-    template <class Append>
-    void array(const char* name, std::size_t n, Append append) {
-        key(name);
-        if (n == 0) {
-            out_ += "[]";
-            return;
-        }
-        out_ += '[';
-        for (std::size_t k = 0; k < n; ++k) {
-            if (k) out_ += ',';
-            newline(2);
-            append(k);
-        }
-        newline(1);
-        out_ += ']';
-    }
-    void null(const char* name) {
-        key(name);
-        out_ += "null";
-    }
-    void number(const char* name, double v) {
-        key(name);
-        appendNumber(v);
-    }
-    void optional(const char* name, const std::optional<double>& v) { v ? number(name, *v) : null(name); }
-    void integer(const char* name, long long v) {
-        key(name);
-        appendInteger(v);
-    }
-    void boolean(const char* name, bool v) {
-        key(name);
-        out_ += v ? "true" : "false";
-    }
-    void string(const char* name, const std::string& v) {
-        key(name);
-        appendString(v);
-    }
-    void vector(const char* name, std::initializer_list<double> values) {
-        array(name, values.size(), [&](std::size_t k) { appendNumber(values.begin()[k]); });
-    }
-    void integers(const char* name, std::initializer_list<int> values) {
-        array(name, values.size(), [&](std::size_t k) { appendInteger(values.begin()[k]); });
-    }
-    void strings(const char* name, const std::vector<std::string>& values) {
-        array(name, values.size(), [&](std::size_t k) { appendString(values[k]); });
-    }
-
-    std::string& out_;
-    const char* pad_;
-    bool first_ = true;
-};
-
-}  // namespace
 
 void writeReportJson(std::ostream& out, const Scene& scene, const GridAnalysis& analysis,
                      const ReportTiming& timing, const std::string& scene_path) {

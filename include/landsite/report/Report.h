@@ -24,7 +24,7 @@ nlohmann::json makeReport(const Scene& scene, const GridAnalysis& analysis,
 // The report as formatJson(makeReport(...)) writes it, byte for byte, but streamed: the cells are
 // never held whole as JSON (a 1000x1000 grid's would take 3 GB), and each is written as text
 // straight from the analysis, not through a JSON tree (a tenth of the one-shot command's time).
-// makeReport stays the reference: a test holds the two to the same text.
+// makeReport's cells are that text parsed; a test holds the two reports to the same text.
 void writeReportJson(std::ostream& out, const Scene& scene, const GridAnalysis& analysis,
                      const ReportTiming& timing, const std::string& scene_path);
 
