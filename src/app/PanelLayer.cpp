@@ -94,27 +94,23 @@ void PanelLayer::draw(const ImDrawData& data, int strip_px, int fb_h, const floa
     GLint destination = 0;
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &destination);
     const float scale = data.FramebufferScale.x > 0 ? data.FramebufferScale.x : 1.0f;
-    DrawListSplit split = splitAtStrip(data, strip_px);
-    if (strip_px <= 0 || !split.cacheable) {
+    // The whole frame into the destination, as without a layer.
+    auto drawDirectly = [&] {
         valid_ = false;
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(destination));
         if (strip_px > 0) fillStrip(strip_px, fb_h, background);
         ImGui_ImplOpenGL3_RenderDrawData(const_cast<ImDrawData*>(&data));
-        return;
-    }
+    };
+    DrawListSplit split = splitAtStrip(data, strip_px);
+    if (strip_px <= 0 || !split.cacheable) return drawDirectly();
     ImDrawData strip = subset(data, split.strip, strip_px / scale);
     drawSignature(strip, split.strip, next_signature_);
     const bool same_size = cache_.drawFramebuffer() && cache_.width() == strip_px && cache_.height() == fb_h;
     if (valid_ && same_size && next_signature_ == signature_) {
         ++reuses_;
     } else {
-        if (!same_size && !cache_.allocate(strip_px, fb_h, 0, false)) {
-            // No framebuffer for the cache on this driver: the panel is drawn every frame.
-            valid_ = false;
-            glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(destination));
-            fillStrip(strip_px, fb_h, background);
-            ImGui_ImplOpenGL3_RenderDrawData(const_cast<ImDrawData*>(&data));
-            return;
-        }
+        // No framebuffer for the cache on this driver: the panel is drawn every frame.
+        if (!same_size && !cache_.allocate(strip_px, fb_h, 0, false)) return drawDirectly();
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, cache_.drawFramebuffer());
         fillStrip(strip_px, fb_h, background);
         ImGui_ImplOpenGL3_RenderDrawData(&strip);
