@@ -65,19 +65,21 @@ cv::Mat decodeRawFrame(const std::uint8_t* data, std::size_t bytes, int width, i
     if (bytes < needed)
         throw InputError(what + " is short: " + std::to_string(bytes) + " of " + std::to_string(needed) + " bytes");
 
-    // Copies, because the driver reuses its buffer for the next frame.
-    auto view = [&](int type) { return cv::Mat(height, width, type, const_cast<std::uint8_t*>(data)).clone(); };
+    // The driver reuses its buffer for the next frame, so what is returned never points into it: a
+    // frame kept as it came is copied, one converted is read once, straight into its own pixels.
+    auto view = [&](int type) { return cv::Mat(height, width, type, const_cast<std::uint8_t*>(data)); };
+    auto copy = [&](int type) { return view(type).clone(); };
     if (layout == FrameLayout::Interleaved16) {
         if (bytesPerPixel(coding) != 2)
             throw InputError(what + ": an interleaved 16-bit stereo frame needs a 2-byte coding (YUYV, UYVY or Y16)");
-        return view(CV_8UC2);
+        return copy(CV_8UC2);
     }
     cv::Mat out;
     switch (coding) {
         case PixelCoding::Yuyv: cv::cvtColor(view(CV_8UC2), out, cv::COLOR_YUV2BGR_YUYV); return out;
         case PixelCoding::Uyvy: cv::cvtColor(view(CV_8UC2), out, cv::COLOR_YUV2BGR_UYVY); return out;
         case PixelCoding::Grey8:
-        case PixelCoding::Bayer8: return view(CV_8UC1);
+        case PixelCoding::Bayer8: return copy(CV_8UC1);
         case PixelCoding::Grey16: {
             cv::Mat wide(height, width, CV_16UC1);
             for (int r = 0; r < height; ++r) {
@@ -88,7 +90,7 @@ cv::Mat decodeRawFrame(const std::uint8_t* data, std::size_t bytes, int width, i
             return wide;
         }
         case PixelCoding::Rgb24: cv::cvtColor(view(CV_8UC3), out, cv::COLOR_RGB2BGR); return out;
-        case PixelCoding::Bgr24: return view(CV_8UC3);
+        case PixelCoding::Bgr24: return copy(CV_8UC3);
         case PixelCoding::Mjpeg: break;
     }
     throw InputError(what + ": unsupported coding");

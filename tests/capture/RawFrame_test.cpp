@@ -54,6 +54,24 @@ TEST(RawFrame, RgbBecomesBgrAndMjpegDecodes) {
     EXPECT_THROW(decodeRawFrame(junk.data(), junk.size(), 32, 16, PixelCoding::Mjpeg, FrameLayout::SideBySide), InputError);
 }
 
+// The driver reuses its buffer for the next frame: whatever the coding, the decoded image must
+// hold its own pixels, and writing over the buffer afterwards must not change it.
+TEST(RawFrame, EveryCodingDecodesIntoPixelsOfItsOwn) {
+    for (const PixelCoding coding : {PixelCoding::Yuyv, PixelCoding::Uyvy, PixelCoding::Grey8, PixelCoding::Bayer8,
+                                     PixelCoding::Grey16, PixelCoding::Rgb24, PixelCoding::Bgr24}) {
+        const int width = 8, height = 4;
+        std::vector<std::uint8_t> bytes(static_cast<std::size_t>(width) * height * bytesPerPixel(coding));
+        for (std::size_t k = 0; k < bytes.size(); ++k) bytes[k] = static_cast<std::uint8_t>(40 + (k * 7) % 150);
+        const cv::Mat decoded = decodeRawFrame(bytes.data(), bytes.size(), width, height, coding, FrameLayout::SideBySide);
+        const cv::Mat before = decoded.clone();
+        const auto* first = bytes.data();
+        const auto* last = bytes.data() + bytes.size();
+        EXPECT_TRUE(decoded.dataend <= first || decoded.datastart >= last) << toString(coding);
+        std::fill(bytes.begin(), bytes.end(), 255);
+        EXPECT_EQ(cv::norm(decoded, before, cv::NORM_INF), 0.0) << toString(coding);
+    }
+}
+
 TEST(RawFrame, ShortFramesAreInputErrors) {
     std::vector<std::uint8_t> bytes(10, 0);
     try {
