@@ -43,41 +43,52 @@ void distanceTransform1d(const double* f, int n, std::ptrdiff_t stride, double* 
     }
 }
 
-// Squared centre-to-centre distances to the nearest blocked cell, in place, on a grid padded by a
-// ring of blocked cells: `padded` holds 0 for blocked and kFar for free on entry.
-void squaredDistancesInPlace(std::vector<double>& padded, int padded_rows, int padded_cols) {
-    const int longest = std::max(padded_rows, padded_cols);
-    std::vector<int> v(static_cast<std::size_t>(longest));
-    std::vector<double> z(static_cast<std::size_t>(longest) + 1);
-    std::vector<double> line(static_cast<std::size_t>(longest));
-    for (int c = 0; c < padded_cols; ++c) {  // down the columns
-        distanceTransform1d(padded.data() + c, padded_rows, padded_cols, line.data(), v.data(), z.data());
-        for (int r = 0; r < padded_rows; ++r)
-            padded[static_cast<std::size_t>(r) * padded_cols + c] = line[static_cast<std::size_t>(r)];
-    }
-    for (int r = 0; r < padded_rows; ++r) {  // then along the rows
-        double* row = padded.data() + static_cast<std::size_t>(r) * padded_cols;
-        distanceTransform1d(row, padded_cols, 1, line.data(), v.data(), z.data());
-        std::copy(line.begin(), line.begin() + padded_cols, row);
-    }
-}
-
 }  // namespace
 
 std::vector<double> squaredDistancesToBlocked(std::span<const std::uint8_t> blocked, int rows, int cols,
                                               bool edge_blocks) {
-    // A ring around the grid stands for the edge: blocked, or as far as anything can be.
-    const int pr = rows + 2, pc = cols + 2;
-    std::vector<double> grid(static_cast<std::size_t>(pr) * pc, edge_blocks ? 0.0 : kFar);
-    for (int r = 0; r < rows; ++r)
-        for (int c = 0; c < cols; ++c)
-            grid[static_cast<std::size_t>(r + 1) * pc + (c + 1)] =
-                blocked[static_cast<std::size_t>(r) * cols + c] ? 0.0 : kFar;
-    squaredDistancesInPlace(grid, pr, pc);
+    // The ring around the grid stands for the edge: blocked, or as far as anything can be. It is
+    // not stored: each line is transformed with the ring's two cells at its ends, the same values
+    // in the same places as a padded grid's, so the distances are those of the padded grid (whose
+    // ring columns stay the edge's value through the pass down the columns), without a second
+    // grid of doubles to fill and copy out of.
+    const double edge = edge_blocks ? 0.0 : kFar;
     std::vector<double> out(static_cast<std::size_t>(rows) * cols);
-    for (int r = 0; r < rows; ++r)
-        for (int c = 0; c < cols; ++c)
-            out[static_cast<std::size_t>(r) * cols + c] = grid[static_cast<std::size_t>(r + 1) * pc + (c + 1)];
+    for (std::size_t c = 0; c < out.size(); ++c) out[c] = blocked[c] ? 0.0 : kFar;
+    const std::size_t longest = static_cast<std::size_t>(std::max(rows, cols)) + 2;
+    std::vector<int> v(longest);
+    std::vector<double> z(longest + 1);
+    // Down the columns, kColumns at a time: each row's stretch of them is one cache line, read
+    // into lines of their own (the ring's cells at both ends) and written back the same way,
+    // where a column on its own would read a line for every value.
+    constexpr int kColumns = 8;
+    const std::size_t stride = static_cast<std::size_t>(rows) + 2;
+    std::vector<double> lines(kColumns * stride), line(longest);
+    for (int c0 = 0; c0 < cols; c0 += kColumns) {
+        const int block = std::min(kColumns, cols - c0);
+        for (int b = 0; b < block; ++b) lines[b * stride] = lines[b * stride + rows + 1] = edge;
+        for (int r = 0; r < rows; ++r) {
+            const double* in = out.data() + static_cast<std::size_t>(r) * cols + c0;
+            for (int b = 0; b < block; ++b) lines[b * stride + r + 1] = in[b];
+        }
+        for (int b = 0; b < block; ++b) {
+            distanceTransform1d(lines.data() + b * stride, rows + 2, 1, line.data(), v.data(), z.data());
+            std::copy(line.begin(), line.begin() + rows + 2, lines.begin() + b * stride);
+        }
+        for (int r = 0; r < rows; ++r) {
+            double* o = out.data() + static_cast<std::size_t>(r) * cols + c0;
+            for (int b = 0; b < block; ++b) o[b] = lines[b * stride + r + 1];
+        }
+    }
+    // Then along the rows, each with the ring's two cells at its ends.
+    std::vector<double> ends(longest);
+    for (int r = 0; r < rows; ++r) {
+        double* row = out.data() + static_cast<std::size_t>(r) * cols;
+        ends[0] = ends[static_cast<std::size_t>(cols) + 1] = edge;
+        std::copy(row, row + cols, ends.begin() + 1);
+        distanceTransform1d(ends.data(), cols + 2, 1, line.data(), v.data(), z.data());
+        std::copy(line.begin() + 1, line.begin() + cols + 1, row);
+    }
     return out;
 }
 

@@ -22,36 +22,62 @@ constexpr double kLogImpossible = -50.0;
 constexpr int kMoments = 10;
 using Moments = std::array<double, kMoments>;
 
-// Summed-area table of the moments of the cells in `use`, (width + 1) x (height + 1), row-major,
-// zero first row and column.
-void summedMoments(const ElevationMap& map, const std::vector<std::uint8_t>& use, std::vector<Moments>& table) {
-    const int w = map.width, h = map.height;
-    table.assign(static_cast<std::size_t>(w + 1) * (h + 1), Moments{});
-    for (int y = 0; y < h; ++y) {
-        Moments row{};
-        for (int x = 0; x < w; ++x) {
-            const std::size_t k = map.index(x, y);
-            if (use[k]) {
-                const double hh = map.mean_m[k];
-                const double xs = x, ys = y;
-                const Moments m{1, xs, ys, xs * xs, xs * ys, ys * ys, hh, xs * hh, ys * hh, hh * hh};
-                for (int i = 0; i < kMoments; ++i) row[static_cast<std::size_t>(i)] += m[static_cast<std::size_t>(i)];
+// The rows of a summed-area table of the moments of the cells in `use` ((width + 1) wide, row 0
+// all zero, row t summing map rows 0 to t - 1) that a (2 k + 1)-row square needs: each plane reads
+// only the table rows k above and k + 1 below its own, so 2 k + 2 rows are kept in a ring and built
+// as the planes' row moves down. The whole table of a forward view's map (800 x 500 cells) was
+// 34 MB, written and read once a pass; the ring is 1.4 MB, and every sum is the one the whole
+// table would hold, added in the same order.
+class MomentRows {
+public:
+    MomentRows(const ElevationMap& map, const std::vector<std::uint8_t>& use, int k)
+        : map_(map), use_(use), w_(map.width), ring_(2 * k + 2) {
+        rows_.assign(static_cast<std::size_t>(ring_) * (w_ + 1), Moments{});  // table row 0: zeros
+    }
+
+    // Builds the table's rows up to `t` (at most the map's height), in order.
+    void buildTo(int t) {
+        for (; built_ < t; ++built_) {
+            const int y = built_;  // map row y makes table row y + 1 from table row y
+            const Moments* above = row(y);
+            Moments* out = writableRow(y + 1);
+            Moments sum{};
+            for (int x = 0; x < w_; ++x) {
+                const std::size_t k = map_.index(x, y);
+                if (use_[k]) {
+                    const double hh = map_.mean_m[k];
+                    const double xs = x, ys = y;
+                    const Moments m{1, xs, ys, xs * xs, xs * ys, ys * ys, hh, xs * hh, ys * hh, hh * hh};
+                    for (std::size_t i = 0; i < kMoments; ++i) sum[i] += m[i];
+                }
+                // Column 0 of every row stays zero; column x + 1 sums columns 0 to x.
+                for (std::size_t i = 0; i < kMoments; ++i) out[x + 1][i] = above[x + 1][i] + sum[i];
             }
-            Moments& out = table[static_cast<std::size_t>(y + 1) * (w + 1) + (x + 1)];
-            const Moments& above = table[static_cast<std::size_t>(y) * (w + 1) + (x + 1)];
-            for (int i = 0; i < kMoments; ++i)
-                out[static_cast<std::size_t>(i)] = above[static_cast<std::size_t>(i)] + row[static_cast<std::size_t>(i)];
         }
     }
-}
 
-Moments windowSum(const std::vector<Moments>& table, int w, int x0, int y0, int x1, int y1) {
-    auto at = [&](int x, int y) -> const Moments& { return table[static_cast<std::size_t>(y) * (w + 1) + x]; };
-    const Moments &a = at(x1 + 1, y1 + 1), &b = at(x0, y1 + 1), &c = at(x1 + 1, y0), &d = at(x0, y0);
-    Moments s;
-    for (std::size_t i = 0; i < kMoments; ++i) s[i] = a[i] - b[i] - c[i] + d[i];
-    return s;
-}
+    // Table row t, which must be in the ring (built, and at most 2 k + 1 rows back).
+    const Moments* row(int t) const { return rows_.data() + static_cast<std::size_t>(t % ring_) * (w_ + 1); }
+
+    // The moments of the map's cells x0..x1 in the rows between table rows `top` (y0) and
+    // `bottom` (y1 + 1).
+    static Moments window(const Moments* top, const Moments* bottom, int x0, int x1) {
+        const Moments &a = bottom[x1 + 1], &b = bottom[x0], &c = top[x1 + 1], &d = top[x0];
+        Moments s;
+        for (std::size_t i = 0; i < kMoments; ++i) s[i] = a[i] - b[i] - c[i] + d[i];
+        return s;
+    }
+
+private:
+    Moments* writableRow(int t) { return rows_.data() + static_cast<std::size_t>(t % ring_) * (w_ + 1); }
+
+    const ElevationMap& map_;
+    const std::vector<std::uint8_t>& use_;
+    int w_;
+    int ring_;
+    int built_ = 0;  // table rows 0..built_ are made
+    std::vector<Moments> rows_;
+};
 
 // Summed-area table of 0/1 flags, (width + 1) x (height + 1), and the count over a window.
 void summedCounts(const std::vector<std::uint8_t>& flags, int w, int h, std::vector<std::uint32_t>& table) {
@@ -206,19 +232,33 @@ void resetLayers(const ElevationMap& map, FootprintMap& out) {
     out.obstacle_distance_m.assign(n, kInfinity);
 }
 
+// What is kept of each cell's plane until the passes end: what the passes and the deviations read,
+// and what its layers are made of once the passes are over. A forward view's map has 400,000
+// cells: the whole plane of each (WindowPlane, 80 bytes) was 34 MB of fresh memory every
+// analysis, this 27. Whether the cell has a plane at all is kept in FootprintMap::has_plane.
+struct PlaneAtCell {
+    double height = 0, height_var = 0;
+    double gx = 0, gy = 0;
+    double cov_xx = 0, cov_xy = 0, cov_yy = 0;  // of the gradient
+    double rms = 0;
+};
+
+PlaneAtCell keptOf(const WindowPlane& p) {
+    return {p.height, p.height_var, p.gx, p.gy, p.gradient_cov(0, 0), p.gradient_cov(0, 1), p.gradient_cov(1, 1), p.rms};
+}
+
 // The plane about each cell over the (2 k + 1)-cell square, made robust by refitting without the
 // cells that the last fit put too far from it, the limit halving from max_obstacle to max_step / 2
 // (never under three of the cell's sigmas): an obstacle in the square would otherwise tilt and
 // lift the plane, and the ground beside it would seem uneven. A cell left without a plane is tried
 // again. `inlier` ends as the cells the last fit kept.
-std::vector<WindowPlane> robustPlanes(const ElevationMap& map, int k, double min_cells, double obstacle, double uneven,
-                                      std::vector<std::uint8_t>& inlier) {
+std::vector<PlaneAtCell> robustPlanes(const ElevationMap& map, int k, double min_cells, double obstacle, double uneven,
+                                      std::vector<std::uint8_t>& inlier, FootprintMap& out) {
     const int w = map.width, h = map.height;
     const std::size_t n = map.size();
     inlier.resize(n);
     for (std::size_t c = 0; c < n; ++c) inlier[c] = map.known(c) ? 1 : 0;
-    std::vector<Moments> table;
-    std::vector<WindowPlane> planes(n);
+    std::vector<PlaneAtCell> planes(n);
     std::vector<double> limits;
     for (double limit = obstacle; limit > uneven; limit *= 0.5) limits.push_back(limit);
     limits.push_back(uneven);
@@ -229,15 +269,22 @@ std::vector<WindowPlane> robustPlanes(const ElevationMap& map, int k, double min
     std::vector<std::uint8_t> flipped(n, 0);
     std::vector<std::uint32_t> changed;
     auto fitAll = [&](bool only_changed) {
-        summedMoments(map, inlier, table);
+        MomentRows table(map, inlier, k);
         if (only_changed) summedCounts(flipped, w, h, changed);
-        for (int y = 0; y < h; ++y)
+        for (int y = 0; y < h; ++y) {
+            const int y0 = std::max(0, y - k), y1 = std::min(h - 1, y + k);
+            table.buildTo(y1 + 1);
+            const Moments* top = table.row(y0);
+            const Moments* bottom = table.row(y1 + 1);
             for (int x = 0; x < w; ++x) {
                 const int x0 = std::max(0, x - k), x1 = std::min(w - 1, x + k);
-                const int y0 = std::max(0, y - k), y1 = std::min(h - 1, y + k);
                 if (only_changed && windowCount(changed, w, x0, y0, x1, y1) == 0) continue;
-                planes[map.index(x, y)] = fitWindow(windowSum(table, w, x0, y0, x1, y1), x, y, min_cells);
+                const std::size_t at = map.index(x, y);
+                const WindowPlane plane = fitWindow(MomentRows::window(top, bottom, x0, x1), x, y, min_cells);
+                out.has_plane[at] = plane.ok ? 1 : 0;
+                planes[at] = plane.ok ? keptOf(plane) : PlaneAtCell{};
             }
+        }
     };
     fitAll(false);
     for (std::size_t pass = 0; pass < limits.size(); ++pass) {
@@ -247,7 +294,7 @@ std::vector<WindowPlane> robustPlanes(const ElevationMap& map, int k, double min
             flipped[c] = 0;
             if (!map.known(c)) continue;
             std::uint8_t side = 1;
-            if (planes[c].ok) {
+            if (out.has_plane[c]) {
                 const double e = map.mean_m[c] - planes[c].height;
                 const double sigma =
                     std::sqrt(double(map.mean_sigma_m[c]) * map.mean_sigma_m[c] + planes[c].height_var);
@@ -262,28 +309,34 @@ std::vector<WindowPlane> robustPlanes(const ElevationMap& map, int k, double min
     return planes;
 }
 
-// The plane's layers, and each known cell's deviation from it with the model's sigma.
-void storePlanes(const ElevationMap& map, const std::vector<WindowPlane>& planes, FootprintMap& out) {
+// The plane's layers, and each known cell's deviation from the plane of its own square with the
+// model's sigma.
+void storePlanes(const ElevationMap& map, const std::vector<PlaneAtCell>& planes, FootprintMap& out) {
     const double res = map.resolution_m;
     for (std::size_t at = 0; at < map.size(); ++at) {
-        const WindowPlane& plane = planes[at];
-        if (plane.ok) {
-            out.has_plane[at] = 1;
-            out.plane_height_m[at] = static_cast<float>(plane.height);
-            out.plane_sigma_m[at] = static_cast<float>(std::sqrt(plane.height_var));
+        if (out.has_plane[at]) {
+            const PlaneAtCell& kept = planes[at];
+            WindowPlane plane;
+            plane.gx = kept.gx;
+            plane.gy = kept.gy;
+            plane.gradient_cov << kept.cov_xx, kept.cov_xy, kept.cov_xy, kept.cov_yy;
+            out.plane_height_m[at] = static_cast<float>(kept.height);
+            out.plane_sigma_m[at] = static_cast<float>(std::sqrt(kept.height_var));
             const auto [slope, sigma] = slopeOf(plane, res);
             out.slope_deg[at] = static_cast<float>(slope);
             out.slope_sigma_deg[at] = static_cast<float>(sigma);
-            out.roughness_m[at] = static_cast<float>(plane.rms);
-            out.gradient_u[at] = static_cast<float>(plane.gx / res);
-            out.gradient_v[at] = static_cast<float>(plane.gy / res);
+            out.roughness_m[at] = static_cast<float>(kept.rms);
+            out.gradient_u[at] = static_cast<float>(kept.gx / res);
+            out.gradient_v[at] = static_cast<float>(kept.gy / res);
         }
         if (!map.known(at)) continue;
+        const PlaneAtCell& plane = planes[at];
+        const bool ok = out.has_plane[at] != 0;
         // Without a plane of its own the cell is still judged for obstructions, against the
         // ground frame's plane (height 0).
-        out.deviation_m[at] = static_cast<float>(map.mean_m[at] - (plane.ok ? plane.height : 0.0));
+        out.deviation_m[at] = static_cast<float>(map.mean_m[at] - (ok ? plane.height : 0.0));
         out.deviation_sigma_m[at] = static_cast<float>(
-            std::sqrt(double(map.mean_sigma_m[at]) * map.mean_sigma_m[at] + (plane.ok ? plane.height_var : 0.0)));
+            std::sqrt(double(map.mean_sigma_m[at]) * map.mean_sigma_m[at] + (ok ? plane.height_var : 0.0)));
     }
 }
 
@@ -497,8 +550,8 @@ void evaluateFootprints(const ElevationMap& map, const AnalysisOptions& options,
     const double min_cells = 0.25 * (2 * k + 1) * (2 * k + 1);
 
     std::vector<std::uint8_t> inlier;
-    const std::vector<WindowPlane> planes =
-        robustPlanes(map, k, min_cells, options.max_obstacle_m, 0.5 * options.max_step_m, inlier);
+    const std::vector<PlaneAtCell> planes =
+        robustPlanes(map, k, min_cells, options.max_obstacle_m, 0.5 * options.max_step_m, inlier, out);
     storePlanes(map, planes, out);
     out.noise_scale = noiseScaleOf(map, inlier, out);
     const std::vector<double> log_clear = judgeMapCells(map, options, out);

@@ -69,6 +69,35 @@ TEST(DistanceTransform, MatchesBruteForceOnRandomGrids) {
     }
 }
 
+// The squared distances are whole numbers, so they must be the definition's exactly, with and
+// without the edge, on grids narrower and wider than the columns the pass down them takes at once
+// (8), and not a multiple of them.
+TEST(DistanceTransform, SquaredDistancesAreTheDefinitionsExactlyWithAndWithoutTheEdge) {
+    std::mt19937 rng(11);
+    for (const auto& [rows, cols] : {std::pair{9, 17}, std::pair{23, 8}, std::pair{5, 1}, std::pair{1, 5},
+                                     std::pair{33, 31}, std::pair{12, 7}, std::pair{6, 40}}) {
+        std::bernoulli_distribution block(0.08);
+        std::vector<std::uint8_t> grid(static_cast<std::size_t>(rows) * cols);
+        for (auto& g : grid) g = block(rng);
+        grid[static_cast<std::size_t>(rows / 2) * cols + cols / 3] = 1;  // at least one blocked cell
+        for (const bool edge : {true, false}) {
+            const std::vector<double> d = squaredDistancesToBlocked(grid, rows, cols, edge);
+            for (int r = 0; r < rows; ++r)
+                for (int c = 0; c < cols; ++c) {
+                    double best = 1e300;
+                    for (int br = -1; br <= rows; ++br)
+                        for (int bc = -1; bc <= cols; ++bc) {
+                            const bool outside = br < 0 || bc < 0 || br >= rows || bc >= cols;
+                            const bool blocked = outside ? edge : grid[static_cast<std::size_t>(br) * cols + bc] != 0;
+                            if (blocked) best = std::min(best, double((br - r) * (br - r) + (bc - c) * (bc - c)));
+                        }
+                    ASSERT_EQ(d[static_cast<std::size_t>(r) * cols + c], best)
+                        << rows << "x" << cols << " cell " << r << "," << c << (edge ? " with" : " without") << " the edge";
+                }
+        }
+    }
+}
+
 TEST(DistanceTransform, WithoutTheEdgeAGridWithNothingBlockedIsFarEverywhere) {
     const std::vector<std::uint8_t> open(5 * 7, 0);
     for (const double d : squaredDistancesToBlocked(open, 5, 7, false)) EXPECT_GE(d, 1e12);

@@ -20,6 +20,7 @@
 #include "landsite/analysis/FootprintMap.h"
 #include "landsite/analysis/GridBinning.h"
 #include "landsite/core/Units.h"
+#include "landsite/synth/SyntheticScene.h"
 
 namespace landsite {
 namespace {
@@ -206,6 +207,60 @@ void BM_Footprints(benchmark::State& state) {
     state.counters["map_cells"] = static_cast<double>(footprints.size());
 }
 BENCHMARK(BM_Footprints)->ArgNames({"points"})->Arg(214971)->Unit(benchmark::kMillisecond);
+
+// A forward-looking camera over a road (the evaluation suite's road family: 1.6 m up, pitched 81
+// degrees, B 0.54 m, depth to 20 m), analysed with the scene's true vertical. Its ground spans
+// about 24 x 18 m, so the map has about 170,000 cells against the downward view's 5,600, most of
+// them empty: what an oblique or forward view costs.
+struct ForwardView {
+    Scene scene;
+    AnalysisOptions options;
+};
+
+const ForwardView& forwardView() {
+    static const ForwardView view = [] {
+        SynthSpec spec;
+        spec.scene = SynthSceneKind::Road;
+        spec.camera_height_m = 1.6;
+        spec.camera_pitch_deg = 81.0;
+        spec.baseline_m = 0.54;
+        spec.max_depth_m = 20.0;
+        SyntheticScene synthetic = makeScene(spec);
+        ForwardView v;
+        v.scene = std::move(synthetic.scene);
+        v.options.up = synthetic.truth.up;
+        v.options.threads = 1;
+        return v;
+    }();
+    return view;
+}
+
+void BM_AnalyzeForwardView(benchmark::State& state) {
+    const ForwardView& view = forwardView();
+    std::size_t sites = 0, map_cells = 0;
+    for (auto _ : state) {
+        const GridAnalysis a = analyzeScene(view.scene, view.options);
+        sites = a.sites.size();
+        map_cells = a.elevation.size();
+        benchmark::DoNotOptimize(a.footprints.p_safe.data());
+    }
+    state.counters["points"] = static_cast<double>(view.scene.points.size());
+    state.counters["map_cells"] = static_cast<double>(map_cells);
+    state.counters["sites"] = static_cast<double>(sites);
+}
+BENCHMARK(BM_AnalyzeForwardView)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_FootprintsForwardView(benchmark::State& state) {
+    const ForwardView& view = forwardView();
+    static const GridAnalysis analysis = analyzeScene(view.scene, view.options);
+    FootprintMap footprints;
+    for (auto _ : state) {
+        evaluateFootprints(analysis.elevation, view.options, footprints);
+        benchmark::DoNotOptimize(footprints.p_safe.data());
+    }
+    state.counters["map_cells"] = static_cast<double>(footprints.size());
+}
+BENCHMARK(BM_FootprintsForwardView)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace landsite

@@ -5,7 +5,7 @@ target_link_libraries(landsite_bench_io PRIVATE landsite_io lzf benchmark::bench
 
 # The analysis of chapter IV against the thesis's Tables 2 and 3 (docs/analysis.md).
 add_executable(landsite_bench_analysis AnalysisBench.cpp)
-target_link_libraries(landsite_bench_analysis PRIVATE landsite_analysis benchmark::benchmark benchmark::benchmark_main)
+target_link_libraries(landsite_bench_analysis PRIVATE landsite_analysis landsite_synth benchmark::benchmark benchmark::benchmark_main)
 
 # Capture + stereo + analysis frames per second at 640x480, BM and SGBM (docs/performance.md,
 # "Stereo and capture").
