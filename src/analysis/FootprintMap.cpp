@@ -9,6 +9,7 @@
 
 #include "landsite/analysis/DistanceTransform.h"
 #include "landsite/analysis/LandingSites.h"
+#include "landsite/core/MemoryBudget.h"
 #include "landsite/core/Units.h"
 
 namespace landsite {
@@ -258,7 +259,10 @@ std::vector<PlaneAtCell> robustPlanes(const ElevationMap& map, int k, double min
     const std::size_t n = map.size();
     inlier.resize(n);
     for (std::size_t c = 0; c < n; ++c) inlier[c] = map.known(c) ? 1 : 0;
-    std::vector<PlaneAtCell> planes(n);
+    std::vector<PlaneAtCell> planes;
+    planes.reserve(n);
+    adviseHugePages(planes.data(), n * sizeof(PlaneAtCell));
+    planes.resize(n);
     std::vector<double> limits;
     for (double limit = obstacle; limit > uneven; limit *= 0.5) limits.push_back(limit);
     limits.push_back(uneven);
