@@ -96,4 +96,34 @@ cv::Mat decodeRawFrame(const std::uint8_t* data, std::size_t bytes, int width, i
     throw InputError(what + ": unsupported coding");
 }
 
+std::pair<cv::Mat, cv::Mat> decodeStereoFrame(const std::uint8_t* data, std::size_t bytes, int width, int height,
+                                              PixelCoding coding, const FrameFormat& format) {
+    int conversion = -1, type = CV_8UC2;
+    switch (coding) {
+        case PixelCoding::Yuyv: conversion = cv::COLOR_YUV2BGR_YUYV; break;
+        case PixelCoding::Uyvy: conversion = cv::COLOR_YUV2BGR_UYVY; break;
+        case PixelCoding::Rgb24: conversion = cv::COLOR_RGB2BGR; type = CV_8UC3; break;
+        default: break;
+    }
+    const bool side_by_side = format.layout == FrameLayout::SideBySide;
+    const bool halves = side_by_side || format.layout == FrameLayout::TopBottom;
+    // A YUV 4:2:2 pair of pixels shares its colour: the frame, and a half, must start on a pair.
+    const int half_width = width / 2;
+    const bool whole_pairs = type != CV_8UC2 || (width % 2 == 0 && (!side_by_side || half_width % 2 == 0));
+    const bool well_formed = width > 0 && height > 0 && data != nullptr &&
+                             bytes >= static_cast<std::size_t>(width) * height * bytesPerPixel(coding) &&
+                             (side_by_side ? width % 2 == 0 : height % 2 == 0);
+    if (conversion < 0 || !halves || format.bayer != BayerPattern::None || !whole_pairs || !well_formed)
+        return splitStereoFrame(decodeRawFrame(data, bytes, width, height, coding, format.layout), format);
+
+    const cv::Mat frame(height, width, type, const_cast<std::uint8_t*>(data));
+    const cv::Mat first = side_by_side ? frame.colRange(0, half_width) : frame.rowRange(0, height / 2);
+    const cv::Mat second = side_by_side ? frame.colRange(half_width, width) : frame.rowRange(height / 2, height);
+    cv::Mat left, right;
+    cv::cvtColor(first, left, conversion);
+    cv::cvtColor(second, right, conversion);
+    if (format.swap_views) std::swap(left, right);
+    return {left, right};
+}
+
 }  // namespace landsite

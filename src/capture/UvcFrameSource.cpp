@@ -299,11 +299,10 @@ std::optional<StereoFrame> UvcFrameSource::next() {
         FrameFormat format = options_.format;
         if (format.bayer == BayerPattern::None && *coding == PixelCoding::Bayer8) format.bayer = patternOf(frame->frame_format);
         try {
-            const cv::Mat raw = decodeRawFrame(static_cast<const std::uint8_t*>(frame->data), frame->data_bytes,
-                                               static_cast<int>(frame->width), static_cast<int>(frame->height), *coding,
-                                               format.layout);
             StereoFrame out;
-            std::tie(out.left, out.right) = splitStereoFrame(raw, format);
+            std::tie(out.left, out.right) =
+                decodeStereoFrame(static_cast<const std::uint8_t*>(frame->data), frame->data_bytes,
+                                  static_cast<int>(frame->width), static_cast<int>(frame->height), *coding, format);
             out.timestamp = frame->capture_time.tv_sec > 0 ? frame->capture_time.tv_sec
                                                            : static_cast<std::int64_t>(std::time(nullptr));
             out.name = "frame " + std::to_string(++frames_);

@@ -112,15 +112,14 @@ BENCHMARK(BM_EmulatedUvcFrame)
     ->UseRealTime()
     ->MinTime(1.0);
 
-// UvcFrameSource's own share of a frame, the same with a real camera: YUYV to BGR and the split
-// into the two views.
+// UvcFrameSource's own share of a frame, the same with a real camera: YUYV to BGR, each view
+// straight from the frame's bytes (decodeStereoFrame).
 void BM_DecodeAndSplitYuyv(benchmark::State& state) {
     const UvcCameraMode mode{static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), {k30Fps}};
     const std::vector<std::uint8_t> frame = yuyvFrame(mode);
     for (auto _ : state) {
-        const cv::Mat raw = decodeRawFrame(frame.data(), frame.size(), mode.width, mode.height, PixelCoding::Yuyv,
-                                           FrameLayout::SideBySide);
-        auto views = splitStereoFrame(raw, FrameFormat{});
+        auto views = decodeStereoFrame(frame.data(), frame.size(), mode.width, mode.height, PixelCoding::Yuyv,
+                                       FrameFormat{});
         benchmark::DoNotOptimize(views.first.data);
     }
 }

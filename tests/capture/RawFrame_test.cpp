@@ -1,5 +1,7 @@
 #include "landsite/capture/RawFrame.h"
 
+#include <random>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -69,6 +71,71 @@ TEST(RawFrame, EveryCodingDecodesIntoPixelsOfItsOwn) {
         EXPECT_TRUE(decoded.dataend <= first || decoded.datastart >= last) << toString(coding);
         std::fill(bytes.begin(), bytes.end(), 255);
         EXPECT_EQ(cv::norm(decoded, before, cv::NORM_INF), 0.0) << toString(coding);
+    }
+}
+
+// The views straight from the bytes are decodeRawFrame then splitStereoFrame, pixel for pixel,
+// for every coding, layout and order, on sizes where a half starts on a YUV pair and where it
+// does not; a frame either refuses is refused by both with the same words.
+TEST(RawFrame, TheViewsStraightFromTheBytesAreTheDecodedFramesViews) {
+    std::mt19937 rng(5);
+    std::uniform_int_distribution<int> byte(0, 255);
+    const PixelCoding codings[] = {PixelCoding::Yuyv, PixelCoding::Uyvy, PixelCoding::Rgb24, PixelCoding::Bgr24,
+                                   PixelCoding::Grey8, PixelCoding::Grey16};
+    const FrameLayout layouts[] = {FrameLayout::SideBySide, FrameLayout::TopBottom, FrameLayout::Interleaved16};
+    const std::pair<int, int> sizes[] = {{16, 6}, {12, 4}, {10, 8}, {7, 6}, {8, 5}};
+    int compared = 0;
+    for (const PixelCoding coding : codings)
+        for (const FrameLayout layout : layouts)
+            for (const auto& [width, height] : sizes)
+                for (const bool swap : {false, true}) {
+                    std::vector<std::uint8_t> bytes(static_cast<std::size_t>(width) * height * bytesPerPixel(coding));
+                    for (auto& b : bytes) b = static_cast<std::uint8_t>(byte(rng));
+                    FrameFormat format;
+                    format.layout = layout;
+                    format.swap_views = swap;
+                    const std::string what = std::string(toString(coding)) + " " + toString(layout) + " " +
+                                             std::to_string(width) + "x" + std::to_string(height);
+                    std::string expected_error, got_error;
+                    std::pair<cv::Mat, cv::Mat> expected, got;
+                    try {
+                        expected = splitStereoFrame(
+                            decodeRawFrame(bytes.data(), bytes.size(), width, height, coding, layout), format);
+                    } catch (const std::exception& e) {
+                        expected_error = e.what();
+                    }
+                    try {
+                        got = decodeStereoFrame(bytes.data(), bytes.size(), width, height, coding, format);
+                    } catch (const std::exception& e) {
+                        got_error = e.what();
+                    }
+                    ASSERT_EQ(got_error, expected_error) << what;
+                    if (!expected_error.empty()) continue;
+                    for (const auto& [a, b] : {std::pair{got.first, expected.first}, std::pair{got.second, expected.second}}) {
+                        ASSERT_EQ(a.size(), b.size()) << what;
+                        ASSERT_EQ(a.type(), b.type()) << what;
+                        EXPECT_TRUE(a.isContinuous()) << what;
+                        EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0) << what;
+                    }
+                    ++compared;
+                }
+    EXPECT_GT(compared, 80);
+    // Short, and with nothing in it: the same refusals.
+    std::vector<std::uint8_t> short_frame(10, 0);
+    for (const PixelCoding coding : {PixelCoding::Yuyv, PixelCoding::Rgb24}) {
+        std::string a, b;
+        try {
+            splitStereoFrame(decodeRawFrame(short_frame.data(), short_frame.size(), 8, 4, coding, FrameLayout::SideBySide), {});
+        } catch (const InputError& e) {
+            a = e.what();
+        }
+        try {
+            decodeStereoFrame(short_frame.data(), short_frame.size(), 8, 4, coding, {});
+        } catch (const InputError& e) {
+            b = e.what();
+        }
+        EXPECT_FALSE(a.empty());
+        EXPECT_EQ(a, b);
     }
 }
 

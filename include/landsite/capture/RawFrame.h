@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <utility>
 
 #include <opencv2/core.hpp>
 
@@ -32,5 +33,12 @@ int bytesPerPixel(PixelCoding coding);
 // or undecodable frame.
 cv::Mat decodeRawFrame(const std::uint8_t* data, std::size_t bytes, int width, int height, PixelCoding coding,
                        FrameLayout layout);
+
+// The left and right views of the frame: what splitStereoFrame gives of decodeRawFrame's image,
+// pixel for pixel, and the same errors. Where the layout cuts the frame into halves and the
+// coding is converted (YUYV, UYVY, RGB), each half is converted from the driver's bytes straight
+// into its view, without the whole decoded frame in between (1.8 MB at 1280 x 480).
+std::pair<cv::Mat, cv::Mat> decodeStereoFrame(const std::uint8_t* data, std::size_t bytes, int width, int height,
+                                              PixelCoding coding, const FrameFormat& format);
 
 }  // namespace landsite
