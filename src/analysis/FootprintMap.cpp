@@ -135,11 +135,28 @@ WindowPlane fitWindow(const Moments& s, double cx, double cy, double min_cells) 
     return p;
 }
 
+// What is kept of each cell's plane until the passes end: what the passes and the deviations read,
+// and what its layers are made of once the passes are over. A forward view's map has 400,000
+// cells: the whole plane of each (WindowPlane, 80 bytes) was 34 MB of fresh memory every
+// analysis, this 27. Whether the cell has a plane at all is kept in FootprintMap::has_plane.
+struct PlaneAtCell {
+    double height = 0, height_var = 0;
+    double gx = 0, gy = 0;
+    double cov_xx = 0, cov_xy = 0, cov_yy = 0;  // of the gradient
+    double rms = 0;
+};
+
+PlaneAtCell keptOf(const WindowPlane& p) {
+    return {p.height, p.height_var, p.gx, p.gy, p.gradient_cov(0, 0), p.gradient_cov(0, 1), p.gradient_cov(1, 1), p.rms};
+}
+
 // The plane's tilt and its standard error by the delta method; where the tilt is within its own
 // noise of zero its direction is unknown, and the RMS error of the gradient stands in.
-std::pair<double, double> slopeOf(const WindowPlane& p, double resolution) {
+std::pair<double, double> slopeOf(const PlaneAtCell& p, double resolution) {
     const double gx = p.gx / resolution, gy = p.gy / resolution;
-    const Eigen::Matrix2d cov = p.gradient_cov / (resolution * resolution);
+    Eigen::Matrix2d gradient_cov;
+    gradient_cov << p.cov_xx, p.cov_xy, p.cov_xy, p.cov_yy;
+    const Eigen::Matrix2d cov = gradient_cov / (resolution * resolution);
     const double g = std::hypot(gx, gy);
     const double rms = std::sqrt(0.5 * cov.trace());
     double sigma_g = rms;
@@ -233,21 +250,6 @@ void resetLayers(const ElevationMap& map, FootprintMap& out) {
     out.obstacle_distance_m.assign(n, kInfinity);
 }
 
-// What is kept of each cell's plane until the passes end: what the passes and the deviations read,
-// and what its layers are made of once the passes are over. A forward view's map has 400,000
-// cells: the whole plane of each (WindowPlane, 80 bytes) was 34 MB of fresh memory every
-// analysis, this 27. Whether the cell has a plane at all is kept in FootprintMap::has_plane.
-struct PlaneAtCell {
-    double height = 0, height_var = 0;
-    double gx = 0, gy = 0;
-    double cov_xx = 0, cov_xy = 0, cov_yy = 0;  // of the gradient
-    double rms = 0;
-};
-
-PlaneAtCell keptOf(const WindowPlane& p) {
-    return {p.height, p.height_var, p.gx, p.gy, p.gradient_cov(0, 0), p.gradient_cov(0, 1), p.gradient_cov(1, 1), p.rms};
-}
-
 // The plane about each cell over the (2 k + 1)-cell square, made robust by refitting without the
 // cells that the last fit put too far from it, the limit halving from max_obstacle to max_step / 2
 // (never under three of the cell's sigmas): an obstacle in the square would otherwise tilt and
@@ -260,8 +262,7 @@ std::vector<PlaneAtCell> robustPlanes(const ElevationMap& map, int k, double min
     inlier.resize(n);
     for (std::size_t c = 0; c < n; ++c) inlier[c] = map.known(c) ? 1 : 0;
     std::vector<PlaneAtCell> planes;
-    planes.reserve(n);
-    adviseHugePages(planes.data(), n * sizeof(PlaneAtCell));
+    reserveInHugePages(planes, n);
     planes.resize(n);
     std::vector<double> limits;
     for (double limit = obstacle; limit > uneven; limit *= 0.5) limits.push_back(limit);
@@ -320,13 +321,9 @@ void storePlanes(const ElevationMap& map, const std::vector<PlaneAtCell>& planes
     for (std::size_t at = 0; at < map.size(); ++at) {
         if (out.has_plane[at]) {
             const PlaneAtCell& kept = planes[at];
-            WindowPlane plane;
-            plane.gx = kept.gx;
-            plane.gy = kept.gy;
-            plane.gradient_cov << kept.cov_xx, kept.cov_xy, kept.cov_xy, kept.cov_yy;
             out.plane_height_m[at] = static_cast<float>(kept.height);
             out.plane_sigma_m[at] = static_cast<float>(std::sqrt(kept.height_var));
-            const auto [slope, sigma] = slopeOf(plane, res);
+            const auto [slope, sigma] = slopeOf(kept, res);
             out.slope_deg[at] = static_cast<float>(slope);
             out.slope_sigma_deg[at] = static_cast<float>(sigma);
             out.roughness_m[at] = static_cast<float>(kept.rms);

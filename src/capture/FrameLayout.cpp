@@ -98,27 +98,38 @@ std::pair<cv::Mat, cv::Mat> deinterleaveBytes(const cv::Mat& raw) {
     return {planes[0], planes[1]};
 }
 
+std::pair<cv::Mat, cv::Mat> frameHalves(const cv::Mat& frame, FrameLayout layout) {
+    switch (layout) {
+        case FrameLayout::SideBySide: {
+            if (frame.cols % 2 != 0)
+                throw InputError("a side-by-side frame needs an even width, this one is " + sizeText(frame));
+            const int half = frame.cols / 2;
+            return {frame.colRange(0, half), frame.colRange(half, frame.cols)};
+        }
+        case FrameLayout::TopBottom: {
+            if (frame.rows % 2 != 0)
+                throw InputError("a top-and-bottom frame needs an even height, this one is " + sizeText(frame));
+            const int half = frame.rows / 2;
+            return {frame.rowRange(0, half), frame.rowRange(half, frame.rows)};
+        }
+        case FrameLayout::Interleaved16: break;
+    }
+    throw InputError("an interleaved 16-bit stereo frame has no halves: its views are its bytes");
+}
+
 std::pair<cv::Mat, cv::Mat> splitStereoFrame(const cv::Mat& raw, const FrameFormat& format) {
     if (raw.empty()) throw InputError("camera frame is empty");
     cv::Mat first, second;
     BayerPattern first_pattern = format.bayer, second_pattern = format.bayer;
     switch (format.layout) {
-        case FrameLayout::SideBySide: {
-            if (raw.cols % 2 != 0)
-                throw InputError("a side-by-side frame needs an even width, this one is " + sizeText(raw));
-            const int half = raw.cols / 2;
-            first = raw.colRange(0, half).clone();
-            second = raw.colRange(half, raw.cols).clone();
-            second_pattern = shiftedPattern(format.bayer, half, 0);
-            break;
-        }
+        case FrameLayout::SideBySide:
         case FrameLayout::TopBottom: {
-            if (raw.rows % 2 != 0)
-                throw InputError("a top-and-bottom frame needs an even height, this one is " + sizeText(raw));
-            const int half = raw.rows / 2;
-            first = raw.rowRange(0, half).clone();
-            second = raw.rowRange(half, raw.rows).clone();
-            second_pattern = shiftedPattern(format.bayer, 0, half);
+            const auto [a, b] = frameHalves(raw, format.layout);
+            first = a.clone();
+            second = b.clone();
+            // The second half's mosaic starts where the first ends.
+            const bool side_by_side = format.layout == FrameLayout::SideBySide;
+            second_pattern = shiftedPattern(format.bayer, side_by_side ? a.cols : 0, side_by_side ? 0 : a.rows);
             break;
         }
         case FrameLayout::Interleaved16: {

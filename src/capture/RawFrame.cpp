@@ -1,6 +1,7 @@
 #include "landsite/capture/RawFrame.h"
 
 #include <cstring>
+#include <optional>
 #include <vector>
 
 #include <opencv2/imgproc.hpp>
@@ -38,6 +39,25 @@ int bytesPerPixel(PixelCoding coding) {
     return 0;
 }
 
+namespace {
+
+// The codings decoded by a colour conversion of the bytes as they lie: OpenCV's code and the
+// type the bytes are read as.
+struct Conversion {
+    int code;
+    int type;
+};
+std::optional<Conversion> conversionOf(PixelCoding coding) {
+    switch (coding) {
+        case PixelCoding::Yuyv: return Conversion{cv::COLOR_YUV2BGR_YUYV, CV_8UC2};
+        case PixelCoding::Uyvy: return Conversion{cv::COLOR_YUV2BGR_UYVY, CV_8UC2};
+        case PixelCoding::Rgb24: return Conversion{cv::COLOR_RGB2BGR, CV_8UC3};
+        default: return std::nullopt;
+    }
+}
+
+}  // namespace
+
 cv::Mat decodeRawFrame(const std::uint8_t* data, std::size_t bytes, int width, int height, PixelCoding coding,
                        FrameLayout layout) {
     if (width <= 0 || height <= 0) throw InputError("camera frame has no size");
@@ -74,10 +94,12 @@ cv::Mat decodeRawFrame(const std::uint8_t* data, std::size_t bytes, int width, i
             throw InputError(what + ": an interleaved 16-bit stereo frame needs a 2-byte coding (YUYV, UYVY or Y16)");
         return copy(CV_8UC2);
     }
-    cv::Mat out;
+    if (const std::optional<Conversion> conversion = conversionOf(coding)) {
+        cv::Mat out;
+        cv::cvtColor(view(conversion->type), out, conversion->code);
+        return out;
+    }
     switch (coding) {
-        case PixelCoding::Yuyv: cv::cvtColor(view(CV_8UC2), out, cv::COLOR_YUV2BGR_YUYV); return out;
-        case PixelCoding::Uyvy: cv::cvtColor(view(CV_8UC2), out, cv::COLOR_YUV2BGR_UYVY); return out;
         case PixelCoding::Grey8:
         case PixelCoding::Bayer8: return copy(CV_8UC1);
         case PixelCoding::Grey16: {
@@ -89,39 +111,30 @@ cv::Mat decodeRawFrame(const std::uint8_t* data, std::size_t bytes, int width, i
             }
             return wide;
         }
-        case PixelCoding::Rgb24: cv::cvtColor(view(CV_8UC3), out, cv::COLOR_RGB2BGR); return out;
         case PixelCoding::Bgr24: return copy(CV_8UC3);
-        case PixelCoding::Mjpeg: break;
+        default: break;
     }
     throw InputError(what + ": unsupported coding");
 }
 
 std::pair<cv::Mat, cv::Mat> decodeStereoFrame(const std::uint8_t* data, std::size_t bytes, int width, int height,
                                               PixelCoding coding, const FrameFormat& format) {
-    int conversion = -1, type = CV_8UC2;
-    switch (coding) {
-        case PixelCoding::Yuyv: conversion = cv::COLOR_YUV2BGR_YUYV; break;
-        case PixelCoding::Uyvy: conversion = cv::COLOR_YUV2BGR_UYVY; break;
-        case PixelCoding::Rgb24: conversion = cv::COLOR_RGB2BGR; type = CV_8UC3; break;
-        default: break;
-    }
-    const bool side_by_side = format.layout == FrameLayout::SideBySide;
-    const bool halves = side_by_side || format.layout == FrameLayout::TopBottom;
+    const std::optional<Conversion> conversion = conversionOf(coding);
+    const bool halves = format.layout == FrameLayout::SideBySide || format.layout == FrameLayout::TopBottom;
     // A YUV 4:2:2 pair of pixels shares its colour: the frame, and a half, must start on a pair.
-    const int half_width = width / 2;
-    const bool whole_pairs = type != CV_8UC2 || (width % 2 == 0 && (!side_by_side || half_width % 2 == 0));
-    const bool well_formed = width > 0 && height > 0 && data != nullptr &&
-                             bytes >= static_cast<std::size_t>(width) * height * bytesPerPixel(coding) &&
-                             (side_by_side ? width % 2 == 0 : height % 2 == 0);
-    if (conversion < 0 || !halves || format.bayer != BayerPattern::None || !whole_pairs || !well_formed)
+    const bool whole_pairs = !conversion || conversion->type != CV_8UC2 ||
+                             (width % 2 == 0 && (format.layout != FrameLayout::SideBySide || (width / 2) % 2 == 0));
+    // Anything else, and a frame decodeRawFrame refuses, goes the general way (and its errors).
+    const bool whole = width > 0 && height > 0 && data != nullptr &&
+                       bytes >= static_cast<std::size_t>(width) * height * bytesPerPixel(coding);
+    if (!conversion || !halves || format.bayer != BayerPattern::None || !whole_pairs || !whole)
         return splitStereoFrame(decodeRawFrame(data, bytes, width, height, coding, format.layout), format);
 
-    const cv::Mat frame(height, width, type, const_cast<std::uint8_t*>(data));
-    const cv::Mat first = side_by_side ? frame.colRange(0, half_width) : frame.rowRange(0, height / 2);
-    const cv::Mat second = side_by_side ? frame.colRange(half_width, width) : frame.rowRange(height / 2, height);
+    const auto [first, second] =
+        frameHalves(cv::Mat(height, width, conversion->type, const_cast<std::uint8_t*>(data)), format.layout);
     cv::Mat left, right;
-    cv::cvtColor(first, left, conversion);
-    cv::cvtColor(second, right, conversion);
+    cv::cvtColor(first, left, conversion->code);
+    cv::cvtColor(second, right, conversion->code);
     if (format.swap_views) std::swap(left, right);
     return {left, right};
 }

@@ -327,11 +327,7 @@ private:
 
     void readPoints(std::size_t count, std::vector<Point>& points) {
         // The points are the largest fresh memory a one-shot command touches (7.7 MB for 214,971).
-        if (points.capacity() < count) {
-            points = std::vector<Point>();
-            points.reserve(count);
-            adviseHugePages(points.data(), count * sizeof(Point));
-        }
+        reserveInHugePages(points, count);
         points.resize(count);
         for (std::size_t k = 0; k < count; ++k) {
             if (in_.atEnd() || *in_.pos != '#') {

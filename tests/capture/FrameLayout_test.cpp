@@ -108,6 +108,22 @@ TEST(FrameLayout, BayerHalvesKeepTheirPhase) {
     EXPECT_NEAR(right.at<cv::Vec3b>(4, 4)[2], 30, 2);
 }
 
+// The halves are views into the frame, not copies: what decodes a view straight from the driver's
+// bytes relies on it.
+TEST(FrameLayout, HalvesAreViewsIntoTheFrame) {
+    const cv::Mat frame(6, 8, CV_8UC2, cv::Scalar(1, 2));
+    const auto [left, right] = frameHalves(frame, FrameLayout::SideBySide);
+    EXPECT_EQ(left.size(), cv::Size(4, 6));
+    EXPECT_EQ(left.data, frame.data);
+    EXPECT_EQ(right.data, frame.data + 4 * frame.elemSize());
+    const auto [top, bottom] = frameHalves(frame, FrameLayout::TopBottom);
+    EXPECT_EQ(top.size(), cv::Size(8, 3));
+    EXPECT_EQ(bottom.data, frame.data + 3 * frame.step[0]);
+    EXPECT_THROW(frameHalves(frame, FrameLayout::Interleaved16), InputError);
+    EXPECT_THROW(frameHalves(cv::Mat(6, 7, CV_8UC2), FrameLayout::SideBySide), InputError);
+    EXPECT_THROW(frameHalves(cv::Mat(5, 8, CV_8UC2), FrameLayout::TopBottom), InputError);
+}
+
 TEST(FrameLayout, Spellings) {
     EXPECT_EQ(parseFrameLayout("sbs"), FrameLayout::SideBySide);
     EXPECT_EQ(parseFrameLayout("top-bottom"), FrameLayout::TopBottom);

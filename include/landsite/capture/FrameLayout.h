@@ -40,6 +40,11 @@ cv::Mat demosaic(const cv::Mat& raw, BayerPattern pattern);
 // memory, CV_8UC1 each. Takes CV_16UC1 or CV_8UC2. Throws InputError for other types.
 std::pair<cv::Mat, cv::Mat> deinterleaveBytes(const cv::Mat& raw);
 
+// The two halves of a side-by-side or top-and-bottom frame, in the layout's order, as views into
+// `frame` (no pixel is copied). Throws InputError for an odd width side by side or an odd height
+// top and bottom, and for the interleaved layout, which has no halves.
+std::pair<cv::Mat, cv::Mat> frameHalves(const cv::Mat& frame, FrameLayout layout);
+
 // The left and right views of one camera frame. Throws InputError when the frame does not fit the
 // layout (an odd width side by side, one byte per pixel interleaved, ...).
 std::pair<cv::Mat, cv::Mat> splitStereoFrame(const cv::Mat& raw, const FrameFormat& format);

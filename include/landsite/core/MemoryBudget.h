@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace landsite {
 
@@ -24,5 +25,15 @@ void requireMemory(std::size_t bytes, const std::string& what);
 // memory first touched in 4 KiB pages took 8 ms, in huge pages 2.7 ms. Linux with THP in
 // "madvise" (or "always") mode; elsewhere, or for less than one aligned huge page, nothing.
 void adviseHugePages(void* data, std::size_t bytes);
+
+// Room for `count` elements in `v`, in fresh memory advised huge pages before it is touched; a
+// vector that already has the room is left as it is (its memory is touched already).
+template <class T>
+void reserveInHugePages(std::vector<T>& v, std::size_t count) {
+    if (v.capacity() >= count) return;
+    v = std::vector<T>();
+    v.reserve(count);
+    adviseHugePages(v.data(), count * sizeof(T));
+}
 
 }  // namespace landsite
