@@ -374,6 +374,7 @@ std::vector<double> judgeMapCells(const ElevationMap& map, const AnalysisOptions
         if (std::isnan(q)) q = secondHighestQuantile(n, kColumnFalseAlarm);
         return q;
     };
+    const double mean_quantile = -normalQuantile(kColumnFalseAlarm);
     for (std::size_t at = 0; at < map.size(); ++at) {
         std::uint8_t reasons = 0;
         if (!out.has_plane[at]) reasons |= kMapNoPlane;
@@ -397,9 +398,15 @@ std::vector<double> judgeMapCells(const ElevationMap& map, const AnalysisOptions
         const double noise2 = double(map.point_sigma_m[at]) * map.point_sigma_m[at];
         const double chance = map.count[at] > 1 ? 2.0 * noise2 * std::sqrt(2.0 / (map.count[at] - 1.0)) : 0.0;
         const double excess = std::sqrt(std::max(0.0, double(map.spread_m[at]) * map.spread_m[at] - noise2 - chance));
-        const double rise = std::max(e + std::sqrt(3.0) * excess, top - top_noise);
+        const double body = e + std::sqrt(3.0) * excess, rise = std::max(body, top - top_noise);
         out.rise_m[at] = static_cast<float>(rise);
-        if (rise > obstacle) reasons |= kMapObstruction;
+        // The mean's rise is an obstruction where flat ground would show it by noise alone with
+        // probability at most kColumnFalseAlarm, as the top's is: a column of a few points (a
+        // cell at 4.5 m seen by one to five, sigma 3 to 6 cm) would otherwise pass 10 cm by chance
+        // about once in twenty. What is not certain is still uncertain: p_safe counts it under a
+        // disc, and a site's margin takes it for an obstacle within kMarginSigmas (checkSite).
+        if ((body > obstacle && body > mean_quantile * sigma_e) || top - top_noise > obstacle)
+            reasons |= kMapObstruction;
         // Uneven: beyond max_step / 2 by more than kUnevenSigmas of the deviation's sigma, so a
         // cell is not called uneven by its noise alone (p_safe still counts it).
         if (std::abs(e) - kUnevenSigmas * sigma_e > uneven || top - top_noise > options.max_step_m)
@@ -626,7 +633,8 @@ SiteCheck checkSite(const ElevationMap& map, const FootprintMap& f, int x, int y
             if (!seen || (!in_disc && f.deviation_sigma_m[k] >= 0.5 * obstacle)) {
                 ++unknown;
                 if (in_disc) flag(kMapUnknown);
-                if (on_map) flag(f.reasons[k] & kMapObstruction);  // it may hide one
+                // It may hide one; and one that rises over the limit, certain or not, is taken for one.
+                if (on_map) flag((f.reasons[k] & kMapObstruction) || f.rise_m[k] > obstacle ? kMapObstruction : 0);
                 report();
                 continue;
             }

@@ -177,7 +177,7 @@ void measureSteps(std::vector<CellResult>& cells, const AnalysisOptions& options
 }
 
 void markMapHazards(const Scene& scene, const GridBinning& binning, const GroundFrame& frame, const ElevationMap& map,
-                    const FootprintMap& footprints, std::vector<CellResult>& cells) {
+                    const FootprintMap& footprints, double max_obstacle_m, std::vector<CellResult>& cells) {
     if (map.size() == 0 || footprints.size() != map.size()) return;
     // The hazard's map cells and their neighbours: an edge may run along a map cell's side, and
     // a point a centimetre from it then lies in the next cell, which the cell's plane averages over.
@@ -186,7 +186,13 @@ void markMapHazards(const Scene& scene, const GridBinning& binning, const Ground
     const int w = map.width, h = map.height;
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
-            if (!(footprints.reasons[map.index(x, y)] & (kMapObstruction | kMapUneven))) continue;
+            // A rise that noise could make is not an obstruction of the map, but a cell has no
+            // noise model: one over a rise within kMarginSigmas of the limit is unsafe, as a site's
+            // margin is (checkSite).
+            const std::size_t at = map.index(x, y);
+            if (!(footprints.reasons[at] & (kMapObstruction | kMapUneven)) &&
+                !(footprints.rise_m[at] + kMarginSigmas * footprints.deviation_sigma_m[at] > max_obstacle_m))
+                continue;
             for (int yy = std::max(0, y - 1); yy <= std::min(h - 1, y + 1); ++yy)
                 for (int xx = std::max(0, x - 1); xx <= std::min(w - 1, x + 1); ++xx) near_hazard[map.index(xx, yy)] = 1;
         }
@@ -308,7 +314,8 @@ void analyzeScene(const Scene& scene, AnalysisOptions options, GridAnalysis& ana
         map_options.max_height_m = analysis.ground.camera_height_m;
         buildElevationMap(scene, analysis.ground, noise, map_options, analysis.elevation, analysis.camera);
         evaluateFootprints(analysis.elevation, options, analysis.footprints);
-        markMapHazards(scene, binning, analysis.ground, analysis.elevation, analysis.footprints, analysis.cells);
+        markMapHazards(scene, binning, analysis.ground, analysis.elevation, analysis.footprints, options.max_obstacle_m,
+                       analysis.cells);
     } else {
         analysis.elevation = ElevationMap{};
         analysis.footprints = FootprintMap{};

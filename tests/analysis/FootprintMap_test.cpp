@@ -111,6 +111,40 @@ TEST(FootprintMap, AnObstacleIsFoundAndKeepsSitesBeyondTheMargin) {
     }
 }
 
+TEST(FootprintMap, AColumnOfFewPointsIsAnObstructionOnlyWhereItsNoiseCouldNotRaiseIt) {
+    // Level ground, each cell's mean from 50 points of 1 cm; two cells 12 cm above it. One is seen
+    // by 50 points (its mean's sigma 1.4 mm: surely an obstacle). The other by one point of 6 cm, as
+    // a sparse patch at 4.5 m is: flat ground reads 12 cm there about once in 40.
+    ElevationMap m = makeMap(100, 80, 0.05, [](double, double) { return 0.0; }, 0.01);
+    const std::size_t dense = static_cast<std::size_t>(m.indexAt(Vector2d(-1.5, -1.0)));
+    const std::size_t sparse = static_cast<std::size_t>(m.indexAt(Vector2d(1.0, 0.5)));
+    for (const std::size_t k : {dense, sparse}) m.mean_m[k] = m.min_m[k] = m.second_m[k] = m.max_m[k] = 0.12f;
+    m.count[sparse] = 1;
+    m.mean_sigma_m[sparse] = m.point_sigma_m[sparse] = 0.06f;
+    m.spread_m[sparse] = 0.0f;
+    const AnalysisOptions o = vehicle();
+    const FootprintMap f = evaluateFootprints(m, o);
+    EXPECT_TRUE(f.reasons[dense] & kMapObstruction);
+    EXPECT_GT(f.rise_m[sparse], o.max_obstacle_m);
+    // Noise alone passes the limit with a chance far over kColumnFalseAlarm: not an obstruction,
+    // so no obstacle distance and no margin is measured from it.
+    EXPECT_FALSE(f.reasons[sparse] & kMapObstruction);
+    const std::size_t next = static_cast<std::size_t>(m.indexAt(Vector2d(1.05, 0.5)));
+    EXPECT_FALSE(f.reasons[next] & kMapObstruction);
+    // But it is not known to be clear: no disc over it is safe, and no site has it within its
+    // margin, where what rises over the limit is taken for an obstacle.
+    EXPECT_LT(f.p_safe[sparse], o.confidence);
+    std::vector<LandingSite> sites;
+    findMapSites(m, f, GroundFrame{}, o, sites);
+    ASSERT_FALSE(sites.empty());
+    const double reach = o.vehicle_radius_m + o.margin_m;
+    for (const LandingSite& s : sites) {
+        EXPECT_GE((s.ground - m.centre(static_cast<int>(sparse % m.width), static_cast<int>(sparse / m.width))).norm(),
+                  reach) << s.ground.transpose();
+        EXPECT_GE((s.ground - Vector2d(-1.5, -1.0)).norm(), reach) << s.ground.transpose();
+    }
+}
+
 TEST(FootprintMap, APlateauIsNotGroundAndABlurredEdgeIsCaughtByTheSitesOwnPlane) {
     // A 0.15 m plateau over the half u > 0.5: off the ground the flood reaches.
     const ElevationMap m = makeMap(100, 60, 0.05, [](double u, double) { return u > 0.5 ? 0.15 : 0.0; }, 0.01);

@@ -534,10 +534,12 @@ TEST(GridAnalysis, MapHazardsMarkTheCellsOverAHazardAndBesideIt) {
     FootprintMap footprints;
     footprints.width = footprints.height = 8;
     footprints.reasons.assign(64, 0);
+    footprints.rise_m.assign(64, 0.0f);
+    footprints.deviation_sigma_m.assign(64, 0.0f);
     footprints.reasons[map.index(3, 3)] = kMapObstruction;
     std::vector<CellResult> cells(16);
     for (CellResult& c : cells) c.verdict = Verdict::Safe;
-    markMapHazards(scene, binning, frame, map, footprints, cells);
+    markMapHazards(scene, binning, frame, map, footprints, 0.10, cells);
     // The hazard's cell and its ring span u, v in [-0.125, 0.025): grid rows and columns 0 to 2.
     for (int r = 0; r < 4; ++r)
         for (int c = 0; c < 4; ++c) {
@@ -551,8 +553,20 @@ TEST(GridAnalysis, MapHazardsMarkTheCellsOverAHazardAndBesideIt) {
     footprints.reasons[map.index(7, 7)] = kMapUneven;
     footprints.reasons[map.index(0, 0)] = kMapUnknown;
     for (CellResult& c : cells) c = CellResult{}, c.verdict = Verdict::Safe;
-    markMapHazards(scene, binning, frame, map, footprints, cells);
+    markMapHazards(scene, binning, frame, map, footprints, 0.10, cells);
     EXPECT_EQ(cells[15].verdict, Verdict::Unsafe);  // u, v 0.1 to 0.19 holds map cells 6 and 7
+    EXPECT_EQ(cells[0].verdict, Verdict::Safe);
+    // A rise the map does not call an obstruction (noise could make it) still makes the cells over
+    // it unsafe where it reaches the limit within kMarginSigmas of its sigma; one further under
+    // the limit does not.
+    std::fill(footprints.reasons.begin(), footprints.reasons.end(), 0);
+    footprints.rise_m[map.index(7, 7)] = 0.085f;
+    footprints.deviation_sigma_m[map.index(7, 7)] = 0.02f;
+    footprints.rise_m[map.index(0, 0)] = 0.09f;
+    footprints.deviation_sigma_m[map.index(0, 0)] = 0.005f;
+    for (CellResult& c : cells) c = CellResult{}, c.verdict = Verdict::Safe;
+    markMapHazards(scene, binning, frame, map, footprints, 0.10, cells);
+    EXPECT_EQ(cells[15].verdict, Verdict::Unsafe);
     EXPECT_EQ(cells[0].verdict, Verdict::Safe);
 }
 

@@ -29,9 +29,10 @@ inline constexpr double kFlatPointSigma = 1.25;
 enum MapReason : std::uint8_t {
     kMapUnknown = 1u << 0,      // no point and not a one-cell gap, or cut by the view's edge
     kMapNoPlane = 1u << 1,      // too little known ground about it for the footprint's plane
-    kMapObstruction = 1u << 2,  // stands above the plane by more than max_obstacle (mean, or a thin
-                                // thing or an overhang by its second highest point); on unknown
-                                // ground: touches an obstruction through unknown ground, may hide it
+    kMapObstruction = 1u << 2,  // stands above the plane by more than max_obstacle (its mean, by
+                                // more than noise could raise it, or a thin thing or an overhang by
+                                // its second highest point); on unknown ground: touches an
+                                // obstruction through unknown ground, may hide it
     kMapUneven = 1u << 3,       // deviates from the plane by more than max_step / 2 (an edge, a bump)
     kMapOffGround = 1u << 4,    // not reached from the ground without a step over max_step
     kMapSteep = 1u << 5,        // the plane of the footprint about it is steeper than max_slope

@@ -70,10 +70,10 @@ std::size_t analysisMemoryBytes(const Scene& scene, const AnalysisOptions& optio
 void analyzeScene(const Scene& scene, AnalysisOptions options, GridAnalysis& analysis);
 
 // Marks a safe cell unsafe (kMapHazard) where some of its points lie in an elevation-map column that
-// is an obstruction or uneven, or next to one (of 8): an edge or a bump that the cell's one plane
-// averages over.
+// is an obstruction or uneven or rises over `max_obstacle_m` (FootprintMap::rise_m, certain or not),
+// or next to one (of 8): an edge or a bump that the cell's one plane averages over.
 void markMapHazards(const Scene& scene, const GridBinning& binning, const GroundFrame& frame, const ElevationMap& map,
-                    const FootprintMap& footprints, std::vector<CellResult>& cells);
+                    const FootprintMap& footprints, double max_obstacle_m, std::vector<CellResult>& cells);
 
 // Where each site's centre is seen: row and col of the grid cell of its pixel under `camera`,
 // -1 where it falls outside the image (or there is no camera).
