@@ -237,8 +237,9 @@ bool startsWithXmlSignature(const std::string& text) {
 // (`<P1 type_id=`), and it reads only up to a NUL byte, which can end the text there: such text is
 // refused before OpenCV sees it. A calibration is text, and a whole XML one ends with its closing tag.
 // Whether a YAML text has a line indented less than its first key. OpenCV 4.6's YAML parser loops
-// for ever on some such texts (" a: d\nb: -\nR", found by the calibration fuzzer), and no file
-// it writes has one: its top-level keys start in the first column.
+// for ever on some such texts (" a: d\nb: -\nR" and "---,:1\n--1-\nR", whose first key stands
+// after the document's "---"; both found by the calibration fuzzer), and no file it writes has one:
+// its "---" stands alone and its top-level keys start in the first column.
 bool indentedLessThanItsFirstKey(const std::string& text) {
     std::istringstream lines(text);
     std::string line;
@@ -246,7 +247,12 @@ bool indentedLessThanItsFirstKey(const std::string& text) {
     while (std::getline(lines, line)) {
         const std::size_t indent = line.find_first_not_of(" \t\r");
         if (indent == std::string::npos || line[indent] == '#') continue;  // blank, or a comment
-        if (!first && (line.compare(indent, 1, "%") == 0 || line.compare(indent, 3, "---") == 0)) continue;
+        if (!first && line.compare(indent, 1, "%") == 0) continue;
+        if (!first && line.compare(indent, 3, "---") == 0) {
+            const std::size_t after = line.find_first_not_of(" \t\r", indent + 3);
+            if (after != std::string::npos && line[after] != '#') first = after;
+            continue;
+        }
         if (!first)
             first = indent;
         else if (indent < *first)

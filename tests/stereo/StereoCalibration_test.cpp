@@ -215,8 +215,13 @@ TEST(StereoCalibration, YamlIndentedLessThanItsFirstKeyIsRefusedBeforeOpenCvLoop
     EXPECT_EQ(parseMessage("%YAML:1.0\n dt: d\n2: -\nR"), message);
     EXPECT_EQ(parseMessage("%YAML:1.0\n---\n  a: d\n b: - 1\nR"), message);
     EXPECT_EQ(parseMessage(" a: d\nb: -\nR"), message);
-    // Comments and blank lines do not count, nor the header; a matrix's lines are indented more.
-    const std::string yaml = "%YAML:1.0\n---\n# a comment\n\n"
+    // A first key on the document's "---" line stands after it: OpenCV loops for ever on this one
+    // too (the fuzzer's input, reduced), with or without a space after the dashes.
+    EXPECT_EQ(parseMessage("%YAML:1.0\n---,:1\n--1-\nR"), message);
+    EXPECT_EQ(parseMessage("%YAML:1.0\n--- a: 1\n--1-\nR\n"), message);
+    // Comments and blank lines do not count, nor the header (a comment after the dashes neither);
+    // a matrix's lines are indented more.
+    const std::string yaml = "%YAML:1.0\n--- # the document\n# a comment\n\n"
                              "P1: !!opencv-matrix\n   rows: 3\n   cols: 4\n   dt: d\n"
                              "   data: [ 500, 0, 320, 0, 0, 500, 240, 0,\n      0, 0, 1, 0 ]\n"
                              "  # an indented comment\n"
