@@ -455,15 +455,17 @@ void markOffGround(const ElevationMap& map, const AnalysisOptions& options, Foot
 
 // Unknown ground next to an obstruction may hide more of it (a pallet's edge in a patch stereo
 // could not match): the obstruction is carried through the unknown cells it touches, as far as
-// the margin is wide (further, it could not reach into a site's margin unseen).
-void carryObstructionsIntoUnknown(const ElevationMap& map, double margin_m, FootprintMap& out) {
+// the margin is wide (further, it could not reach into a site's margin unseen). A rise over the
+// limit that noise could have made is carried too: the cells at a patch's edge are seen by few
+// points, and what they show of an edge is uncertain for that very reason.
+void carryObstructionsIntoUnknown(const ElevationMap& map, double margin_m, double obstacle_m, FootprintMap& out) {
     const int w = map.width, h = map.height;
     const std::size_t n = map.size();
     const int reach = std::clamp(static_cast<int>(std::ceil(std::min(margin_m / map.resolution_m, 3e4))), 1, 30000);
     std::vector<std::int16_t> steps(n, -1);
     std::deque<std::size_t> hidden;
     for (std::size_t c = 0; c < n; ++c)
-        if ((out.reasons[c] & kMapObstruction) && !(out.reasons[c] & kMapUnknown)) {
+        if (((out.reasons[c] & kMapObstruction) || out.rise_m[c] > obstacle_m) && !(out.reasons[c] & kMapUnknown)) {
             steps[c] = 0;
             hidden.push_back(c);
         }
@@ -574,7 +576,7 @@ void evaluateFootprints(const ElevationMap& map, const AnalysisOptions& options,
     // Ground the view's edge cuts is not wholly seen.
     for (std::size_t c = 0; c < map.size(); ++c)
         if (!map.in_view[c]) out.reasons[c] |= kMapUnknown;
-    carryObstructionsIntoUnknown(map, options.margin_m, out);
+    carryObstructionsIntoUnknown(map, options.margin_m, options.max_obstacle_m, out);
     // A cell holding far fewer points than a neighbour (under a quarter), or none but filled, is
     // only partly seen: next to an obstruction its unseen part may hold some of it (a pallet's edge
     // in a patch where stereo found little). It counts as part of the obstruction.

@@ -143,6 +143,16 @@ TEST(FootprintMap, AColumnOfFewPointsIsAnObstructionOnlyWhereItsNoiseCouldNotRai
                   reach) << s.ground.transpose();
         EXPECT_GE((s.ground - Vector2d(-1.5, -1.0)).norm(), reach) << s.ground.transpose();
     }
+    // Beside unseen ground, though, the uncertain rise may be the edge of what is hidden there (a
+    // patch's edge is seen by few points for that very reason): it is carried into the unseen
+    // cells as far as the margin, as an obstruction is (and then, seen by one point where its
+    // neighbours have fifty, it counts as part of what it touches).
+    for (double u = 1.05; u < 1.5; u += 0.05) m.count[static_cast<std::size_t>(m.indexAt(Vector2d(u, 0.5)))] = 0;
+    const FootprintMap hidden = evaluateFootprints(m, o);
+    EXPECT_TRUE(hidden.reasons[next] & kMapObstruction);
+    EXPECT_TRUE(hidden.reasons[static_cast<std::size_t>(m.indexAt(Vector2d(1.25, 0.5)))] & kMapObstruction);
+    EXPECT_FALSE(hidden.reasons[static_cast<std::size_t>(m.indexAt(Vector2d(1.45, 0.5)))] & kMapObstruction);
+    EXPECT_TRUE(hidden.reasons[sparse] & kMapObstruction);
 }
 
 TEST(FootprintMap, APlateauIsNotGroundAndABlurredEdgeIsCaughtByTheSitesOwnPlane) {
