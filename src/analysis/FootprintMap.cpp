@@ -404,7 +404,8 @@ std::vector<double> judgeMapCells(const ElevationMap& map, const AnalysisOptions
         // probability at most kColumnFalseAlarm, as the top's is: a column of a few points (a
         // cell at 4.5 m seen by one to five, sigma 3 to 6 cm) would otherwise pass 10 cm by chance
         // about once in twenty. What is not certain is still uncertain: p_safe counts it under a
-        // disc, and a site's margin takes it for an obstacle within kMarginSigmas (checkSite).
+        // disc, it is carried into unseen ground beside it (carryObstructionsIntoUnknown), and a
+        // site's margin takes it for an obstacle (checkSite).
         if ((body > obstacle && body > mean_quantile * sigma_e) || top - top_noise > obstacle)
             reasons |= kMapObstruction;
         // Uneven: beyond max_step / 2 by more than kUnevenSigmas of the deviation's sigma, so a

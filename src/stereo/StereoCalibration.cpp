@@ -233,9 +233,6 @@ bool startsWithXmlSignature(const std::string& text) {
     return start.substr(0, 5) == "<?xml";
 }
 
-// OpenCV 4.6's XML parser dereferences a null pointer when the text ends inside a tag
-// (`<P1 type_id=`), and it reads only up to a NUL byte, which can end the text there: such text is
-// refused before OpenCV sees it. A calibration is text, and a whole XML one ends with its closing tag.
 // Whether a YAML text has a line indented less than its first key. OpenCV 4.6's YAML parser loops
 // for ever on some such texts (" a: d\nb: -\nR" and "---,:1\n--1-\nR", whose first key stands
 // after the document's "---"; both found by the calibration fuzzer), and no file it writes has one:
@@ -261,6 +258,9 @@ bool indentedLessThanItsFirstKey(const std::string& text) {
     return false;
 }
 
+// OpenCV 4.6's XML parser dereferences a null pointer when the text ends inside a tag
+// (`<P1 type_id=`), and it reads only up to a NUL byte, which can end the text there: such text is
+// refused before OpenCV sees it. A calibration is text, and a whole XML one ends with its closing tag.
 void refuseWhatFileStorageCrashesOn(const std::string& text, const std::string& name) {
     if (text.find('\0') != std::string::npos) fail(name, "holds a NUL byte: not a calibration file");
     const std::string_view closing = "</opencv_storage>";
