@@ -592,6 +592,21 @@ void evaluateFootprints(const ElevationMap& map, const AnalysisOptions& options,
     measureSafety(map, options, log_clear, radius_cells, out);
 }
 
+double obstructionSpillCells(const FootprintMap& f, int x, int y, double max_obstacle_m) {
+    double sigma = 0;
+    for (int ny = std::max(0, y - 1); ny <= std::min(f.height - 1, y + 1); ++ny)
+        for (int nx = std::max(0, x - 1); nx <= std::min(f.width - 1, x + 1); ++nx) {
+            const std::size_t m = static_cast<std::size_t>(ny) * f.width + nx;
+            if ((nx == x && ny == y) || (f.reasons[m] & kMapObstruction)) continue;
+            if (!(f.deviation_sigma_m[m] > 0)) return 1.0;  // no noise known there: any share
+            sigma = std::max(sigma, double(f.deviation_sigma_m[m]));
+        }
+    // The obstacle is at least as high as the limit (a lower one is no hazard), and as the cell's
+    // own mean rises (the mean of a cell it covers only in part).
+    const double obstacle = std::max(max_obstacle_m, double(f.rise_m[static_cast<std::size_t>(y) * f.width + x]));
+    return std::min(1.0, (kUnevenSigmas + kMarginSigmas) * sigma / obstacle);
+}
+
 SiteCheck checkSite(const ElevationMap& map, const FootprintMap& f, int x, int y, const AnalysisOptions& options,
                     std::vector<FlaggedCell>* flagged) {
     SiteCheck check;
@@ -607,7 +622,11 @@ SiteCheck checkSite(const ElevationMap& map, const FootprintMap& f, int x, int y
     const double radius = options.vehicle_radius_m / res;
     const double outer = (options.vehicle_radius_m + options.margin_m) / res + kReach;
     const double hazard_radius = radius + kReach;
-    const int reach = static_cast<int>(std::ceil(outer));
+    // An obstruction cell's near side keeps radius + margin from the centre (findMapSites), and its
+    // spill beyond that side too: obstruction cells out to a whole cell's spill are looked at.
+    const double keep_away = (options.vehicle_radius_m + options.margin_m) / res;
+    const double spill_outer = keep_away + 0.5 + 1.0;
+    const int reach = static_cast<int>(std::ceil(std::max(outer, spill_outer)));
     const double height = f.plane_height_m[at], gu = f.gradient_u[at] * res, gv = f.gradient_v[at] * res;
     const double obstacle = options.max_obstacle_m, uneven = 0.5 * options.max_step_m;
     double log_p = 0;
@@ -615,12 +634,23 @@ SiteCheck checkSite(const ElevationMap& map, const FootprintMap& f, int x, int y
     for (int dy = -reach; dy <= reach; ++dy)
         for (int dx = -reach; dx <= reach; ++dx) {
             const double d2 = double(dx) * dx + double(dy) * dy;
-            if (d2 > outer * outer) continue;
-            ++cells;
-            const bool in_disc = d2 <= radius * radius;
             const int xx = x + dx, yy = y + dy;
             const bool on_map = xx >= 0 && yy >= 0 && xx < map.width && yy < map.height;
             const std::size_t k = on_map ? map.index(xx, yy) : 0;
+            // Its near side less what may have spilt past it unseen must keep out of the margin.
+            const bool spills_into_margin =
+                on_map && d2 <= spill_outer * spill_outer && (f.reasons[k] & kMapObstruction) &&
+                std::sqrt(d2) - 0.5 - obstructionSpillCells(f, xx, yy, options.max_obstacle_m) < keep_away;
+            if (d2 > outer * outer) {
+                if (spills_into_margin) {
+                    check.reasons |= kMapObstruction;
+                    if (!flagged) return check;
+                    flagged->push_back({k, kMapObstruction});
+                }
+                continue;
+            }
+            ++cells;
+            const bool in_disc = d2 <= radius * radius;
             // A cell whose sigma is half the obstacle limit or more cannot tell ground from an
             // obstacle: over the margin it counts as unseen, in the disc its p_safe tells.
             const bool seen = on_map && map.known(k) && map.in_view[k];
@@ -643,6 +673,7 @@ SiteCheck checkSite(const ElevationMap& map, const FootprintMap& f, int x, int y
             }
             if (d2 <= hazard_radius * hazard_radius)
                 flag(f.reasons[k] & (kMapUneven | kMapSteep | kMapOffGround | kMapObstruction));
+            if (spills_into_margin) flag(kMapObstruction);
             // The cell's figures were taken against its own plane (or the ground frame's): move them
             // onto the site's.
             const double own = f.has_plane[k] ? f.plane_height_m[k] : 0.0;

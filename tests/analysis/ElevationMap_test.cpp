@@ -247,7 +247,7 @@ TEST(ElevationMap, ThePassOverThePointsAgreesWithTheFrameAndTheCamera) {
             const std::size_t k = m.index(x, y);
             const double h = m.known(k) ? m.mean_m[k] : 0.0, half = 0.5 * m.resolution_m;
             bool seen = true;
-            for (const Vector2d d : {Vector2d(-half, -half), Vector2d(half, -half), Vector2d(half, half), Vector2d(-half, half)}) {
+            for (const Vector2d& d : {Vector2d(-half, -half), Vector2d(half, -half), Vector2d(half, half), Vector2d(-half, half)}) {
                 const auto pixel = a.camera.project(a.ground.fromGround(m.centre(x, y) + d, h));
                 seen = seen && pixel && pixel->x() >= -0.5 && pixel->y() >= -0.5 && pixel->x() <= kCam.height - 0.5 &&
                        pixel->y() <= kCam.width - 0.5;

@@ -111,6 +111,43 @@ TEST(FootprintMap, AnObstacleIsFoundAndKeepsSitesBeyondTheMargin) {
     }
 }
 
+
+TEST(FootprintMap, AnObstructionsSliverInTheNextCellIsKeptOutOfTheMargin) {
+    // A wall of debris 0.115 m high (just over the limit) along the column u = 0, seen as from high
+    // up (a mean of 7 points of 6 cm sigma each: 2.3 cm). Its edge covers 55 % of the next column
+    // (to u = 0.0525), which raises that column's mean by 0.063 m: under three of its sigmas, so
+    // nothing there says it is part of the wall. The ground beyond is a band narrow enough that
+    // every site crowds the margin.
+    const int w = 38;  // u from -0.5 to 1.35 m
+    const double point_sigma = 0.06, wall = 0.115, share = 0.55;
+    ElevationMap m = makeMap(w, 80, 0.05, [](double, double) { return 0.0; }, point_sigma, 7);
+    m.origin.x() = -0.5;
+    auto raise = [&](int x, double z) {  // as makeMap makes a cell
+        for (int y = 0; y < m.height; ++y) {
+            const std::size_t k = m.index(x, y);
+            m.mean_m[k] = static_cast<float>(z);
+            m.min_m[k] = static_cast<float>(z - 2 * point_sigma);
+            m.second_m[k] = static_cast<float>(z + 2 * point_sigma);
+            m.max_m[k] = static_cast<float>(z + 2.5 * point_sigma);
+        }
+    };
+    raise(10, wall);          // u = 0
+    raise(11, share * wall);  // u = 0.05: the sliver
+    const AnalysisOptions o = vehicle();
+    const FootprintMap f = evaluateFootprints(m, o);
+    ASSERT_TRUE(f.reasons[m.index(10, 40)] & kMapObstruction);
+    ASSERT_FALSE(f.reasons[m.index(11, 40)] & kMapObstruction);  // its mean does not tell
+    // The sliver's column alone lets the wall reach 4 of its sigmas over the wall's rise into it.
+    const double spill = obstructionSpillCells(f, 10, 40, o.max_obstacle_m);
+    EXPECT_GE(spill, 4 * f.deviation_sigma_m[m.index(11, 40)] / f.rise_m[m.index(10, 40)] - 1e-6);
+    EXPECT_LT(spill, 1.0);
+    std::vector<LandingSite> sites;
+    findMapSites(m, f, GroundFrame{}, o, sites);
+    ASSERT_FALSE(sites.empty());
+    const double reach = 0.025 + share * 0.05;
+    for (const LandingSite& s : sites) EXPECT_GE(s.ground.x() - reach, o.vehicle_radius_m + o.margin_m) << s.ground.transpose();
+}
+
 TEST(FootprintMap, AColumnOfFewPointsIsAnObstructionOnlyWhereItsNoiseCouldNotRaiseIt) {
     // Level ground, each cell's mean from 50 points of 1 cm; two cells 12 cm above it. One is seen
     // by 50 points (its mean's sigma 1.4 mm: surely an obstacle). The other by one point of 6 cm, as

@@ -76,10 +76,19 @@ struct FootprintMap {
 FootprintMap evaluateFootprints(const ElevationMap& map, const AnalysisOptions& options);
 void evaluateFootprints(const ElevationMap& map, const AnalysisOptions& options, FootprintMap& out);
 
+// How far, in cells, the obstacle in obstruction cell (x, y) may reach unseen into the cells beside
+// it: a sliver covering a share s of a cell raises its mean by s times the obstacle's height (at
+// least max_obstacle, and at least the cell's own rise), which joinObstructions' test
+// (kUnevenSigmas of the cell's sigma) misses while it stays under that test and one sigma of
+// noise. The noisiest neighbour that is not an obstruction tells; a whole cell at most, or where a
+// neighbour's noise is not known.
+double obstructionSpillCells(const FootprintMap& footprints, int x, int y, double max_obstacle_m);
+
 // A candidate site checked against its own footprint's plane rather than each cell's: every cell
 // of the disc known, seen whole and even (|deviation| beyond max_step / 2 by kUnevenSigmas), none
 // within radius + margin rising over max_obstacle above the site's plane (a pallet's top, which
-// its own plane calls level), and p_safe recomputed on the site's plane.
+// its own plane calls level), no obstruction whose spill (obstructionSpillCells) past its near
+// side reaches into radius + margin, and p_safe recomputed on the site's plane.
 struct SiteCheck {
     bool ok = false;
     double p_safe = 0;
