@@ -418,11 +418,23 @@ std::vector<double> judgeMapCells(const ElevationMap& map, const AnalysisOptions
     return log_clear;
 }
 
+// A cell holding far fewer points than a neighbour (under a quarter), or none but filled, is only
+// partly seen: what its mean shows is of part of its ground.
+bool partlySeen(const ElevationMap& map, int x, int y) {
+    std::uint32_t most = 0;
+    for (int ny = std::max(0, y - 1); ny <= std::min(map.height - 1, y + 1); ++ny)
+        for (int nx = std::max(0, x - 1); nx <= std::min(map.width - 1, x + 1); ++nx)
+            if (nx != x || ny != y) most = std::max(most, map.count[map.index(nx, ny)]);
+    return 4 * std::uint64_t(map.count[map.index(x, y)]) < most;
+}
+
 // Ground reached from the ground found: flood from cells on the frame's plane through even
 // neighbours whose means differ by at most max_step (beyond twice their noise); the known cells
 // not reached are off the ground. A plateau, a box top or a table top is not ground the vehicle's
 // margin can be judged on; the cells along its edge are uneven (they hold both heights), so the
-// flood cannot climb it by them.
+// flood cannot climb it by them. A seed is on the plane beyond its noise (|mean| + 2 sigma within
+// max_obstacle): one noisy cell of a plateau 15 cm high would otherwise pass for ground and take
+// the plateau with it, the likelier the more cells it has (a smaller vehicle's finer map).
 void markOffGround(const ElevationMap& map, const AnalysisOptions& options, FootprintMap& out) {
     const int w = map.width, h = map.height;
     const std::size_t n = map.size();
@@ -430,7 +442,7 @@ void markOffGround(const ElevationMap& map, const AnalysisOptions& options, Foot
     std::deque<std::size_t> queue;
     for (std::size_t c = 0; c < n; ++c)
         if (map.known(c) && !(out.reasons[c] & (kMapObstruction | kMapUneven)) &&
-            std::abs(map.mean_m[c]) <= options.max_obstacle_m + 2.0 * map.mean_sigma_m[c]) {
+            std::abs(map.mean_m[c]) + 2.0 * map.mean_sigma_m[c] <= options.max_obstacle_m) {
             reached[c] = 1;
             queue.push_back(c);
         }
@@ -553,7 +565,6 @@ double secondHighestQuantile(std::uint32_t n, double alpha) {
 void evaluateFootprints(const ElevationMap& map, const AnalysisOptions& options, FootprintMap& out) {
     resetLayers(map, out);
     if (map.size() == 0 || !(map.resolution_m > 0)) return;
-    const int w = map.width, h = map.height;
     const double radius_cells = options.vehicle_radius_m / map.resolution_m;
     const int k = std::max(1, static_cast<int>(std::ceil(radius_cells - 1e-9)));
     out.window = k;
@@ -578,16 +589,9 @@ void evaluateFootprints(const ElevationMap& map, const AnalysisOptions& options,
     for (std::size_t c = 0; c < map.size(); ++c)
         if (!map.in_view[c]) out.reasons[c] |= kMapUnknown;
     carryObstructionsIntoUnknown(map, options.margin_m, options.max_obstacle_m, out);
-    // A cell holding far fewer points than a neighbour (under a quarter), or none but filled, is
-    // only partly seen: next to an obstruction its unseen part may hold some of it (a pallet's edge
-    // in a patch where stereo found little). It counts as part of the obstruction.
-    joinObstructions(map, out.reasons, [&](int x, int y, std::size_t at) {
-        std::uint32_t most = 0;
-        for (int ny = std::max(0, y - 1); ny <= std::min(h - 1, y + 1); ++ny)
-            for (int nx = std::max(0, x - 1); nx <= std::min(w - 1, x + 1); ++nx)
-                if (nx != x || ny != y) most = std::max(most, map.count[map.index(nx, ny)]);
-        return 4 * std::uint64_t(map.count[at]) < most;
-    });
+    // A cell only partly seen next to an obstruction may hold some of it in its unseen part (a
+    // pallet's edge in a patch where stereo found little): it counts as part of the obstruction.
+    joinObstructions(map, out.reasons, [&](int x, int y, std::size_t) { return partlySeen(map, x, y); });
     measureClearances(map, out);
     measureSafety(map, options, log_clear, radius_cells, out);
 }

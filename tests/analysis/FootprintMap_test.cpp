@@ -217,6 +217,28 @@ TEST(FootprintMap, APlateauIsNotGroundAndABlurredEdgeIsCaughtByTheSitesOwnPlane)
     EXPECT_TRUE(far.ok) << int(far.reasons) << " " << far.p_safe;
 }
 
+TEST(FootprintMap, ANoisyCellOfAPlateauDoesNotMakeItGround) {
+    // A 0.15 m plateau 2 m square on level ground, mapped at 3 cm for a 0.3 m vehicle, where one
+    // of its cells (few points) reads 0.125 +- 0.017 m: within max_obstacle of the ground's plane
+    // by its noise, though not beyond it.
+    ElevationMap m = makeMap(140, 140, 0.03, [](double u, double v) {
+        return std::abs(u) < 1.0 && std::abs(v) < 1.0 ? 0.15 : 0.0;
+    }, 0.01);
+    const std::size_t noisy = static_cast<std::size_t>(m.indexAt(Vector2d(0.0, 0.0)));
+    m.mean_m[noisy] = 0.125f;
+    m.mean_sigma_m[noisy] = 0.017f;
+    const AnalysisOptions o = vehicle(0.3);
+    const FootprintMap f = evaluateFootprints(m, o);
+    EXPECT_TRUE(f.reasons[noisy] & kMapOffGround);
+    EXPECT_TRUE(f.reasons[m.indexAt(Vector2d(0.4, 0.3))] & kMapOffGround);
+    EXPECT_EQ(f.reasons[m.indexAt(Vector2d(1.6, 0.0))], 0);  // the ground beside it stays ground
+    std::vector<LandingSite> sites;
+    findMapSites(m, f, GroundFrame{}, o, sites);
+    ASSERT_FALSE(sites.empty());
+    for (const LandingSite& s : sites)
+        EXPECT_FALSE(std::abs(s.ground.x()) < 1.0 && std::abs(s.ground.y()) < 1.0) << s.ground.transpose();
+}
+
 TEST(FootprintMap, UnknownGroundAndTheViewsEdgeKeepTheDiscAway) {
     ElevationMap m = makeMap(80, 60, 0.05, [](double, double) { return 0.0; });
     // A hole of 0.3 m radius about the origin: no points.
