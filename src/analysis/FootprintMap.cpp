@@ -624,11 +624,11 @@ SiteCheck checkSite(const ElevationMap& map, const FootprintMap& f, int x, int y
     // margin's obstructions are looked for half a cell's diagonal beyond their radii.
     constexpr double kReach = 0.7071;
     const double radius = options.vehicle_radius_m / res;
-    const double outer = (options.vehicle_radius_m + options.margin_m) / res + kReach;
+    const double keep_away = (options.vehicle_radius_m + options.margin_m) / res;
+    const double outer = keep_away + kReach;
     const double hazard_radius = radius + kReach;
     // An obstruction cell's near side keeps radius + margin from the centre (findMapSites), and its
     // spill beyond that side too: obstruction cells out to a whole cell's spill are looked at.
-    const double keep_away = (options.vehicle_radius_m + options.margin_m) / res;
     const double spill_outer = keep_away + 0.5 + 1.0;
     const int reach = static_cast<int>(std::ceil(std::max(outer, spill_outer)));
     const double height = f.plane_height_m[at], gu = f.gradient_u[at] * res, gv = f.gradient_v[at] * res;
@@ -645,19 +645,6 @@ SiteCheck checkSite(const ElevationMap& map, const FootprintMap& f, int x, int y
             const bool spills_into_margin =
                 on_map && d2 <= spill_outer * spill_outer && (f.reasons[k] & kMapObstruction) &&
                 std::sqrt(d2) - 0.5 - obstructionSpillCells(f, xx, yy, options.max_obstacle_m) < keep_away;
-            if (d2 > outer * outer) {
-                if (spills_into_margin) {
-                    check.reasons |= kMapObstruction;
-                    if (!flagged) return check;
-                    flagged->push_back({k, kMapObstruction});
-                }
-                continue;
-            }
-            ++cells;
-            const bool in_disc = d2 <= radius * radius;
-            // A cell whose sigma is half the obstacle limit or more cannot tell ground from an
-            // obstacle: over the margin it counts as unseen, in the disc its p_safe tells.
-            const bool seen = on_map && map.known(k) && map.in_view[k];
             std::uint8_t found = 0;  // this cell's reasons
             const auto flag = [&](std::uint8_t reasons) {
                 if (!reasons) return;
@@ -667,6 +654,17 @@ SiteCheck checkSite(const ElevationMap& map, const FootprintMap& f, int x, int y
             const auto report = [&] {
                 if (flagged && found && on_map) flagged->push_back({k, found});
             };
+            if (spills_into_margin) flag(kMapObstruction);
+            if (d2 > outer * outer) {  // beyond the margin only a spill counts
+                if (found && !flagged) return check;
+                report();
+                continue;
+            }
+            ++cells;
+            const bool in_disc = d2 <= radius * radius;
+            // A cell whose sigma is half the obstacle limit or more cannot tell ground from an
+            // obstacle: over the margin it counts as unseen, in the disc its p_safe tells.
+            const bool seen = on_map && map.known(k) && map.in_view[k];
             if (!seen || (!in_disc && f.deviation_sigma_m[k] >= 0.5 * obstacle)) {
                 ++unknown;
                 if (in_disc) flag(kMapUnknown);
@@ -677,7 +675,6 @@ SiteCheck checkSite(const ElevationMap& map, const FootprintMap& f, int x, int y
             }
             if (d2 <= hazard_radius * hazard_radius)
                 flag(f.reasons[k] & (kMapUneven | kMapSteep | kMapOffGround | kMapObstruction));
-            if (spills_into_margin) flag(kMapObstruction);
             // The cell's figures were taken against its own plane (or the ground frame's): move them
             // onto the site's.
             const double own = f.has_plane[k] ? f.plane_height_m[k] : 0.0;
