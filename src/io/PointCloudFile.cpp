@@ -24,6 +24,9 @@ namespace landsite {
 namespace {
 
 constexpr std::int64_t kMaxPoints = 100'000'000;
+// Open3D reads a PCD header with fgets into 1,024 bytes, so a longer line comes to it in pieces, each
+// read as a line of its own: a comment's tail could set its point count.
+constexpr std::size_t kMaxPcdHeaderLine = 1022;  // bytes before the newline
 constexpr std::int64_t kMaxImageSide = 1 << 15;  // as the thesis format's reader
 
 [[noreturn]] void fail(const std::string& name, int line, const std::string& what) {
@@ -160,9 +163,20 @@ PcdHeader parsePcdHeader(std::string_view file, const std::string& name) {
     PcdHeader h;
     HeaderLines lines(file);
     std::string_view line;
-    bool has_width = false, has_points = false, has_data = false, has_size = false, has_type = false;
+    bool has_width = false, has_height = false, has_points = false, has_data = false, has_size = false, has_type = false;
+    // Open3D reads the header itself and takes its point count from a POINTS line, or from a HEIGHT
+    // line times the WIDTH before it; without either, its count is whatever its memory held, and it
+    // allocates that many points. So each of them is given once, and the count as Open3D reads it.
+    bool height_after_width = false;
+    bool has_fields = false, has_count = false;
+    const auto once = [&](bool& seen, const std::string& key, int n) {
+        if (seen) fail(name, n, "a second " + key + " line");
+        seen = true;
+    };
     while (!has_data && lines.next(line)) {
         const int n = lines.number();
+        if (line.size() > kMaxPcdHeaderLine)
+            fail(name, n, "a header line longer than " + std::to_string(kMaxPcdHeaderLine) + " bytes");
         const std::vector<std::string> w = words(line);
         if (w.empty()) continue;
         if (w[0][0] == '#') {
@@ -173,35 +187,36 @@ PcdHeader parsePcdHeader(std::string_view file, const std::string& name) {
         const std::vector<std::string> values(w.begin() + 1, w.end());
         if (key == "VERSION") {
         } else if (key == "FIELDS") {
+            once(has_fields, key, n);
             if (values.empty()) fail(name, n, "FIELDS names no field");
             h.fields = values;
         } else if (key == "SIZE" || key == "COUNT") {
+            once(key == "SIZE" ? has_size : has_count, key, n);
             std::vector<int>& out = key == "SIZE" ? h.sizes : h.counts;
-            out.clear();
             for (const std::string& v : values)
                 out.push_back(static_cast<int>(count(v, name, n, key == "SIZE" ? "a field's SIZE" : "a field's COUNT", 1,
                                                      key == "SIZE" ? 8 : 1 << 16)));
-            has_size |= key == "SIZE";
         } else if (key == "TYPE") {
-            h.types.clear();
+            once(has_type, key, n);
             for (const std::string& v : values) {
                 if (v.size() != 1 || std::string("FUI").find(v[0]) == std::string::npos)
                     fail(name, n, "unknown field TYPE " + quotedInput(v) + " (F, U or I)");
                 h.types.push_back(v[0]);
             }
-            has_type = true;
         } else if (key == "WIDTH") {
+            once(has_width, key, n);
             if (values.size() != 1) fail(name, n, "WIDTH takes one number");
             h.width = count(values[0], name, n, "WIDTH", 0, kMaxPoints);
-            has_width = true;
         } else if (key == "HEIGHT") {
+            once(has_height, key, n);
             if (values.size() != 1) fail(name, n, "HEIGHT takes one number");
             h.height = count(values[0], name, n, "HEIGHT", 1, kMaxPoints);
+            height_after_width = has_width;
         } else if (key == "VIEWPOINT") {
         } else if (key == "POINTS") {
+            once(has_points, key, n);
             if (values.size() != 1) fail(name, n, "POINTS takes one number");
             h.points = count(values[0], name, n, "POINTS", 0, kMaxPoints);
-            has_points = true;
         } else if (key == "DATA") {
             if (values.size() != 1) fail(name, n, "DATA takes one word: ascii, binary or binary_compressed");
             if (values[0] == "ascii") h.data = PcdHeader::Data::Ascii;
@@ -235,6 +250,7 @@ PcdHeader parsePcdHeader(std::string_view file, const std::string& name) {
         if (h.types[k] != 'F' || h.counts[k] != 1) fail(name, 0, std::string("field ") + axis + " must be one float");
     }
     if (!has_width) fail(name, 0, "the header has no WIDTH line");
+    if (!has_points && !height_after_width) fail(name, 0, "the header gives no point count (a POINTS line, or HEIGHT after WIDTH)");
     if (h.width * h.height > kMaxPoints) fail(name, 0, "WIDTH x HEIGHT is more than 1e8 points");
     if (!has_points) h.points = h.width * h.height;
     if (h.points != h.width * h.height)

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <liblzf/lzf.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -162,6 +163,32 @@ TEST(PointCloudFile, MalformedPcdFilesEachGetTheirError) {
     no_z.replace(no_z.find("FIELDS x y z rgb"), 16, "FIELDS x y w rgb");
     EXPECT_EQ(readError(folder, no_z + body), ": no field z (a cloud needs x y z)");
     EXPECT_EQ(readError(folder, "VERSION 0.7\nFIELDS x y z\n"), ": the header has no DATA line");
+}
+
+// Open3D reads the header again, its own way, and allocates the points it counts: a header it would
+// count otherwise than landsite is refused before it gets there (the fuzzer's finds: no HEIGHT and
+// no POINTS, where Open3D's count was whatever its memory held).
+TEST(PointCloudFile, APcdHeaderOpen3dWouldCountOtherwiseIsRefused) {
+    TempFolder folder;
+    const std::string body = binaryBody(kOrganised);
+    const std::string fields = "VERSION 0.7\nFIELDS x y z rgb\nSIZE 4 4 4 4\nTYPE F F F F\nCOUNT 1 1 1 1\n";
+    EXPECT_EQ(readError(folder, fields + "WIDTH 6\nDATA binary\n" + body),
+              ": the header gives no point count (a POINTS line, or HEIGHT after WIDTH)");
+    EXPECT_EQ(readError(folder, fields + "HEIGHT 1\nWIDTH 6\nDATA binary\n" + body),
+              ": the header gives no point count (a POINTS line, or HEIGHT after WIDTH)");
+    EXPECT_EQ(readError(folder, fields + "WIDTH 6\nHEIGHT 1\nWIDTH 2\nDATA binary\n" + body), ": line 8: a second WIDTH line");
+    EXPECT_EQ(readError(folder, fields + "FIELDS x y z\nWIDTH 6\nHEIGHT 1\nDATA binary\n" + body),
+              ": line 6: a second FIELDS line");
+    EXPECT_EQ(readError(folder, "# " + std::string(1021, 'c') + "\n" + fields + "WIDTH 6\nPOINTS 6\nDATA binary\n" + body),
+              ": line 1: a header line longer than 1022 bytes");
+    // Each way of stating the count that Open3D reads as landsite does is taken (an unorganised
+    // cloud: its NaN points are left out).
+    const auto finite = std::count_if(kOrganised.begin(), kOrganised.end(), [](const RawPoint& p) { return std::isfinite(p.z); });
+    ASSERT_LT(finite, 6);
+    for (const char* count : {"WIDTH 6\nHEIGHT 1\n", "WIDTH 6\nPOINTS 6\n", "HEIGHT 1\nWIDTH 6\nPOINTS 6\n"}) {
+        write(folder / "c.pcd", fields + count + "DATA binary\n" + body);
+        EXPECT_EQ(static_cast<long>(readScene(folder / "c.pcd").points.size()), finite) << count;
+    }
 }
 
 std::string plyHeader(const std::string& format, int vertices, const std::string& extra = "") {
