@@ -357,6 +357,14 @@ double noiseScaleOf(const ElevationMap& map, const std::vector<std::uint8_t>& in
     return std::max(1.0, *mid / 0.6744897501960817);
 }
 
+// The spread of a column's heights beyond its points' noise and beyond twice the sampling noise of a
+// variance of n points (sigma^2 sqrt(2 / (n - 1))): what the surface itself varies across the cell.
+double excessSpread(const ElevationMap& map, std::size_t at) {
+    const double noise2 = double(map.point_sigma_m[at]) * map.point_sigma_m[at];
+    const double chance = map.count[at] > 1 ? 2.0 * noise2 * std::sqrt(2.0 / (map.count[at] - 1.0)) : 0.0;
+    return std::sqrt(std::max(0.0, double(map.spread_m[at]) * map.spread_m[at] - noise2 - chance));
+}
+
 // Each cell's own reasons (no plane, steep, unknown, obstruction, uneven) and rise, its deviation's
 // sigma scaled by the noise scale; returns log P(clear) per cell, kLogImpossible where unknown.
 std::vector<double> judgeMapCells(const ElevationMap& map, const AnalysisOptions& options, FootprintMap& out) {
@@ -393,11 +401,8 @@ std::vector<double> judgeMapCells(const ElevationMap& map, const AnalysisOptions
         const double top_noise = map.point_sigma_m[at] * topQuantile(map.count[at]);
         // A surface rising across the cell (a barrel's flank) spreads its heights beyond the
         // noise: uniform over the cell, its highest part stands sqrt(3) of that excess spread
-        // above the mean, which must stay under the limit too. Only an excess beyond twice the
-        // sampling noise of a variance of n points (sigma^2 sqrt(2 / (n - 1))) counts.
-        const double noise2 = double(map.point_sigma_m[at]) * map.point_sigma_m[at];
-        const double chance = map.count[at] > 1 ? 2.0 * noise2 * std::sqrt(2.0 / (map.count[at] - 1.0)) : 0.0;
-        const double excess = std::sqrt(std::max(0.0, double(map.spread_m[at]) * map.spread_m[at] - noise2 - chance));
+        // above the mean, which must stay under the limit too.
+        const double excess = excessSpread(map, at);
         const double body = e + std::sqrt(3.0) * excess, rise = std::max(body, top - top_noise);
         out.rise_m[at] = static_cast<float>(rise);
         // The mean's rise is an obstruction where flat ground would show it by noise alone with
@@ -435,16 +440,24 @@ bool partlySeen(const ElevationMap& map, int x, int y) {
 // flood cannot climb it by them. A seed is on the plane beyond its noise (|mean| + 2 sigma within
 // max_obstacle): one noisy cell of a plateau 15 cm high would otherwise pass for ground and take
 // the plateau with it, the likelier the more cells it has (a smaller vehicle's finer map).
+// Where stereo smooths the edge over several cells, or sees it by a few points, its cells need not
+// be uneven: a cell whose heights spread beyond the noise as a step of max_step splitting it would
+// (a standard deviation of max_step / 2), or one only partly seen, is reached but carries the flood
+// no further, so ground is never found by a path over an edge that the cells themselves show.
 void markOffGround(const ElevationMap& map, const AnalysisOptions& options, FootprintMap& out) {
     const int w = map.width, h = map.height;
     const std::size_t n = map.size();
+    const auto carries = [&](std::size_t c) {
+        const int x = static_cast<int>(c % static_cast<std::size_t>(w)), y = static_cast<int>(c / static_cast<std::size_t>(w));
+        return excessSpread(map, c) <= 0.5 * options.max_step_m && !partlySeen(map, x, y);
+    };
     std::vector<std::uint8_t> reached(n, 0);
     std::deque<std::size_t> queue;
     for (std::size_t c = 0; c < n; ++c)
         if (map.known(c) && !(out.reasons[c] & (kMapObstruction | kMapUneven)) &&
             std::abs(map.mean_m[c]) + 2.0 * map.mean_sigma_m[c] <= options.max_obstacle_m) {
             reached[c] = 1;
-            queue.push_back(c);
+            if (carries(c)) queue.push_back(c);
         }
     while (!queue.empty()) {
         const std::size_t c = queue.front();
@@ -459,7 +472,7 @@ void markOffGround(const ElevationMap& map, const AnalysisOptions& options, Foot
             const double sigma = std::hypot(map.mean_sigma_m[c], map.mean_sigma_m[m]);
             if (std::abs(map.mean_m[m] - map.mean_m[c]) > options.max_step_m + 2.0 * sigma) continue;
             reached[m] = 1;
-            queue.push_back(m);
+            if (carries(m)) queue.push_back(m);
         }
     }
     for (std::size_t c = 0; c < n; ++c)

@@ -79,6 +79,37 @@ TEST(SceneScore, SitesAtAltitudeAreFoundAndTrulyClear) {
     }
 }
 
+// The obstacle fields' 0.15 m plateau from 3.2 m, mapped at 3 cm for a 0.3 m vehicle: stereo
+// smooths its edge over two or three cells, each within max_step of the next, and the flood from
+// the ground used to climb it through cells whose heights spread over both levels or that few
+// points see. A site stood on the plateau in each of these scenes; the plateau is off the ground.
+TEST(SceneScore, ASmallVehicleFindsNoSiteOnAPlateauWhoseEdgeStereoSmoothed) {
+    SuiteOptions suite;
+    suite.seeds = 7;
+    suite.heights = {3.2};
+    suite.families = {SuiteFamily::Obstacles};
+    int checked = 0;
+    for (const SuiteCase& c : makeSuite(suite)) {
+        if (c.name != "obstacles h3.20 s1" && c.name != "obstacles h3.20 s5" && c.name != "obstacles h3.20 s7") continue;
+        const CaseScene scene = makeCaseScene(c);
+        AnalysisOptions base;
+        base.vehicle_radius_m = 0.3;
+        const AnalysisOptions options = caseAnalysisOptions(base, Criteria::Landsite, scene.truth, c, {});
+        const GridAnalysis a = analyzeScene(scene.scene, options);
+        const SceneScore score = SceneJudge(scene.scene, scene.truth, TruthLimits::of(options)).score(a);
+        EXPECT_EQ(score.falseSafeSites(), 0) << c.name;
+        for (const auto& site : score.sites)
+            EXPECT_FALSE(site.falseSafe()) << c.name << ": " << site.truth.describe(scene.truth);
+        // Where the site stood: the plateau's top, 0.15 m up, is known and off the ground.
+        const std::ptrdiff_t top = a.elevation.indexAt(Eigen::Vector2d(1.44, -0.75));
+        ASSERT_GE(top, 0) << c.name;
+        EXPECT_NEAR(a.elevation.mean_m[top], 0.15, 0.03) << c.name;
+        EXPECT_TRUE(a.footprints.reasons[top] & kMapOffGround) << c.name;
+        ++checked;
+    }
+    EXPECT_EQ(checked, 3);
+}
+
 // One point line with x = 1e6, a valid line of the data set, used to stretch the map until every
 // site was gone. The map's extent comes from percentiles: no site moves.
 TEST(SceneScore, OneWildPointChangesNoSite) {
