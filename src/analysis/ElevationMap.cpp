@@ -122,6 +122,7 @@ DepthNoise estimateDepthNoise(const Scene& scene, double disparity_sigma_px, dou
             noise.from_data = true;
             return noise;
         }
+        noise.disparities_disagree = true;
     }
     if (given_focal_baseline_pxm > 0) {
         noise.focal_baseline_pxm = given_focal_baseline_pxm;

@@ -262,8 +262,10 @@ void warnAboutVertical(const GridAnalysis& a, std::vector<std::string>& warnings
     }
     if (a.elevation.size() > 0 && a.elevation.noise.assumed) {
         std::snprintf(text, sizeof text,
-                      "the points carry no disparities: depth noise assumed for the thesis's camera (f B %.1f px m); "
-                      "give --focal-baseline",
+                      "%s: depth noise assumed for the thesis's camera (f B %.1f px m); give --focal-baseline",
+                      a.elevation.noise.disparities_disagree
+                          ? "the points' disparities do not agree on one f B (z times d varies by over 5 %)"
+                          : "the points carry no disparities",
                       a.elevation.noise.focal_baseline_pxm);
         warnings.emplace_back(text);
     }

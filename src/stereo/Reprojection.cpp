@@ -79,7 +79,7 @@ Scene reprojectDisparity(const cv::Mat& disparity, const cv::Mat& reference_imag
             p.b = scene.image.rgb[k + 2];
             p.i = i;
             p.j = j;
-            p.d = static_cast<std::int32_t>(std::lround(d * kPointDisparityUnits));
+            p.d = static_cast<std::int32_t>(std::lround(w * kPointDisparityUnits));
             scene.points.push_back(p);
         }
     }

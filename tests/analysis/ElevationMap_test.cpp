@@ -62,7 +62,16 @@ TEST(ElevationMap, DepthNoiseComesFromTheDisparitiesInEitherUnit) {
     EXPECT_DOUBLE_EQ(noise.focal_baseline_pxm, 80.0);
     noise = estimateDepthNoise(scene, 0.15, 0, camera);
     EXPECT_TRUE(noise.assumed);
+    EXPECT_FALSE(noise.disparities_disagree);
     EXPECT_DOUBLE_EQ(noise.focal_baseline_pxm, kAssumedFocalBaselinePxm);
+    // Disparities whose z d do not agree (every other point's half again, as a disparity stored
+    // without an offset of the principal points would vary): no f B from them, and said so.
+    Scene disagreeing = flatScene(0.0, 1);
+    for (std::size_t k = 0; k < disagreeing.points.size(); k += 2) disagreeing.points[k].d = disagreeing.points[k].d * 3 / 2;
+    noise = estimateDepthNoise(disagreeing, 0.15, 0, camera);
+    EXPECT_FALSE(noise.from_data);
+    EXPECT_TRUE(noise.assumed);
+    EXPECT_TRUE(noise.disparities_disagree);
 }
 
 TEST(ElevationMap, MeansAndTheirSigmasFollowThePointsNoise) {

@@ -17,7 +17,7 @@ RectifiedGeometry geometry() {
     return g;
 }
 
-TEST(Reprojection, EveryPointKeepsItsPixelDisparityAndColour) {
+TEST(Reprojection, EveryPointKeepsItsPixelTheDisparityItsDepthFollowsAndColour) {
     const RectifiedGeometry g = geometry();
     cv::Mat d(60, 80, CV_32F, cv::Scalar(NAN));
     d.at<float>(10, 20) = 26.0f;  // Z = 500 * 0.12 / (26 + 4) = 2 m
@@ -34,7 +34,7 @@ TEST(Reprojection, EveryPointKeepsItsPixelDisparityAndColour) {
         const Point& p = s.points[0];
         EXPECT_EQ(p.i, 10);
         EXPECT_EQ(p.j, 20);
-        EXPECT_EQ(p.d, 26 * 256);
+        EXPECT_EQ(p.d, (26 + 4) * 256);  // the disparity the depth follows: d + doffs
         EXPECT_FLOAT_EQ(p.z, 2.0f);
         const double cx = view == ReferenceView::Left ? g.cx_left : g.cx_right;
         EXPECT_NEAR(p.x, (20 - cx) * 2.0 / 500, 1e-6);
@@ -42,7 +42,9 @@ TEST(Reprojection, EveryPointKeepsItsPixelDisparityAndColour) {
         EXPECT_EQ(p.r, 10);
         EXPECT_EQ(p.g, 20);
         EXPECT_EQ(p.b, 30);
-        EXPECT_EQ(s.points[1].d, static_cast<int>(std::lround(56.5 * 256)));
+        EXPECT_EQ(s.points[1].d, static_cast<int>(std::lround(60.5 * 256)));
+        // So every point's z d is the one f B (in 1/256 px), whatever the principal points' offset.
+        for (const Point& q : s.points) EXPECT_NEAR(q.z * q.d / 256.0, g.f * g.baseline, 1e-4);
         // The scene image is RGB.
         EXPECT_EQ(s.image.rgb[s.image.sampleIndex(10, 20)], 10);
     }

@@ -22,6 +22,9 @@ struct DepthNoise {
     double disparity_sigma_px = 0.15;
     bool from_data = false;  // f B measured from the points (z * disparity), else given or assumed
     bool assumed = false;    // neither the data nor the options gave f B: the thesis's Bumblebee2
+    // The points carry disparities, but their z d do not agree on one f B (a disparity stored
+    // without the principal points' offset, or not a stereo cloud's).
+    bool disparities_disagree = false;
     double sigmaAt(double depth_m) const { return depth_m * depth_m * disparity_sigma_px / focal_baseline_pxm; }
 };
 

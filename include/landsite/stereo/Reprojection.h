@@ -12,7 +12,10 @@
 namespace landsite {
 
 // Point.d holds the disparity in the Bumblebee's 16-bit units, 1/256 pixel (the high byte whole
-// pixels, the low byte the fraction): the convention of synth's kDisparityUnitsPerPixel too.
+// pixels, the low byte the fraction): the convention of synth's kDisparityUnitsPerPixel too. It is
+// the disparity the depth follows, d + doffs (Z = f B / Point.d), so that every point's z d is the
+// one f B the analysis reads its depth noise from: Middlebury's doffs of 53 px would otherwise make
+// z d vary by half across a scene, and the noise fall back to an assumed camera's.
 inline constexpr double kPointDisparityUnits = 256.0;
 
 // The reference view's image as a Scene image: 8-bit RGB (grey is repeated in the three channels,
