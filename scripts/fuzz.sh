@@ -304,12 +304,18 @@ failed=()
 for target in "${targets[@]}"; do
     dir="$work/$target"
     echo "fuzzing $target for $share s (corpus $dir/corpus)"
+    # Each fuzzer's output is kept, so that a failure's report can be shown again at the end: the
+    # fuzzers after it would push it out of a log's tail.
     "$build/tests/fuzz/landsite_fuzz_$target" \
         -max_total_time="$share" -max_len="${max_len[$target]}" -timeout=10 -rss_limit_mb=2048 \
         -print_final_stats=1 -artifact_prefix="$dir/artifacts/" -dict="$dir/dict" \
-        "$dir/corpus" "$dir/seeds" || failed+=("$target")
+        "$dir/corpus" "$dir/seeds" 2>&1 | tee "$dir/last-run.log" || failed+=("$target")
 done
 if [ "${#failed[@]}" -ne 0 ]; then
+    for target in "${failed[@]}"; do
+        echo "---- the $target fuzzer's report (the end of $work/$target/last-run.log):" >&2
+        grep -v -E '^#[0-9]+[[:space:]]+(NEW|REDUCE|pulse|INITED)' "$work/$target/last-run.log" | tail -n 60 >&2
+    done
     for target in "${failed[@]}"; do
         echo "$0: the $target fuzzer failed; the input is in $work/$target/artifacts" >&2
     done
