@@ -425,10 +425,11 @@ std::vector<double> judgeMapCells(const ElevationMap& map, const AnalysisOptions
 
 // A cell holding far fewer points than a neighbour (under a quarter), or none but filled, is only
 // partly seen: what its mean shows is of part of its ground.
-bool partlySeen(const ElevationMap& map, int x, int y) {
+// `reach` cells about it are its neighbours (1: the eight next to it).
+bool partlySeen(const ElevationMap& map, int x, int y, int reach = 1) {
     std::uint32_t most = 0;
-    for (int ny = std::max(0, y - 1); ny <= std::min(map.height - 1, y + 1); ++ny)
-        for (int nx = std::max(0, x - 1); nx <= std::min(map.width - 1, x + 1); ++nx)
+    for (int ny = std::max(0, y - reach); ny <= std::min(map.height - 1, y + reach); ++ny)
+        for (int nx = std::max(0, x - reach); nx <= std::min(map.width - 1, x + reach); ++nx)
             if (nx != x || ny != y) most = std::max(most, map.count[map.index(nx, ny)]);
     return 4 * std::uint64_t(map.count[map.index(x, y)]) < most;
 }
@@ -442,14 +443,16 @@ bool partlySeen(const ElevationMap& map, int x, int y) {
 // the plateau with it, the likelier the more cells it has (a smaller vehicle's finer map).
 // Where stereo smooths the edge over several cells, or sees it by a few points, its cells need not
 // be uneven: a cell whose heights spread beyond the noise as a step of max_step splitting it would
-// (a standard deviation of max_step / 2), or one only partly seen, is reached but carries the flood
-// no further, so ground is never found by a path over an edge that the cells themselves show.
+// (a standard deviation of max_step / 2), or one only partly seen against the cells within two of
+// it (a step's shadow is a band of sparse cells two or three wide, each as sparse as the next), is
+// reached but carries the flood no further, so ground is never found by a path over an edge that
+// the cells themselves show.
 void markOffGround(const ElevationMap& map, const AnalysisOptions& options, FootprintMap& out) {
     const int w = map.width, h = map.height;
     const std::size_t n = map.size();
     const auto carries = [&](std::size_t c) {
         const int x = static_cast<int>(c % static_cast<std::size_t>(w)), y = static_cast<int>(c / static_cast<std::size_t>(w));
-        return excessSpread(map, c) <= 0.5 * options.max_step_m && !partlySeen(map, x, y);
+        return excessSpread(map, c) <= 0.5 * options.max_step_m && !partlySeen(map, x, y, 2);
     };
     std::vector<std::uint8_t> reached(n, 0);
     std::deque<std::size_t> queue;

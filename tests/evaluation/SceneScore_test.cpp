@@ -2,7 +2,9 @@
 // every site is right, and a site placed by hand on an obstacle, which must count as false safe.
 #include "landsite/evaluation/SceneScore.h"
 
+#include <algorithm>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -79,18 +81,24 @@ TEST(SceneScore, SitesAtAltitudeAreFoundAndTrulyClear) {
     }
 }
 
-// The obstacle fields' 0.15 m plateau from 3.2 m, mapped at 3 cm for a 0.3 m vehicle: stereo
-// smooths its edge over two or three cells, each within max_step of the next, and the flood from
-// the ground used to climb it through cells whose heights spread over both levels or that few
-// points see. A site stood on the plateau in each of these scenes; the plateau is off the ground.
+// The obstacle fields' 0.15 m plateau from 3.2 and 4.0 m, mapped at 3 cm for a 0.3 m vehicle:
+// stereo smooths its edge over two or three cells, each within max_step of the next, and the flood
+// from the ground used to climb it through cells whose heights spread over both levels, or through
+// the step's shadow, a band of cells seen by 0 to 5 points against 8 to 17 beside it. A site stood
+// on the plateau in each of these scenes; the plateau is off the ground.
 TEST(SceneScore, ASmallVehicleFindsNoSiteOnAPlateauWhoseEdgeStereoSmoothed) {
     SuiteOptions suite;
     suite.seeds = 7;
-    suite.heights = {3.2};
+    suite.heights = {3.2, 4.0};
     suite.families = {SuiteFamily::Obstacles};
+    const std::vector<std::pair<std::string, Eigen::Vector2d>> sites_before = {
+        {"obstacles h3.20 s1", {1.44, -0.75}}, {"obstacles h3.20 s5", {1.44, -0.75}},
+        {"obstacles h3.20 s7", {1.44, -0.75}}, {"obstacles h4.00 s1", {1.50, -0.84}},
+        {"obstacles h4.00 s7", {1.50, -0.81}}};
     int checked = 0;
     for (const SuiteCase& c : makeSuite(suite)) {
-        if (c.name != "obstacles h3.20 s1" && c.name != "obstacles h3.20 s5" && c.name != "obstacles h3.20 s7") continue;
+        const auto before = std::find_if(sites_before.begin(), sites_before.end(), [&](const auto& s) { return s.first == c.name; });
+        if (before == sites_before.end()) continue;
         const CaseScene scene = makeCaseScene(c);
         AnalysisOptions base;
         base.vehicle_radius_m = 0.3;
@@ -101,13 +109,13 @@ TEST(SceneScore, ASmallVehicleFindsNoSiteOnAPlateauWhoseEdgeStereoSmoothed) {
         for (const auto& site : score.sites)
             EXPECT_FALSE(site.falseSafe()) << c.name << ": " << site.truth.describe(scene.truth);
         // Where the site stood: the plateau's top, 0.15 m up, is known and off the ground.
-        const std::ptrdiff_t top = a.elevation.indexAt(Eigen::Vector2d(1.44, -0.75));
+        const std::ptrdiff_t top = a.elevation.indexAt(before->second);
         ASSERT_GE(top, 0) << c.name;
         EXPECT_NEAR(a.elevation.mean_m[top], 0.15, 0.03) << c.name;
         EXPECT_TRUE(a.footprints.reasons[top] & kMapOffGround) << c.name;
         ++checked;
     }
-    EXPECT_EQ(checked, 3);
+    EXPECT_EQ(checked, 5);
 }
 
 // One point line with x = 1e6, a valid line of the data set, used to stretch the map until every
